@@ -1,0 +1,77 @@
+/**
+ * The math core's public entry point: the contract of ../shared/core-api.md, plus a few
+ * documented additions. Pure functions over readonly tuples; radians throughout; no DOM, no
+ * three.js, no globals.
+ */
+export type {
+  Axis,
+  AxisAngle,
+  EulerFrame,
+  EulerOrder,
+  EulerSolutions,
+  Mat3,
+  ProperEulerOrder,
+  Quat,
+  Radians,
+  TaitBryanOrder,
+  Vec2,
+  Vec3,
+} from './types';
+export { EULER_FRAMES, EULER_ORDERS } from './types';
+
+export { cross, dot, length, normalize } from './vec3';
+export {
+  determinant,
+  IDENTITY,
+  multiply,
+  rotationX,
+  rotationY,
+  rotationZ,
+  transform,
+  transpose,
+} from './mat3';
+export {
+  eulerFactors,
+  eulerToMatrix,
+  gimbalAxes,
+  gimbalLockMeasure,
+  isProperEuler,
+  matrixToEuler,
+  orderAxes,
+  wrapAngle,
+} from './euler';
+export type { Box } from './scenes';
+export { figure6Boxes } from './scenes';
+export { rotationsFromDirectionCosines } from './directionCosines';
+export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';
+export {
+  quatConjugate,
+  quatFromAxisAngle,
+  quatFromEuler,
+  quatFromMatrix,
+  quatInverse,
+  quatMultiply,
+  quatNorm,
+  quatNormalize,
+  quatRotate,
+  quatSlerp,
+  quatToAxisAngle,
+  quatToMatrix,
+} from './quat';
+export type { CircleImage } from './perspective';
+export { circleImage, coneHalfAngle, lookUp, projectLinear, vanishingPoint } from './perspective';
+export type { AiryErrors, AiryMisrepresentationOptions } from './airy';
+export {
+  airyErrors,
+  airyInverse,
+  airyMisrepresentation,
+  airyRadius,
+  airyRadiusDerivative,
+  projectAiry,
+} from './airy';
+export { rotationMatrixError } from './validate';
+export {
+  GIMBAL_LOCK_THRESHOLD,
+  PERTURBATION_AT_ZERO_TOLERANCE,
+  ROTATION_MATRIX_TOLERANCE,
+} from './tolerance';

@@ -1,0 +1,74 @@
+/**
+ * Vectors of three components. Exported checked functions validate their arguments; the
+ * `unchecked` helpers at the bottom are for the core's own inner loops.
+ */
+import type { Vec3 } from './types';
+import { checkNonZeroVec3, checkVec3 } from './validate';
+
+/** a · b. */
+export function dot(a: Vec3, b: Vec3): number {
+  checkVec3(a, 'a');
+  checkVec3(b, 'b');
+  return dot3(a, b);
+}
+
+/** a × b (right-handed). */
+export function cross(a: Vec3, b: Vec3): Vec3 {
+  checkVec3(a, 'a');
+  checkVec3(b, 'b');
+  return cross3(a, b);
+}
+
+/** v / |v|. A zero vector is a RangeError. */
+export function normalize(v: Vec3): Vec3 {
+  checkNonZeroVec3(v, 'v');
+  return unit3(v);
+}
+
+/** |v|, without overflow for large components. */
+export function length(v: Vec3): number {
+  checkVec3(v, 'v');
+  return Math.hypot(v[0], v[1], v[2]);
+}
+
+// --- unchecked helpers for the core's own use -------------------------------------------
+
+export function dot3(a: Vec3, b: Vec3): number {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+export function cross3(a: Vec3, b: Vec3): Vec3 {
+  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+
+export function add3(a: Vec3, b: Vec3): Vec3 {
+  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+}
+
+export function sub3(a: Vec3, b: Vec3): Vec3 {
+  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+}
+
+export function scale3(v: Vec3, s: number): Vec3 {
+  return [v[0] * s, v[1] * s, v[2] * s];
+}
+
+export function length3(v: Vec3): number {
+  return Math.hypot(v[0], v[1], v[2]);
+}
+
+/** v / |v|; the caller guarantees v ≠ 0. */
+export function unit3(v: Vec3): Vec3 {
+  const n = Math.hypot(v[0], v[1], v[2]);
+  return [v[0] / n, v[1] / n, v[2] / n];
+}
+
+/** Some unit vector perpendicular to the unit vector v. */
+export function perpendicular3(v: Vec3): Vec3 {
+  const ax = Math.abs(v[0]);
+  const ay = Math.abs(v[1]);
+  const az = Math.abs(v[2]);
+  // Cross with the basis vector least aligned with v.
+  const e: Vec3 = ax <= ay && ax <= az ? [1, 0, 0] : ay <= az ? [0, 1, 0] : [0, 0, 1];
+  return unit3(cross3(v, e));
+}
