@@ -1,0 +1,82 @@
+/**
+ * What the panels display, computed from the state by the core (embed-api.md, `derived`).
+ * Angles in degrees; matrices as three rows.
+ */
+import type { Mat3, Quat, Vec3 } from '../core';
+import { airyMisrepresentation, gimbalLockMeasure, matrixToEuler, quatToMatrix } from '../core';
+import type { LabState, ProjectionName, Triple } from './keys';
+import { rotationOf } from './rotation';
+
+export const DEG = Math.PI / 180;
+
+export interface Derived {
+  readonly matrix: Mat3;
+  readonly quat: Quat;
+  readonly axisAngle: { readonly axis: Vec3; readonly angle: number };
+  readonly euler: { readonly solutions: readonly Triple[]; readonly gimbalLock: boolean };
+  readonly gimbalLockMeasure: number;
+  readonly viewer: {
+    readonly eye: Triple;
+    readonly yaw: number;
+    readonly pitch: number;
+    readonly d: number;
+  };
+  readonly projection: ProjectionName;
+  readonly balance: number;
+  /** Table 2's integral for the current balance, thetaMax and perturbation (computed on first read). */
+  readonly misrepresentation: number;
+}
+
+/** The perturbation h(θ) = a·sin(nπθ/θmax) of the `perturb` key (θ in radians). */
+export function perturbation(state: LabState): ((theta: number) => number) | undefined {
+  const [a, n] = state.perturb;
+  if (a === 0) return undefined;
+  const tm = state.thetaMax * DEG;
+  return (t) => a * Math.sin((n * Math.PI * t) / tm);
+}
+
+/** Table 2's integral for a state. */
+export function misrepresentationOf(state: LabState): number {
+  const h = perturbation(state);
+  return airyMisrepresentation(state.thetaMax * DEG, {
+    balanceRadius: state.balance * DEG,
+    ...(h ? { perturbation: h } : {}),
+  });
+}
+
+export function derive(state: LabState): Derived {
+  const q = rotationOf(state);
+  const matrix = quatToMatrix(q);
+  const euler = matrixToEuler(matrix, state.order, state.frame);
+  const toDeg = (v: Vec3): Triple => Object.freeze([v[0] / DEG, v[1] / DEG, v[2] / DEG]) as Triple;
+  let misrepresentation: number | undefined;
+  const out = {
+    matrix: freezeMatrix(matrix),
+    quat: Object.freeze([...q]) as unknown as Quat,
+    axisAngle: Object.freeze({
+      axis: Object.freeze([...state.axis]) as unknown as Vec3,
+      angle: state.angle,
+    }),
+    euler: Object.freeze({
+      solutions: Object.freeze(euler.solutions.map(toDeg)),
+      gimbalLock: euler.gimbalLock,
+    }),
+    gimbalLockMeasure: gimbalLockMeasure(
+      [state.angles[0] * DEG, state.angles[1] * DEG, state.angles[2] * DEG],
+      state.order,
+      state.frame,
+    ),
+    viewer: Object.freeze({ eye: state.eye, yaw: state.yaw, pitch: state.pitch, d: state.d }),
+    projection: state.projection,
+    balance: state.balance,
+  };
+  Object.defineProperty(out, 'misrepresentation', {
+    enumerable: true,
+    get: () => (misrepresentation ??= misrepresentationOf(state)),
+  });
+  return Object.freeze(out) as Derived;
+}
+
+function freezeMatrix(m: Mat3): Mat3 {
+  return Object.freeze(m.map((row) => Object.freeze([...row]))) as unknown as Mat3;
+}

@@ -1,0 +1,7 @@
+export * from './keys';
+export * from './presets';
+export * from './store';
+export * from './groups';
+export * from './url';
+export * from './derived';
+export { rotationOf, reconcile } from './rotation';

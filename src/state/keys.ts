@@ -1,0 +1,210 @@
+/**
+ * The state keys of ../shared/embed-api.md: one schema for element attributes, URL query
+ * parameters and `setState`. Every key has a parser (from the text of an attribute or a URL)
+ * and a validator (for typed values); both throw a RangeError that names the key.
+ * Angles are in degrees here, as in the contract.
+ */
+import type { EulerFrame, EulerOrder } from '../core';
+import { EULER_ORDERS } from '../core';
+
+export type Mode = 'euler' | 'axis' | 'quat';
+export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';
+export type ProjectionName = 'linear' | 'airy';
+export type Triple = readonly [number, number, number];
+
+/** The state of a panel group. Angles in degrees. */
+export interface LabState {
+  readonly mode: Mode;
+  readonly order: EulerOrder;
+  readonly frame: EulerFrame;
+  readonly angles: Triple;
+  readonly axis: Triple;
+  readonly angle: number;
+  readonly quat: readonly [number, number, number, number];
+  readonly scene: SceneName;
+  readonly eye: Triple;
+  readonly yaw: number;
+  readonly pitch: number;
+  readonly d: number;
+  readonly projection: ProjectionName;
+  readonly balance: number;
+  readonly fov: number;
+  readonly thetaMax: number;
+  readonly perturb: readonly [number, number];
+}
+
+export type StateKey = keyof LabState;
+
+/** A change to the state: typed values or their text forms (as in attributes and URLs). */
+export type StateInput = { readonly [K in StateKey]?: LabState[K] | string } & {
+  readonly preset?: string;
+};
+
+/** The default state: the Eq 9 rotation (W6) and the Fig 6 boxes seen from the origin. */
+const DEFAULTS: LabState = {
+  mode: 'euler',
+  order: 'ZYX',
+  frame: 'extrinsic',
+  angles: [45, 30, 18],
+  axis: [0, 0, 1],
+  angle: 0,
+  quat: [1, 0, 0, 0],
+  scene: 'boxes',
+  eye: [0, 0, 0],
+  yaw: 0,
+  pitch: 0,
+  d: 1,
+  projection: 'linear',
+  balance: 0,
+  fov: 90,
+  thetaMax: 90,
+  perturb: [0, 1],
+};
+export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
+
+/** The keys in the order they are written to a URL. */
+export const STATE_KEYS: readonly StateKey[] = Object.keys(DEFAULT_STATE) as StateKey[];
+
+/** Largest magnitude accepted for a coordinate or an angle: beyond it nothing is drawable. */
+const MAX_MAGNITUDE = 1e6;
+
+function fail(key: string, what: string, got: unknown): never {
+  throw new RangeError(`${key}: ${what}, got ${show(got)}`);
+}
+
+/** A safe, short rendering of a bad value for a message (shown as text, never as markup). */
+export function show(value: unknown): string {
+  if (typeof value === 'string') {
+    const s = value.length > 32 ? `${value.slice(0, 32)}…` : value;
+    return `"${s}"`;
+  }
+  if (Array.isArray(value))
+    return `[${value.slice(0, 5).map(show).join(', ')}${value.length > 5 ? ', …' : ''}]`;
+  if (typeof value === 'number') return Object.is(value, -0) ? '0' : String(value);
+  if (value === null || value === undefined) return String(value);
+  return typeof value;
+}
+
+/** Parses one number written by a person: "45", " -1.5 ", "1e-3"; not "", "1,5" or "0x1". */
+function parseNumber(key: string, text: string): number {
+  const t = text.trim();
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) fail(key, 'expected a number', text);
+  return Number(t);
+}
+
+function checkNumber(
+  key: string,
+  value: unknown,
+  min = -MAX_MAGNITUDE,
+  max = MAX_MAGNITUDE,
+): number {
+  if (typeof value !== 'number' || !Number.isFinite(value))
+    fail(key, 'expected a finite number', value);
+  if (value < min || value > max) fail(key, `expected a number from ${min} to ${max}`, value);
+  return value === 0 ? 0 : value; // no −0 in the state
+}
+
+function numbers(key: string, value: unknown, count: number): number[] {
+  let list: unknown[];
+  if (typeof value === 'string') {
+    const parts = value.split(',');
+    if (parts.length !== count) fail(key, `expected ${count} numbers separated by commas`, value);
+    list = parts.map((p) => parseNumber(key, p));
+  } else if (Array.isArray(value)) {
+    if (value.length !== count) fail(key, `expected ${count} numbers`, value);
+    list = value;
+  } else {
+    fail(key, `expected ${count} numbers`, value);
+  }
+  return list.map((x) => checkNumber(key, x));
+}
+
+function one(key: string, value: unknown, min?: number, max?: number): number {
+  const x = typeof value === 'string' ? parseNumber(key, value) : value;
+  return checkNumber(key, x, min, max);
+}
+
+function choice<T extends string>(key: string, value: unknown, options: readonly T[]): T {
+  const v = typeof value === 'string' ? value.trim() : value;
+  if (typeof v !== 'string' || !(options as readonly string[]).includes(v)) {
+    fail(key, `expected one of ${options.join(', ')}`, value);
+  }
+  return v as T;
+}
+
+function nonZero(key: string, v: number[]): number[] {
+  if (v.every((x) => x === 0)) fail(key, 'must not be all zeros', v.join(','));
+  const n = Math.hypot(...v);
+  if (!(n > 1e-12)) fail(key, 'is too short to give a direction', v.join(','));
+  return v;
+}
+
+/** Validators: each takes a typed value or its text and returns the value or throws. */
+export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K] } = {
+  mode: (v) => choice('mode', v, ['euler', 'axis', 'quat'] as const),
+  order: (v) => choice('order', typeof v === 'string' ? v.trim().toUpperCase() : v, EULER_ORDERS),
+  frame: (v) => choice('frame', v, ['extrinsic', 'intrinsic'] as const),
+  angles: (v) => numbers('angles', v, 3) as unknown as Triple,
+  axis: (v) => nonZero('axis', numbers('axis', v, 3)) as unknown as Triple,
+  angle: (v) => one('angle', v),
+  quat: (v) => nonZero('quat', numbers('quat', v, 4)) as unknown as LabState['quat'],
+  scene: (v) => choice('scene', v, ['boxes', 'arches', 't', 'wheels'] as const),
+  eye: (v) => numbers('eye', v, 3) as unknown as Triple,
+  yaw: (v) => one('yaw', v),
+  pitch: (v) => one('pitch', v, -90, 90),
+  d: (v) => {
+    const d = one('d', v, 0, 1000);
+    if (!(d > 0)) fail('d', 'expected a number greater than 0', v);
+    return d;
+  },
+  projection: (v) => choice('projection', v, ['linear', 'airy'] as const),
+  balance: (v) => {
+    const b = one('balance', v, 0, 180);
+    if (!(b < 180)) fail('balance', 'expected a number in [0, 180)', v);
+    return b;
+  },
+  fov: (v) => {
+    const f = one('fov', v, 0, 360);
+    if (!(f > 0 && f < 360)) fail('fov', 'expected a number in (0, 360)', v);
+    return f;
+  },
+  thetaMax: (v) => {
+    const t = one('thetaMax', v, 0, 180);
+    if (!(t > 0 && t < 180)) fail('thetaMax', 'expected a number in (0, 180)', v);
+    return t;
+  },
+  perturb: (v) => {
+    const [a, n] = numbers('perturb', v, 2) as [number, number];
+    if (Math.abs(a) > 1) fail('perturb', 'expected an amplitude a from −1 to 1', v);
+    if (!Number.isInteger(n) || n < 1 || n > 50)
+      fail('perturb', 'expected a whole number n from 1 to 50', v);
+    return [a, n] as const;
+  },
+};
+
+/** True if `key` is one of the state keys. */
+export function isStateKey(key: string): key is StateKey {
+  return Object.prototype.hasOwnProperty.call(PARSERS, key);
+}
+
+/** The text form of a value, as written to attributes and URLs. */
+export function formatValue(value: LabState[StateKey]): string {
+  if (Array.isArray(value)) return value.map(formatNumber).join(',');
+  if (typeof value === 'number') return formatNumber(value);
+  return String(value);
+}
+
+/** A number in at most 10 significant digits, without trailing zeros. */
+export function formatNumber(x: number): string {
+  if (x === 0) return '0';
+  const s = Number(x.toPrecision(10));
+  return String(s);
+}
+
+/** Which representation a key belongs to, if any. */
+export const REPRESENTATION_OF: Partial<Record<StateKey, Mode>> = {
+  angles: 'euler',
+  axis: 'axis',
+  angle: 'axis',
+  quat: 'quat',
+};

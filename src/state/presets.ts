@@ -1,0 +1,111 @@
+/**
+ * The article's worked examples as presets (embed-api.md, notes W1–W15). A preset is applied
+ * first; explicit keys given with it override it. It is not kept in the state.
+ */
+import type { Mat3, Vec3 } from '../core';
+import { composeAxisAngle, matrixToEuler, rotationsFromDirectionCosines } from '../core';
+import type { LabState, Triple } from './keys';
+
+const DEG = Math.PI / 180;
+
+/**
+ * §3.2.1's "sudoku": u at 70° from x, w at 30° from x and 80° from z. Of the four proper
+ * rotations that fit, Eq 11 has c32 > 0 and c13 > 0, Eq 12 has c32 < 0 and c13 < 0.
+ */
+function sudoku(which: 'eq11' | 'eq12'): Triple {
+  const all = rotationsFromDirectionCosines(
+    Math.cos(70 * DEG),
+    Math.cos(30 * DEG),
+    Math.cos(80 * DEG),
+  );
+  const sign = which === 'eq11' ? 1 : -1;
+  const m = all.find((r: Mat3) => r[2][1] * sign > 0 && r[0][2] * sign > 0)!;
+  const [g, b, a] = matrixToEuler(m, 'ZYX', 'extrinsic').solutions[0]!;
+  return [g / DEG, b / DEG, a / DEG];
+}
+
+/** A point of the unit sphere from its polar angle θ and azimuth φ (degrees), as in Appendix 2. */
+export function spherical(thetaDeg: number, phiDeg: number): Vec3 {
+  const t = thetaDeg * DEG;
+  const p = phiDeg * DEG;
+  return [Math.sin(t) * Math.cos(p), Math.sin(t) * Math.sin(p), Math.cos(t)];
+}
+
+/** Appendix 2 (W10): +140° about p, then +70° about q, composed by Eq 17. */
+function appendix2(): { axis: Triple; angle: number } {
+  const r = composeAxisAngle(
+    { axis: spherical(30, 60), angle: 140 * DEG },
+    { axis: spherical(70, 80), angle: 70 * DEG },
+  );
+  return { axis: r.axis, angle: r.angle / DEG };
+}
+
+export interface Preset {
+  /** What it shows, in our words, citing the article. */
+  readonly title: string;
+  readonly state: Partial<LabState>;
+}
+
+export const PRESETS: Readonly<Record<string, Preset>> = {
+  table1: {
+    title: 'Fig 6 and Table 1: three boxes from the origin, picture plane at d = 1 (W1, W2, W4)',
+    state: { scene: 'boxes', eye: [0, 0, 0], yaw: 0, pitch: 0, d: 1, projection: 'linear' },
+  },
+  fig7: {
+    title: 'Fig 7: the same boxes from 3 m lower, looking up 30° — three-point perspective (W3)',
+    state: { scene: 'boxes', eye: [0, -3, 0], yaw: 0, pitch: 30, d: 1, projection: 'linear' },
+  },
+  fig23: {
+    title: "Figs 9 and 23: rows of arches with circular floor inlays in Airy's projection (W14)",
+    state: {
+      scene: 'arches',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      d: 1,
+      projection: 'airy',
+      fov: 160,
+    },
+  },
+  fig16: {
+    title: 'Fig 16: 90° about x, then 90° about z — the face turns from +z to −y to +x (W8)',
+    state: { mode: 'euler', order: 'XYZ', frame: 'extrinsic', angles: [90, 0, 90] },
+  },
+  fig20: {
+    title: 'Fig 20: 120° about (1, 1, 1)/√3, "ppp" — the composite of Fig 16 (W9)',
+    state: { mode: 'axis', axis: [1, 1, 1], angle: 120 },
+  },
+  eq9: {
+    title: 'Eq 9: 45° about z, then 30° about y, then 18° about x, global axes (W6)',
+    state: { mode: 'euler', order: 'ZYX', frame: 'extrinsic', angles: [45, 30, 18] },
+  },
+  eq11: {
+    title: 'Eq 11: one completion of the direction-cosine "sudoku" of §3.2.1 (W7)',
+    state: {
+      mode: 'euler',
+      order: 'ZYX',
+      frame: 'extrinsic',
+      angles: sudoku('eq11'),
+    },
+  },
+  eq12: {
+    title: 'Eq 12: the other completion of the "sudoku" with β in (−90°, 90°) (W7)',
+    state: {
+      mode: 'euler',
+      order: 'ZYX',
+      frame: 'extrinsic',
+      angles: sudoku('eq12'),
+    },
+  },
+  app2: {
+    title:
+      'Appendix 2 and Fig 24: +140° about p (θ 30°, φ 60°), then +70° about q (θ 70°, φ 80°) (W10)',
+    state: { mode: 'axis', ...appendix2() },
+  },
+  table2: {
+    title: "Table 2: Airy's misrepresentation out to θmax = 90° (W13)",
+    state: { thetaMax: 90, balance: 0, perturb: [0, 2] },
+  },
+};
+
+export const PRESET_NAMES = Object.keys(PRESETS);

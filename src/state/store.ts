@@ -1,0 +1,138 @@
+/**
+ * One store per panel group (embed-api.md): the state, its validation and its listeners.
+ * Panels never mutate the state: they call `setState`, and redraw when notified.
+ */
+import type { LabState, Mode, StateInput, StateKey } from './keys';
+import { DEFAULT_STATE, PARSERS, REPRESENTATION_OF, isStateKey, show } from './keys';
+import { PRESETS } from './presets';
+import { reconcile } from './rotation';
+import type { Derived } from './derived';
+import { derive } from './derived';
+
+export type Listener = (state: LabState) => void;
+
+/** Parses and validates a change; throws a RangeError naming the first bad key. */
+export function parseInput(input: StateInput): Partial<LabState> {
+  if (input === null || typeof input !== 'object') {
+    throw new RangeError(`setState expects an object of state keys, got ${show(input)}`);
+  }
+  const out: Record<string, unknown> = {};
+  const entries = Object.entries(input);
+  const preset = entries.find(([k]) => k === 'preset');
+  if (preset) {
+    const name = typeof preset[1] === 'string' ? preset[1].trim() : preset[1];
+    if (typeof name !== 'string' || !Object.prototype.hasOwnProperty.call(PRESETS, name)) {
+      throw new RangeError(
+        `preset: expected one of ${Object.keys(PRESETS).join(', ')}, got ${show(preset[1])}`,
+      );
+    }
+    Object.assign(out, PRESETS[name]!.state);
+  }
+  let lastRepresentation: Mode | undefined;
+  for (const [key, value] of entries) {
+    if (key === 'preset') continue;
+    if (!isStateKey(key)) throw new RangeError(`${show(key)} is not a state key`);
+    if (value === undefined) continue;
+    out[key] = PARSERS[key](value);
+    lastRepresentation = REPRESENTATION_OF[key] ?? lastRepresentation;
+  }
+  // Keys of one representation without `mode` make that representation the mode.
+  if (!('mode' in input) && lastRepresentation) out.mode = lastRepresentation;
+  return out as Partial<LabState>;
+}
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Array.isArray(a) && Array.isArray(b))
+    return a.length === b.length && a.every((x, i) => x === b[i]);
+  return a === b;
+}
+
+function freezeState(s: LabState): LabState {
+  for (const value of Object.values(s)) if (Array.isArray(value)) Object.freeze(value);
+  return Object.freeze(s);
+}
+
+export class LabStore {
+  #state: LabState;
+  #derived: Derived | undefined;
+  readonly #listeners = new Set<Listener>();
+
+  constructor(initial: StateInput = {}) {
+    this.#state = freezeState(reconcile({ ...DEFAULT_STATE, ...parseInput(initial) }));
+  }
+
+  /** The current state: a frozen plain object. */
+  get state(): LabState {
+    return this.#state;
+  }
+
+  /** What the panels display, computed from the state (cached until the next change). */
+  get derived(): Derived {
+    return (this.#derived ??= derive(this.#state));
+  }
+
+  /**
+   * Validates and applies a change. On bad input it throws a RangeError naming the key and
+   * changes nothing. Returns true if the state changed (listeners are told only then).
+   */
+  setState(input: StateInput): boolean {
+    const change = parseInput(input);
+    const next = freezeState(reconcile({ ...this.#state, ...change }));
+    const changed = (Object.keys(next) as StateKey[]).some(
+      (k) => !sameValue(next[k], this.#state[k]),
+    );
+    if (!changed) return false;
+    this.#state = next;
+    this.#derived = undefined;
+    for (const listener of [...this.#listeners]) listener(next);
+    return true;
+  }
+
+  /**
+   * Applies what it can of a change from text that may be bad (attributes, URLs): the preset
+   * first, then each key on its own. Returns the messages of what was refused; never throws.
+   */
+  applyLenient(input: Readonly<Record<string, string>>): string[] {
+    const errors: string[] = [];
+    const tryApply = (part: StateInput): void => {
+      try {
+        this.setState(part);
+      } catch (e) {
+        errors.push(e instanceof Error ? e.message : String(e));
+      }
+    };
+    const { preset, ...rest } = input;
+    const keys = Object.keys(rest);
+    if (preset !== undefined) {
+      // A preset with its overrides, if they are all good, is one change.
+      try {
+        this.setState({ preset, ...rest } as StateInput);
+        return errors;
+      } catch {
+        tryApply({ preset });
+      }
+    } else {
+      try {
+        this.setState(rest as StateInput);
+        return errors;
+      } catch {
+        // fall through to one key at a time
+      }
+    }
+    // Mode last, so that the representation's keys are in place when it switches.
+    keys.sort((a, b) => (a === 'mode' ? 1 : 0) - (b === 'mode' ? 1 : 0));
+    for (const key of keys) tryApply({ [key]: rest[key] } as StateInput);
+    return errors;
+  }
+
+  /** Calls `listener` after every change; returns the function that stops it. */
+  subscribe(listener: Listener): () => void {
+    this.#listeners.add(listener);
+    return () => this.#listeners.delete(listener);
+  }
+
+  /** How many listeners are attached (for leak tests). */
+  get listenerCount(): number {
+    return this.#listeners.size;
+  }
+}

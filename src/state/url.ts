@@ -1,0 +1,58 @@
+/**
+ * The state in a URL query string (embed-api.md): a copied link reproduces the view.
+ */
+import type { LabState, StateKey } from './keys';
+import { DEFAULT_STATE, STATE_KEYS, formatValue, isStateKey } from './keys';
+
+export const PANEL_NAMES = [
+  'lab',
+  'rotation',
+  'gimbal',
+  'compose',
+  'scene',
+  'picture',
+  'airy',
+] as const;
+export type PanelName = (typeof PANEL_NAMES)[number];
+
+/** The keys a link needs: the mode's own, order and frame, and whatever is not the default. */
+export function keysToWrite(state: LabState): StateKey[] {
+  const own: Record<LabState['mode'], StateKey[]> = {
+    euler: ['angles'],
+    axis: ['axis', 'angle'],
+    quat: ['quat'],
+  };
+  const derivedRotation: StateKey[] = ['angles', 'axis', 'angle', 'quat'];
+  return STATE_KEYS.filter((k) => {
+    if (k === 'mode' || k === 'order' || k === 'frame') return true;
+    if (derivedRotation.includes(k)) return own[state.mode].includes(k);
+    return formatValue(state[k]) !== formatValue(DEFAULT_STATE[k]);
+  });
+}
+
+/** The query string (without "?") for a state and the panel shown. */
+export function queryFromState(state: LabState, panel: string): string {
+  const params = new URLSearchParams();
+  if (panel !== 'lab') params.set('panel', panel);
+  for (const key of keysToWrite(state)) params.set(key, formatValue(state[key]));
+  // Commas are safe in a query; keep links readable.
+  return params.toString().replace(/%2C/g, ',');
+}
+
+/** Splits a query string into the panel name and the raw text of the state keys and preset. */
+export function readQuery(search: string): {
+  panel: string;
+  input: Record<string, string>;
+  unknown: string[];
+} {
+  const params = new URLSearchParams(search);
+  const input: Record<string, string> = {};
+  const unknown: string[] = [];
+  let panel = 'lab';
+  for (const [key, value] of params) {
+    if (key === 'panel') panel = value;
+    else if (key === 'preset' || isStateKey(key)) input[key] = value;
+    else unknown.push(key);
+  }
+  return { panel, input, unknown };
+}
