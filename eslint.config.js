@@ -5,35 +5,34 @@ import globals from 'globals';
 
 /**
  * The layers, inner to outer. A file may import only from its own layer and the layers
- * before it: src/core <- src/state <- src/render <- src/panels <- src/embed, src/app.
+ * before it: src/core <- src/state <- src/render <- src/panels <- src/embed <- src/app.
+ * (The app page, index.html, is itself a page of <perspective-lab> elements.)
  */
 const layers = ['core', 'state', 'render', 'panels', 'embed', 'app'];
 
 /** @param {string} layer */
 function forbiddenFor(layer) {
-  const index = layers.indexOf(layer);
-  // embed and app are siblings: neither imports the other.
-  const outer = layers.slice(index + 1).filter((l) => !(layer === 'embed' && l === 'app'));
-  if (layer === 'app') outer.push('embed');
-  return outer.flatMap((l) => [`**/${l}`, `**/${l}/**`]);
+  return layers.slice(layers.indexOf(layer) + 1).flatMap((l) => [`**/${l}`, `**/${l}/**`]);
 }
 
 /** Browser and DOM globals the pure math core must never touch. */
 const domGlobals = Object.keys(globals.browser).filter((name) => !(name in globals.es2021));
 
 const layerRules = layers.map((layer) => {
-  const patterns = [
-    {
+  /** @type {{ group: string[], message: string }[]} */
+  const patterns = [];
+  if (forbiddenFor(layer).length)
+    patterns.push({
       group: forbiddenFor(layer),
-      message: `src/${layer} may import only from its own layer and the layers inside it (core <- state <- render <- panels <- embed, app).`,
-    },
-  ];
+      message: `src/${layer} may import only from its own layer and the layers inside it (core <- state <- render <- panels <- embed <- app).`,
+    });
   if (layer !== 'render' && layer !== 'panels' && layer !== 'embed' && layer !== 'app') {
     patterns.push({
       group: ['three', 'three/*', 'katex', 'katex/*', 'd3-*'],
       message: `src/${layer} is pure logic: three.js, KaTeX and d3 belong in src/render and outwards.`,
     });
   }
+  if (!patterns.length) return { files: [`src/${layer}/**/*.ts`] };
   return {
     files: [`src/${layer}/**/*.ts`],
     rules: { 'no-restricted-imports': ['error', { patterns }] },

@@ -1,0 +1,51 @@
+/**
+ * index.html: the whole lab (or one panel, `?panel=NAME`) with its state in the URL, so the
+ * address bar is always a link to what is on screen. In an iframe it posts its height and
+ * state to the parent page.
+ */
+import { definePerspectiveLab } from '../embed/element';
+import type { PerspectiveLabElement } from '../embed/element';
+import type { LabState } from '../state';
+import { PANEL_NAMES, queryFromState, readQuery } from '../state';
+
+definePerspectiveLab();
+
+const { panel, input, unknown } = readQuery(location.search);
+const panelName = (PANEL_NAMES as readonly string[]).includes(panel) ? panel : 'lab';
+const el = document.createElement('perspective-lab') as PerspectiveLabElement;
+el.setAttribute('panel', panelName);
+el.id = 'lab';
+document.querySelector('main')!.append(el);
+
+const problems = el.applyText(input);
+const notes: string[] = [];
+if (panel !== panelName)
+  notes.push(`panel: expected one of ${PANEL_NAMES.join(', ')}, got "${panel.slice(0, 32)}"`);
+if (unknown.length)
+  notes.push(`ignored unknown keys in the link: ${unknown.map((k) => k.slice(0, 24)).join(', ')}`);
+const note = document.getElementById('link-note');
+if (note && (notes.length || problems.length))
+  note.textContent = [...notes, ...problems].join(' · ');
+
+const inFrame = window.parent !== window;
+if (panelName !== 'lab') document.body.classList.add('single');
+
+function writeUrl(state: LabState): void {
+  const query = queryFromState(state, panelName);
+  history.replaceState(null, '', `${location.pathname}${query ? `?${query}` : ''}${location.hash}`);
+  if (inFrame) window.parent.postMessage({ type: 'perspective-lab:state', state }, '*');
+}
+
+el.addEventListener('statechange', (e) => writeUrl((e as CustomEvent<LabState>).detail));
+writeUrl(el.state);
+
+if (inFrame) {
+  let last = -1;
+  new ResizeObserver(() => {
+    const height = Math.ceil(document.documentElement.scrollHeight);
+    if (height !== last) {
+      last = height;
+      window.parent.postMessage({ type: 'perspective-lab:height', height }, '*');
+    }
+  }).observe(document.body);
+}

@@ -1,0 +1,155 @@
+/**
+ * Form controls that speak to a store. A field never throws: a bad value shows a message
+ * beside the field and the last valid state stays. While a field has focus, updates from the
+ * store do not overwrite what the learner is typing.
+ */
+import { h } from './panel';
+
+let nextId = 0;
+const uid = (prefix: string): string => `${prefix}-${++nextId}`;
+
+export interface Control {
+  readonly element: HTMLElement;
+  /** Shows the store's current value (unless the learner is typing in it). */
+  update(): void;
+}
+
+/** Runs a state change; on a RangeError, shows its message and returns false. */
+export function attempt(change: () => void, show: (message: string | null) => void): boolean {
+  try {
+    change();
+    show(null);
+    return true;
+  } catch (e) {
+    show(e instanceof Error ? e.message : String(e));
+    return false;
+  }
+}
+
+export interface NumberFieldOptions {
+  readonly label: string;
+  readonly name: string;
+  readonly get: () => number;
+  /** Applies a value (may throw RangeError). */
+  readonly set: (value: number | string) => void;
+  readonly format?: (value: number) => string;
+  /** A slider beside the field, with these bounds. */
+  readonly slider?: { readonly min: number; readonly max: number; readonly step: number };
+  readonly unit?: string;
+}
+
+/** A labelled number field, optionally with a slider, and a message line for bad input. */
+export function numberField(o: NumberFieldOptions): Control {
+  const id = uid(o.name);
+  const format = o.format ?? ((x: number) => String(Number(x.toFixed(6))));
+  const input = h('input', {
+    id,
+    type: 'text',
+    inputmode: 'decimal',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    name: o.name,
+    'data-field': o.name,
+  });
+  const message = h('span', { class: 'field-message', role: 'alert', 'data-message-for': o.name });
+  const show = (m: string | null): void => {
+    message.textContent = m ?? '';
+    input.setAttribute('aria-invalid', m ? 'true' : 'false');
+  };
+  const label = h('label', { for: id }, o.label);
+  const parts: Node[] = [label];
+  let slider: HTMLInputElement | undefined;
+  if (o.slider) {
+    slider = h('input', {
+      type: 'range',
+      min: String(o.slider.min),
+      max: String(o.slider.max),
+      step: String(o.slider.step),
+      'aria-label': o.label,
+      'data-slider': o.name,
+    });
+    slider.addEventListener('input', () => attempt(() => o.set(Number(slider!.value)), show));
+    parts.push(slider);
+  }
+  parts.push(input);
+  if (o.unit) parts.push(h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit));
+  const row = h('div', { class: 'field' }, ...parts, message);
+  input.addEventListener('input', () => {
+    const text = input.value;
+    attempt(() => o.set(text), show);
+  });
+  input.addEventListener('change', () => control.update());
+  input.addEventListener('blur', () => control.update());
+  input.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+    e.preventDefault();
+    const step = (o.slider?.step ?? 1) * (e.shiftKey ? 10 : 1) * (e.key === 'ArrowUp' ? 1 : -1);
+    attempt(() => o.set(o.get() + step), show);
+    input.value = format(o.get());
+  });
+  const control: Control = {
+    element: row,
+    update() {
+      const v = o.get();
+      if (slider && document.activeElement !== slider) slider.value = String(v);
+      if (!isFocused(input)) {
+        input.value = format(v);
+        show(null);
+      } else if (slider) slider.value = String(v);
+    },
+  };
+  return control;
+}
+
+function isFocused(el: HTMLElement): boolean {
+  const root = el.getRootNode() as Document | ShadowRoot;
+  return root.activeElement === el;
+}
+
+export interface SelectOptions<T extends string> {
+  readonly label: string;
+  readonly name: string;
+  readonly options: readonly (readonly [T, string])[];
+  readonly get: () => T;
+  readonly set: (value: T) => void;
+  readonly report?: (message: string | null) => void;
+}
+
+/** A labelled select. */
+export function selectField<T extends string>(o: SelectOptions<T>): Control {
+  const id = uid(o.name);
+  const select = h('select', { id, name: o.name, 'data-field': o.name });
+  for (const [value, text] of o.options) select.append(h('option', { value }, text));
+  select.addEventListener('change', () =>
+    attempt(() => o.set(select.value as T), o.report ?? (() => {})),
+  );
+  const row = h('div', { class: 'field' }, h('label', { for: id }, o.label), select);
+  return {
+    element: row,
+    update() {
+      select.value = o.get();
+    },
+  };
+}
+
+/** A group of toggle buttons (one pressed), e.g. the representation being edited. */
+export function segmented<T extends string>(o: SelectOptions<T>): Control {
+  const group = h('div', { class: 'segmented', role: 'group', 'aria-label': o.label });
+  const buttons = o.options.map(([value, text]) => {
+    const b = h(
+      'button',
+      { type: 'button', 'data-value': value, 'data-field': `${o.name}:${value}` },
+      text,
+    );
+    b.addEventListener('click', () => attempt(() => o.set(value), o.report ?? (() => {})));
+    group.append(b);
+    return b;
+  });
+  return {
+    element: group,
+    update() {
+      const v = o.get();
+      for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.value === v));
+    },
+  };
+}

@@ -1,0 +1,39 @@
+/**
+ * What every panel is: a view of one store, mounted into a container in a shadow root.
+ * Panels read `store.state` and `store.derived`, change the state only through
+ * `store.setState`, and draw again when told.
+ */
+import type { LabStore } from '../state';
+
+export interface PanelContext {
+  /** The store of the panel's group. */
+  readonly store: LabStore;
+  /** Where the panel draws; it owns everything inside. */
+  readonly container: HTMLElement;
+  /** Shows a message about bad input (not an exception): the state is left as it was. */
+  readonly report: (message: string | null) => void;
+}
+
+export interface Panel {
+  /** Draws the current state. Called after every change and once after mounting. */
+  update(): void;
+  /** Frees everything the panel holds (listeners, GPU resources, timers). */
+  destroy(): void;
+}
+
+export type PanelFactory = (context: PanelContext) => Panel;
+
+/** Creates an element with attributes and children. */
+export function h<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string> = {},
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'text') el.textContent = v;
+    else el.setAttribute(k, v);
+  }
+  el.append(...children);
+  return el;
+}

@@ -1,0 +1,33 @@
+/**
+ * Numbers, vectors and matrices as TeX, at a chosen number of decimals.
+ */
+import type { Mat3 } from '../core';
+
+/** x to `digits` decimals, without "−0.000"; non-finite values as "\text{—}". */
+export function texNumber(x: number, digits: number): string {
+  if (!Number.isFinite(x)) return '\\text{—}';
+  let s = x.toFixed(digits);
+  if (/^-0\.?0*$/.test(s)) s = s.slice(1);
+  return s;
+}
+
+/** x to `digits` decimals, as plain text with a true minus sign. */
+export function textNumber(x: number, digits: number): string {
+  return texNumber(x, digits).replace('-', '−');
+}
+
+/** A row vector (a, b, c). */
+export function texTuple(v: readonly number[], digits: number): string {
+  return `\\left(${v.map((x) => texNumber(x, digits)).join(',\\ ')}\\right)`;
+}
+
+/** A 3×3 matrix in round brackets, as the article prints them. */
+export function texMatrix(m: Mat3 | readonly (readonly number[])[], digits: number): string {
+  const rows = m.map((r) => r.map((x) => texNumber(x, digits)).join(' & ')).join(' \\\\ ');
+  return `\\begin{pmatrix} ${rows} \\end{pmatrix}`;
+}
+
+/** An angle in degrees with its degree sign. */
+export function texDegrees(deg: number, digits: number): string {
+  return `${texNumber(deg, digits)}^\\circ`;
+}
