@@ -5,3 +5,4 @@ export * from './groups';
 export * from './url';
 export * from './derived';
 export { rotationOf, reconcile } from './rotation';
+export * from './continuity';

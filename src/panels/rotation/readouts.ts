@@ -16,6 +16,12 @@ const DEG = Math.PI / 180;
 const AXIS_TEX: Record<string, string> = { X: 'x', Y: 'y', Z: 'z' };
 const BODY_TEX: Record<string, string> = { X: 'u', Y: 'v', Z: 'w' };
 
+/** An angle with only the decimals it needs (18°, 22.5°), at most `digits`. */
+function shortDegrees(deg: number, digits: number): string {
+  const v = Number(deg.toFixed(digits));
+  return `${v === 0 ? '0' : String(v)}^\\circ`;
+}
+
 export interface Readouts {
   readonly element: HTMLElement;
   update(state: LabState, derived: Derived, digits: number): void;
@@ -54,16 +60,16 @@ export function createReadouts(): Readouts {
       const rad: [number, number, number] = [angles[0] * DEG, angles[1] * DEG, angles[2] * DEG];
       const factors = eulerFactors(rad, order);
       const names = [0, 1, 2].map(
-        (i) => `R_{${AXIS_TEX[order[i]!]}}(${texDegrees(angles[i]!, Math.min(digits, 3))})`,
+        (i) => `R_{${AXIS_TEX[order[i]!]}}(${shortDegrees(angles[i]!, digits)})`,
       );
       // Extrinsic M = R3·R2·R1; intrinsic M = R1·R2·R3 (§3.2.2: same matrices, reverse order).
       const seq = state.frame === 'extrinsic' ? [2, 1, 0] : [0, 1, 2];
       const m: Mat3 = derived.matrix;
       renderMath(
         matrix.math,
-        `\\mathbf{M} = ${seq.map((i) => names[i]).join('\\,')} = ${seq
+        `\\begin{aligned} \\mathbf{M} &= ${seq.map((i) => names[i]).join('\\,')} \\\\ &= ${seq
           .map((i) => texMatrix(factors[i]!, digits))
-          .join('')} = ${texMatrix(m, digits)}`,
+          .join('')} \\\\ &= ${texMatrix(m, digits)} \\end{aligned}`,
         { display: true },
       );
       const sols = derived.euler.solutions;

@@ -11,6 +11,7 @@ import { numberField, segmented, selectField, attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
 import { createReadouts } from './readouts';
+import { createRotationView } from './rotationView';
 
 const AXIS_NAME: Record<string, string> = { X: 'x', Y: 'y', Z: 'z' };
 const BODY_NAME: Record<string, string> = { X: 'u', Y: 'v', Z: 'w' };
@@ -147,6 +148,7 @@ export function createRotationPanel({ store, container, report }: PanelContext):
   );
 
   const readouts = createReadouts();
+  const view3d = createRotationView(store, report);
   const controls: Control[] = [
     modeControl,
     orderControl,
@@ -167,7 +169,12 @@ export function createRotationPanel({ store, container, report }: PanelContext):
       presetSelect,
       precision,
     ),
-    h('div', { class: 'controls' }, modeControl.element, eulerBox, axisBox, quatBox),
+    h(
+      'div',
+      { class: 'rotation-main' },
+      view3d.element,
+      h('div', { class: 'controls' }, modeControl.element, eulerBox, axisBox, quatBox),
+    ),
     readouts.element,
   );
   container.append(root);
@@ -184,8 +191,10 @@ export function createRotationPanel({ store, container, report }: PanelContext):
         box.classList.toggle('editing', box.dataset.rep === s.mode);
       quatNorm.textContent = Math.hypot(...s.quat).toFixed(digits);
       readouts.update(s, store.derived, digits);
+      view3d.update();
     },
     destroy() {
+      view3d.destroy();
       root.remove();
     },
   };

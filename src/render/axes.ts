@@ -1,0 +1,106 @@
+/**
+ * Axis arrows with letter labels. The article's colours: x red, y yellow, z blue; each arrow
+ * also carries its letter, so colour is never the only cue.
+ */
+import {
+  BufferGeometry,
+  CanvasTexture,
+  ConeGeometry,
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Quaternion,
+  Sprite,
+  SpriteMaterial,
+  Vector3,
+} from 'three';
+import type { Material, Texture } from 'three';
+
+export const AXIS_COLORS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
+
+/** Everything created here, to dispose of together. */
+export class Disposer {
+  readonly #items: { dispose(): void }[] = [];
+  add<T extends { dispose(): void }>(item: T): T {
+    this.#items.push(item);
+    return item;
+  }
+  dispose(): void {
+    for (const item of this.#items.splice(0)) item.dispose();
+  }
+}
+
+/** A text label that always faces the camera. */
+export function label(text: string, color: string, disposer: Disposer, size = 0.3): Sprite {
+  const canvas = document.createElement('canvas');
+  canvas.width = 128;
+  canvas.height = 128;
+  const ctx = canvas.getContext('2d');
+  if (ctx) {
+    ctx.font = 'italic bold 84px Georgia, "Times New Roman", serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.lineWidth = 10;
+    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+    ctx.strokeText(text, 64, 68);
+    ctx.fillStyle = color;
+    ctx.fillText(text, 64, 68);
+  }
+  const texture: Texture = disposer.add(new CanvasTexture(canvas));
+  const material = disposer.add(
+    new SpriteMaterial({ map: texture, depthTest: false, transparent: true }),
+  );
+  const sprite = new Sprite(material);
+  sprite.scale.set(size, size, size);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** An arrow from the origin along `dir` with a label at its tip. */
+export function arrow(
+  dir: Vector3,
+  length: number,
+  color: string,
+  text: string,
+  disposer: Disposer,
+  radius = 0.018,
+  opacity = 1,
+): Group {
+  const g = new Group();
+  const material: Material = disposer.add(
+    new MeshBasicMaterial({ color, transparent: opacity < 1, opacity }),
+  );
+  const shaftGeo: BufferGeometry = disposer.add(
+    new CylinderGeometry(radius, radius, length * 0.88, 12),
+  );
+  const headGeo: BufferGeometry = disposer.add(new ConeGeometry(radius * 3.2, length * 0.12, 16));
+  const shaft = new Mesh(shaftGeo, material);
+  shaft.position.y = (length * 0.88) / 2;
+  const head = new Mesh(headGeo, material);
+  head.position.y = length * 0.94;
+  const tag = label(text, color, disposer);
+  tag.position.y = length + 0.16;
+  g.add(shaft, head, tag);
+  g.quaternion.copy(
+    new Quaternion().setFromUnitVectors(new Vector3(0, 1, 0), dir.clone().normalize()),
+  );
+  return g;
+}
+
+/** Three labelled axes. */
+export function axisTriad(
+  letters: readonly [string, string, string],
+  length: number,
+  disposer: Disposer,
+  radius = 0.018,
+  opacity = 1,
+): Group {
+  const g = new Group();
+  const colors = [AXIS_COLORS.x, AXIS_COLORS.y, AXIS_COLORS.z];
+  const dirs = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)];
+  dirs.forEach((d, i) =>
+    g.add(arrow(d, length, colors[i]!, letters[i]!, disposer, radius, opacity)),
+  );
+  return g;
+}

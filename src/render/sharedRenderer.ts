@@ -1,0 +1,90 @@
+/**
+ * One WebGL renderer for every 3-D view on the page: browsers cap live WebGL contexts (Chrome
+ * at 16), and an article may embed twenty panels. Each view owns an ordinary 2-D canvas on
+ * screen; the shared renderer draws the view's scene off screen and the result is copied into
+ * the view's canvas. Views draw on demand (after a change), never in a busy loop.
+ */
+import { Vector2, WebGLRenderer } from 'three';
+import type { Camera, Scene } from 'three';
+
+export interface SharedRenderer {
+  /** Draws `scene` through `camera` into `target` (sized to its CSS box × devicePixelRatio). */
+  draw(scene: Scene, camera: Camera, target: HTMLCanvasElement): boolean;
+  /** True while the WebGL context is lost (views then keep their last picture). */
+  readonly lost: boolean;
+  /** Calls `fn` when a lost context comes back, so views can draw again. */
+  onRestore(fn: () => void): () => void;
+  readonly renderer: WebGLRenderer;
+}
+
+let shared: SharedRenderer | null | undefined;
+let failure = '';
+
+/** Why WebGL is unavailable, after `getSharedRenderer` returned null. */
+export function webglFailure(): string {
+  return failure;
+}
+
+/** The page's shared renderer, created on first use; null when WebGL is unavailable. */
+export function getSharedRenderer(): SharedRenderer | null {
+  if (shared !== undefined) return shared;
+  try {
+    const canvas = document.createElement('canvas');
+    const renderer = new WebGLRenderer({
+      canvas,
+      antialias: true,
+      alpha: true,
+      preserveDrawingBuffer: false,
+    });
+    renderer.setPixelRatio(1); // sizes below are already in device pixels
+    let lost = false;
+    const restoreListeners = new Set<() => void>();
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault(); // allow restoration
+      lost = true;
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      lost = false;
+      for (const fn of [...restoreListeners]) fn();
+    });
+    shared = {
+      renderer,
+      get lost() {
+        return lost;
+      },
+      onRestore(fn) {
+        restoreListeners.add(fn);
+        return () => restoreListeners.delete(fn);
+      },
+      draw(scene, camera, target) {
+        if (lost) return false;
+        const dpr = Math.min(window.devicePixelRatio || 1, 2);
+        const w = Math.max(1, Math.round(target.clientWidth * dpr));
+        const h = Math.max(1, Math.round(target.clientHeight * dpr));
+        if (target.width !== w || target.height !== h) {
+          target.width = w;
+          target.height = h;
+        }
+        const size = renderer.getSize(tmp);
+        if (size.x < w || size.y < h)
+          renderer.setSize(Math.max(w, size.x), Math.max(h, size.y), false);
+        renderer.setViewport(0, 0, w, h);
+        renderer.setScissor(0, 0, w, h);
+        renderer.setScissorTest(true);
+        renderer.render(scene, camera);
+        const ctx = target.getContext('2d');
+        if (!ctx) return false;
+        ctx.clearRect(0, 0, w, h);
+        // The drawing is at the bottom-left of the (possibly larger) shared canvas.
+        ctx.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
+        return true;
+      },
+    };
+  } catch (e) {
+    failure = e instanceof Error ? e.message : String(e);
+    shared = null;
+  }
+  return shared;
+}
+
+const tmp = new Vector2();

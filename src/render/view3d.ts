@@ -1,0 +1,125 @@
+/**
+ * A 3-D view: an on-screen 2-D canvas, a camera with orbit controls, and a scene drawn through
+ * the page's shared renderer on demand. When WebGL is unavailable the view says why, and the
+ * rest of the panel keeps working.
+ */
+import { AmbientLight, Color, DirectionalLight, PerspectiveCamera, Scene, Vector3 } from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { getSharedRenderer, webglFailure } from './sharedRenderer';
+
+export interface View3DOptions {
+  readonly label: string;
+  readonly cameraPosition?: readonly [number, number, number];
+  readonly fov?: number;
+  readonly background?: string;
+}
+
+export class View3D {
+  readonly element: HTMLDivElement;
+  readonly canvas: HTMLCanvasElement;
+  readonly scene = new Scene();
+  readonly camera: PerspectiveCamera;
+  readonly controls: OrbitControls;
+  /** Called before each draw (to update the scene from the state). */
+  beforeDraw: (() => void) | null = null;
+  #frame = 0;
+  #resize: ResizeObserver;
+  #stopRestore: (() => void) | null = null;
+  #message: HTMLElement;
+  draws = 0;
+
+  constructor(options: View3DOptions) {
+    this.element = document.createElement('div');
+    this.element.className = 'view3d';
+    this.canvas = document.createElement('canvas');
+    this.canvas.tabIndex = 0;
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', options.label);
+    this.#message = document.createElement('p');
+    this.#message.className = 'view-message';
+    this.element.append(this.canvas, this.#message);
+
+    this.camera = new PerspectiveCamera(options.fov ?? 40, 1, 0.05, 100);
+    const [x, y, z] = options.cameraPosition ?? [2.7, 2.0, 4.0];
+    this.camera.position.set(x, y, z);
+    this.camera.lookAt(0, 0, 0);
+    this.scene.background = options.background ? new Color(options.background) : null;
+    this.scene.add(new AmbientLight('#ffffff', 1.4));
+    const sun = new DirectionalLight('#ffffff', 2.2);
+    sun.position.set(3, 5, 4);
+    this.scene.add(sun);
+    const fill = new DirectionalLight('#ffffff', 0.8);
+    fill.position.set(-4, -2, -3);
+    this.scene.add(fill);
+
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.target.set(0, 0, 0);
+    this.controls.enablePan = false;
+    this.controls.minDistance = 2;
+    this.controls.maxDistance = 20;
+    this.controls.addEventListener('change', () => this.requestDraw());
+
+    this.#resize = new ResizeObserver(() => this.requestDraw());
+    this.#resize.observe(this.canvas);
+
+    const shared = getSharedRenderer();
+    if (!shared)
+      this.#message.textContent = `3-D view unavailable: WebGL could not start (${webglFailure() || 'no WebGL'}). Every number and formula still works.`;
+    else this.#stopRestore = shared.onRestore(() => this.requestDraw());
+  }
+
+  /** Schedules one draw on the next animation frame. */
+  requestDraw(): void {
+    if (this.#frame) return;
+    this.#frame = requestAnimationFrame(() => {
+      this.#frame = 0;
+      this.drawNow();
+    });
+  }
+
+  /** Draws immediately. */
+  drawNow(): void {
+    const shared = getSharedRenderer();
+    if (!shared || this.canvas.clientWidth === 0) return;
+    const aspect = this.canvas.clientWidth / Math.max(1, this.canvas.clientHeight);
+    if (Math.abs(this.camera.aspect - aspect) > 1e-9) {
+      this.camera.aspect = aspect;
+      this.camera.updateProjectionMatrix();
+    }
+    this.beforeDraw?.();
+    if (shared.draw(this.scene, this.camera, this.canvas)) {
+      this.draws++;
+      this.#message.textContent = '';
+    } else if (shared.lost) {
+      this.#message.textContent =
+        'The 3-D view paused: the graphics context was lost. It resumes when the browser restores it.';
+    }
+  }
+
+  /** Orbits the camera about the target by small angles (keyboard equivalent of a drag). */
+  orbit(dAzimuth: number, dPolar: number): void {
+    const offset = new Vector3().subVectors(this.camera.position, this.controls.target);
+    const r = offset.length();
+    let az = Math.atan2(offset.x, offset.z) + dAzimuth;
+    let pol = Math.acos(Math.max(-1, Math.min(1, offset.y / r))) + dPolar;
+    pol = Math.max(0.05, Math.min(Math.PI - 0.05, pol));
+    az = ((az + Math.PI) % (2 * Math.PI)) - Math.PI;
+    offset.set(
+      r * Math.sin(pol) * Math.sin(az),
+      r * Math.cos(pol),
+      r * Math.sin(pol) * Math.cos(az),
+    );
+    this.camera.position.copy(this.controls.target).add(offset);
+    this.camera.lookAt(this.controls.target);
+    this.controls.update();
+    this.requestDraw();
+  }
+
+  destroy(): void {
+    cancelAnimationFrame(this.#frame);
+    this.#resize.disconnect();
+    this.#stopRestore?.();
+    this.controls.dispose();
+    this.element.remove();
+  }
+}
