@@ -3,7 +3,6 @@
  * also carries its letter, so colour is never the only cue.
  */
 import {
-  BufferGeometry,
   CanvasTexture,
   ConeGeometry,
   CylinderGeometry,
@@ -15,7 +14,7 @@ import {
   SpriteMaterial,
   Vector3,
 } from 'three';
-import type { Material, Texture } from 'three';
+import type { Material, Texture, BufferGeometry } from 'three';
 
 export const AXIS_COLORS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
 
