@@ -43,6 +43,7 @@ export {
 export type { Box } from './scenes';
 export { figure6Boxes } from './scenes';
 export { rotationsFromDirectionCosines } from './directionCosines';
+export { gimbalLostAxis } from './gimbal';
 export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';
 export {
   quatConjugate,

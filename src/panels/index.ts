@@ -5,6 +5,8 @@ import type { PanelName } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h } from './panel';
 import { createRotationPanel } from './rotation/rotationPanel';
+import { createGimbalPanel } from './gimbal/gimbalPanel';
+import { createComposePanel } from './compose/composePanel';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -23,7 +25,11 @@ function notYet(title: string): PanelFactory {
 }
 
 function lab(context: PanelContext): Panel {
-  const parts = [createRotationPanel(context)];
+  const parts = [
+    createRotationPanel(context),
+    createGimbalPanel(context),
+    createComposePanel(context),
+  ];
   return {
     update: () => parts.forEach((p) => p.update()),
     destroy: () => parts.forEach((p) => p.destroy()),
@@ -33,8 +39,8 @@ function lab(context: PanelContext): Panel {
 export const PANELS: Readonly<Record<PanelName, PanelFactory>> = {
   lab,
   rotation: createRotationPanel,
-  gimbal: notYet('The gimbal (§3.2.2)'),
-  compose: notYet('Composing two rotations (Fig 18, Appendix 2)'),
+  gimbal: createGimbalPanel,
+  compose: createComposePanel,
   scene: notYet('The 3-D scene (§2, Fig 5)'),
   picture: notYet('The picture plane (§2, §4)'),
   airy: notYet('Airy’s balance of errors (§4)'),

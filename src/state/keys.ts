@@ -31,6 +31,10 @@ export interface LabState {
   readonly fov: number;
   readonly thetaMax: number;
   readonly perturb: readonly [number, number];
+  /** Compose panel (Fig 18, App 2): the first turn as polar angle θ, azimuth φ of its axis, and its angle. */
+  readonly p: Triple;
+  /** Compose panel: the second turn, as for `p`. */
+  readonly q: Triple;
 }
 
 export type StateKey = keyof LabState;
@@ -59,6 +63,8 @@ const DEFAULTS: LabState = {
   fov: 90,
   thetaMax: 90,
   perturb: [0, 1],
+  p: [30, 60, 140],
+  q: [70, 80, 70],
 };
 export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
 
@@ -140,6 +146,13 @@ function nonZero(key: string, v: number[]): number[] {
 }
 
 /** Validators: each takes a typed value or its text and returns the value or throws. */
+function turn(key: string, value: unknown): Triple {
+  const [theta, phi, angle] = numbers(key, value, 3) as [number, number, number];
+  if (theta < 0 || theta > 180)
+    fail(key, 'expected the polar angle θ (first number) from 0 to 180', value);
+  return [theta, phi, angle];
+}
+
 export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K] } = {
   mode: (v) => choice('mode', v, ['euler', 'axis', 'quat'] as const),
   order: (v) => choice('order', typeof v === 'string' ? v.trim().toUpperCase() : v, EULER_ORDERS),
@@ -180,6 +193,8 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
       fail('perturb', 'expected a whole number n from 1 to 50', v);
     return [a, n] as const;
   },
+  p: (v) => turn('p', v),
+  q: (v) => turn('q', v),
 };
 
 /** True if `key` is one of the state keys. */

@@ -100,7 +100,7 @@ export const PRESETS: Readonly<Record<string, Preset>> = {
   app2: {
     title:
       'Appendix 2 and Fig 24: +140° about p (θ 30°, φ 60°), then +70° about q (θ 70°, φ 80°) (W10)',
-    state: { mode: 'axis', ...appendix2() },
+    state: { mode: 'axis', ...appendix2(), p: [30, 60, 140], q: [70, 80, 70] },
   },
   table2: {
     title: "Table 2: Airy's misrepresentation out to θmax = 90° (W13)",

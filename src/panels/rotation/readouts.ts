@@ -92,7 +92,7 @@ export function createReadouts(): Readouts {
       const trace = m[0][0] + m[1][1] + m[2][2];
       renderMath(
         axis.math,
-        `\\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${texTuple(unit, digits)};\\quad \\operatorname{tr}\\mathbf{M} = ${texNumber(
+        `\\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${derived.axisAngle.angle === 0 && trace > 3 - 1e-12 ? '\\text{any axis (no turn)}' : texTuple(unit, digits)};\\quad \\operatorname{tr}\\mathbf{M} = ${texNumber(
           trace,
           digits + 2,
         )} = 1 + 2\\cos\\theta \\Rightarrow \\theta = ${texDegrees(Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) / DEG, digits)}`,

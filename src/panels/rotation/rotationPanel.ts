@@ -12,6 +12,7 @@ import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
 import { createReadouts } from './readouts';
 import { createRotationView } from './rotationView';
+import { createFigures } from './figures';
 
 const AXIS_NAME: Record<string, string> = { X: 'x', Y: 'y', Z: 'z' };
 const BODY_NAME: Record<string, string> = { X: 'u', Y: 'v', Z: 'w' };
@@ -120,7 +121,9 @@ export function createRotationPanel({ store, container, report }: PanelContext):
   for (const name of ROTATION_PRESETS)
     presetSelect.append(h('option', { value: name }, PRESETS[name]!.title));
   presetSelect.addEventListener('change', () => {
-    if (presetSelect.value) attempt(() => set({ preset: presetSelect.value }), report);
+    const name = presetSelect.value;
+    if (name && attempt(() => set({ preset: name }), report) && FIGURE_OF[name])
+      figures.show(FIGURE_OF[name]);
     presetSelect.value = '';
   });
 
@@ -149,6 +152,13 @@ export function createRotationPanel({ store, container, report }: PanelContext):
 
   const readouts = createReadouts();
   const view3d = createRotationView(store, report);
+  const figures = createFigures(store, report);
+  const FIGURE_OF: Record<string, 'fig16' | 'fig20' | 'sudoku'> = {
+    fig16: 'fig16',
+    fig20: 'fig20',
+    eq11: 'sudoku',
+    eq12: 'sudoku',
+  };
   const controls: Control[] = [
     modeControl,
     orderControl,
@@ -176,6 +186,7 @@ export function createRotationPanel({ store, container, report }: PanelContext):
       h('div', { class: 'controls' }, modeControl.element, eulerBox, axisBox, quatBox),
     ),
     readouts.element,
+    figures.element,
   );
   container.append(root);
 
@@ -192,8 +203,10 @@ export function createRotationPanel({ store, container, report }: PanelContext):
       quatNorm.textContent = Math.hypot(...s.quat).toFixed(digits);
       readouts.update(s, store.derived, digits);
       view3d.update();
+      figures.update();
     },
     destroy() {
+      figures.destroy();
       view3d.destroy();
       root.remove();
     },

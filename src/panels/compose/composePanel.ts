@@ -1,0 +1,199 @@
+/**
+ * The `compose` panel (§3.3, Fig 18–19, Appendix 2): a turn about P, then a turn about Q, make one
+ * turn about R. The composite comes from Eq 14 and Eq 17 and is checked against the quaternion
+ * product; the spherical triangle PQR shows the half angles.
+ */
+import type { Vec3 } from '../../core';
+import {
+  composeAxisAngle,
+  cross,
+  dot,
+  quatFromAxisAngle,
+  quatMultiply,
+  quatRotate,
+  quatToAxisAngle,
+} from '../../core';
+import { spherical } from '../../state';
+import type { Triple } from '../../state';
+import { createComposeScene } from '../../render/composeScene';
+import { renderMath } from '../../render/katex';
+import { texDegrees, texNumber, texTuple } from '../../render/tex';
+import { View3D } from '../../render/view3d';
+import { attempt, numberField } from '../controls';
+import type { Panel, PanelContext } from '../panel';
+import { h } from '../panel';
+
+const DEG = Math.PI / 180;
+
+/** The construction's numbers for two turns given as (θ, φ, angle) in degrees. */
+export function composition(pTurn: Triple, qTurn: Triple) {
+  const p = spherical(pTurn[0], pTurn[1]);
+  const q = spherical(qTurn[0], qTurn[1]);
+  const alpha = pTurn[2] * DEG;
+  const beta = qTurn[2] * DEG;
+  const composite = composeAxisAngle({ axis: p, angle: alpha }, { axis: q, angle: beta });
+  const viaQuat = quatToAxisAngle(
+    quatMultiply(quatFromAxisAngle(q, beta), quatFromAxisAngle(p, alpha)),
+  );
+  const r = composite.axis;
+  const s = quatRotate(quatFromAxisAngle(p, alpha), r);
+  return { p, q, alpha, beta, r, s, gamma: composite.angle, viaQuat };
+}
+
+export function createComposePanel({ store, container, report }: PanelContext): Panel {
+  const view = new View3D({
+    label: 'The unit sphere with the poles P, Q, R, S and the triangle PQR',
+    cameraPosition: [2.2, 1.9, 3.3],
+  });
+  const scene = createComposeScene(view);
+  const digits = 4;
+
+  const turnFields = (key: 'p' | 'q', names: [string, string, string]) =>
+    [0, 1, 2].map((i) =>
+      numberField({
+        label: names[i]!,
+        name: `${key}-${i}`,
+        get: () => store.state[key][i]!,
+        set: (x) =>
+          store.setState({
+            [key]: store.state[key].map((c, k) => (k === i ? String(x) : String(c))).join(','),
+          }),
+        slider: i === 0 ? { min: 0, max: 180, step: 0.5 } : { min: -180, max: 360, step: 0.5 },
+        unit: '°',
+      }),
+    );
+  const pFields = turnFields('p', ['P: polar θ', 'P: azimuth φ', 'turn α']);
+  const qFields = turnFields('q', ['Q: polar θ', 'Q: azimuth φ', 'turn β']);
+
+  const vectors = h('div', { class: 'math', 'data-readout': 'compose-vectors' });
+  const cosine = h('div', { class: 'math', 'data-readout': 'compose-eq14' });
+  const rodrigues = h('div', { class: 'math', 'data-readout': 'compose-eq17' });
+  const check = h('div', { class: 'math', 'data-readout': 'compose-check' });
+  const triangle = h('div', { class: 'math', 'data-readout': 'compose-triangle' });
+  const apply = h(
+    'button',
+    { type: 'button', 'data-action': 'apply-composite' },
+    'Turn the t by R (one turn)',
+  );
+  apply.addEventListener('click', () => {
+    const c = composition(store.state.p, store.state.q);
+    attempt(() => store.setState({ axis: c.r, angle: c.gamma / DEG }), report);
+  });
+  const preset = h('button', { type: 'button', 'data-action': 'app2' }, 'Appendix 2’s example');
+  preset.addEventListener('click', () => attempt(() => store.setState({ preset: 'app2' }), report));
+
+  const root = h(
+    'div',
+    { class: 'panel compose-panel' },
+    h(
+      'header',
+      { class: 'panel-head' },
+      h('h2', {}, 'Two turns make one: Rodrigues’ construction (§3.3, Fig 18)'),
+      preset,
+    ),
+    h(
+      'div',
+      { class: 'rotation-main' },
+      h(
+        'div',
+        {},
+        view.element,
+        h(
+          'p',
+          { class: 'hint' },
+          'First a turn α about P, then β about Q: together one turn γ about R. The turn about P carries R to S, the turn about Q carries S back.',
+        ),
+      ),
+      h(
+        'div',
+        { class: 'controls' },
+        h(
+          'fieldset',
+          { class: 'rep editing' },
+          h('legend', {}, 'First: about P'),
+          ...pFields.map((f) => f.element),
+        ),
+        h(
+          'fieldset',
+          { class: 'rep editing' },
+          h('legend', {}, 'Then: about Q'),
+          ...qFields.map((f) => f.element),
+        ),
+        h('div', { class: 'buttons' }, apply),
+      ),
+    ),
+    h(
+      'div',
+      { class: 'readouts' },
+      h('section', { class: 'readout' }, h('h3', {}, 'The poles (Appendix 2, Fig 24)'), vectors),
+      h('section', { class: 'readout' }, h('h3', {}, 'The angle of the composite (Eq 14)'), cosine),
+      h(
+        'section',
+        { class: 'readout' },
+        h('h3', {}, 'Its axis (Eq 17, Rodrigues)'),
+        rodrigues,
+        h(
+          'p',
+          { class: 'erratum' },
+          'For "first about p, then about q" the cross term is q × p (Eq 17, Eq 20a); Eq 16b prints p × q. Appendix 2’s final r = (0.5806, 0.4882, 0.6516) and R = 83.3° are those of +140° about p, then +70° about q; its "P = −70°" and "R = (π − γ)/2" (it should be π − γ/2) are slips (note 5).',
+        ),
+      ),
+      h(
+        'section',
+        { class: 'readout' },
+        h('h3', {}, 'Checked against the quaternion product (Eq 20b)'),
+        check,
+      ),
+      h(
+        'section',
+        { class: 'readout' },
+        h('h3', {}, 'The spherical triangle PQR (Fig 18, 19)'),
+        triangle,
+      ),
+    ),
+  );
+  container.append(root);
+  const fields = [...pFields, ...qFields];
+
+  return {
+    update() {
+      fields.forEach((f) => f.update());
+      const c = composition(store.state.p, store.state.q);
+      scene.update({ p: c.p, q: c.q, r: c.r, s: c.s });
+      view.requestDraw();
+      const n = (x: number) => texNumber(x, digits);
+      const v = (x: Vec3) => texTuple(x, digits);
+      renderMath(
+        vectors,
+        `\\mathbf{p} = ${v(c.p)},\\ \\mathbf{q} = ${v(c.q)},\\ \\mathbf{p}\\times\\mathbf{q} = ${v(cross(c.p, c.q))},\\ \\mathbf{p}\\cdot\\mathbf{q} = ${n(dot(c.p, c.q))}`,
+        { display: true },
+      );
+      renderMath(
+        cosine,
+        `\\cos\\tfrac{\\gamma}{2} = \\cos\\tfrac{\\alpha}{2}\\cos\\tfrac{\\beta}{2} - \\sin\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{p}\\cdot\\mathbf{q} = ${n(Math.cos(c.gamma / 2))} \\Rightarrow \\gamma = ${texDegrees(c.gamma / DEG, 2)}`,
+        { display: true },
+      );
+      renderMath(
+        rodrigues,
+        `\\sin\\tfrac{\\gamma}{2}\\,\\mathbf{r} = \\cos\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,\\mathbf{p} + \\cos\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{q} + \\sin\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,(\\mathbf{q}\\times\\mathbf{p}) \\Rightarrow \\mathbf{r} = ${v(c.r)}`,
+        { display: true },
+      );
+      const agree = Math.abs(Math.cos(c.viaQuat.angle / 2) - Math.cos(c.gamma / 2)) < 1e-12;
+      renderMath(
+        check,
+        `q_Q\\,q_P \\text{ gives } \\mathbf{u} = ${v(c.viaQuat.axis)},\\ \\psi = ${texDegrees(c.viaQuat.angle / DEG, 2)}\\quad ${agree ? '\\checkmark' : '\\times'}`,
+        { display: true },
+      );
+      renderMath(
+        triangle,
+        `\\text{at P: } \\tfrac{\\alpha}{2} = ${texDegrees(c.alpha / 2 / DEG, 2)},\\quad \\text{at Q: } \\tfrac{\\beta}{2} = ${texDegrees(c.beta / 2 / DEG, 2)},\\quad \\text{at R: } \\pi - \\tfrac{\\gamma}{2} = ${texDegrees(180 - c.gamma / 2 / DEG, 1)}`,
+        { display: true },
+      );
+    },
+    destroy() {
+      scene.dispose();
+      view.destroy();
+      root.remove();
+    },
+  };
+}

@@ -1,0 +1,399 @@
+/**
+ * The `gimbal` panel (§3.2.2): three nested rings realising the chosen order and frame, each
+ * draggable; a lock meter; at lock the aligned rings light up and the lost axis is named; a small
+ * turn about that axis shows the jump the Euler angles must make while the quaternion moves
+ * smoothly; and Euler-angle interpolation raced against slerp.
+ */
+import { Plane, Raycaster, Vector2, Vector3 } from 'three';
+import type { EulerFrame, EulerOrder, Vec3 } from '../../core';
+import {
+  EULER_ORDERS,
+  gimbalLostAxis,
+  quatFromAxisAngle,
+  quatFromEuler,
+  quatMultiply,
+  quatSlerp,
+} from '../../core';
+import type { LabState } from '../../state';
+import { nearestEuler, unwrapNear } from '../../state';
+import type { GimbalScene } from '../../render/gimbalScene';
+import { createGimbalScene } from '../../render/gimbalScene';
+import { createRotationScene } from '../../render/rotationScene';
+import { View3D } from '../../render/view3d';
+import { textNumber } from '../../render/tex';
+import { attempt, numberField, selectField } from '../controls';
+import type { Panel, PanelContext } from '../panel';
+import { h } from '../panel';
+import { eulerLabel } from '../rotation/rotationPanel';
+
+const DEG = Math.PI / 180;
+const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
+const reducedMotion = (): boolean =>
+  window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+
+export function createGimbalPanel({ store, container, report }: PanelContext): Panel {
+  const st = (): LabState => store.state;
+  const view = new View3D({
+    label: 'A gimbal: three nested rings with the t inside. Drag a ring to turn it.',
+    cameraPosition: [4.2, 3.0, 5.6],
+  });
+  let gimbal: GimbalScene | null = null;
+  let built = '';
+  const rebuild = (): void => {
+    const key = `${st().order}/${st().frame}`;
+    if (key === built) return;
+    gimbal?.dispose();
+    gimbal = createGimbalScene(view, st().order, st().frame);
+    built = key;
+  };
+  view.beforeDraw = () => {
+    rebuild();
+    gimbal!.setAngles(rad(st().angles));
+    const lock = store.derived.gimbalLockMeasure;
+    gimbal!.highlight(
+      lock < 0.03 ? gimbalLostAxis(rad(st().angles), st().order, st().frame).aligned : [],
+    );
+  };
+
+  // Dragging a ring turns it about its own axis: the pointer's angle around that axis.
+  const raycaster = new Raycaster();
+  let drag: { id: number; rotation: number; plane: Plane; last: number; axis: Vector3 } | null =
+    null;
+  const ray = (e: PointerEvent): void => {
+    const r = view.canvas.getBoundingClientRect();
+    raycaster.setFromCamera(
+      new Vector2(
+        ((e.clientX - r.left) / r.width) * 2 - 1,
+        -((e.clientY - r.top) / r.height) * 2 + 1,
+      ),
+      view.camera,
+    );
+  };
+  const angleOn = (plane: Plane, axis: Vector3): number | null => {
+    const hit = raycaster.ray.intersectPlane(plane, new Vector3());
+    if (!hit) return null;
+    const u = new Vector3()
+      .crossVectors(axis, Math.abs(axis.y) < 0.9 ? new Vector3(0, 1, 0) : new Vector3(1, 0, 0))
+      .normalize();
+    const v = new Vector3().crossVectors(axis, u);
+    return Math.atan2(hit.dot(v), hit.dot(u));
+  };
+  const onDown = (e: PointerEvent): void => {
+    if (e.button !== 0 || !gimbal) return;
+    ray(e);
+    const hit = raycaster.intersectObjects(
+      gimbal.rings.map((r) => r.mesh),
+      false,
+    )[0];
+    if (!hit) return;
+    const ring = gimbal.rings.find((r) => r.mesh === hit.object)!;
+    const axis = new Vector3(
+      ...(['X', 'Y', 'Z'].map((l) => (l === st().order[ring.rotation] ? 1 : 0)) as [
+        number,
+        number,
+        number,
+      ]),
+    )
+      .transformDirection(ring.group.matrixWorld)
+      .normalize();
+    const plane = new Plane().setFromNormalAndCoplanarPoint(axis, new Vector3(0, 0, 0));
+    const a = angleOn(plane, axis);
+    if (a === null) return;
+    view.controls.enabled = false;
+    drag = { id: e.pointerId, rotation: ring.rotation, plane, last: a, axis };
+    view.canvas.setPointerCapture(e.pointerId);
+  };
+  const onMove = (e: PointerEvent): void => {
+    if (!drag || e.pointerId !== drag.id) return;
+    ray(e);
+    const a = angleOn(drag.plane, drag.axis);
+    if (a === null) return;
+    let delta = a - drag.last;
+    delta -= 2 * Math.PI * Math.round(delta / (2 * Math.PI));
+    drag.last = a;
+    const angles = [...st().angles];
+    angles[drag.rotation] = angles[drag.rotation]! + delta / DEG;
+    attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
+  };
+  const onUp = (e: PointerEvent): void => {
+    if (!drag || e.pointerId !== drag.id) return;
+    drag = null;
+    view.controls.enabled = true;
+  };
+  view.element.addEventListener('pointerdown', onDown, { capture: true });
+  view.canvas.addEventListener('pointermove', onMove);
+  view.canvas.addEventListener('pointerup', onUp);
+  view.canvas.addEventListener('pointercancel', onUp);
+  view.canvas.addEventListener('keydown', (e) => {
+    const map: Record<string, [number, number]> = {
+      '1': [0, 1],
+      '2': [1, 1],
+      '3': [2, 1],
+      '!': [0, -1],
+      '@': [1, -1],
+      '#': [2, -1],
+    };
+    const m = map[e.key];
+    if (m) {
+      e.preventDefault();
+      const angles = [...st().angles];
+      angles[m[0]] = angles[m[0]]! + 5 * m[1];
+      attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
+    } else if (e.key.startsWith('Arrow')) {
+      e.preventDefault();
+      const d = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] }[
+        e.key
+      ] as [number, number];
+      view.orbit(d[0] * 5 * DEG, d[1] * 5 * DEG);
+    }
+  });
+
+  const orderControl = selectField<EulerOrder>({
+    label: 'Order (as applied)',
+    name: 'order',
+    options: EULER_ORDERS.map((o) => [o, o] as const),
+    get: () => st().order,
+    set: (order) => store.setState({ order, mode: 'euler' }),
+    report,
+  });
+  const frameControl = selectField<EulerFrame>({
+    label: 'Axes',
+    name: 'frame',
+    options: [
+      ['extrinsic', 'global (extrinsic)'],
+      ['intrinsic', 'the t’s own (intrinsic)'],
+    ],
+    get: () => st().frame,
+    set: (frame) => store.setState({ frame, mode: 'euler' }),
+    report,
+  });
+  const angleFields = [0, 1, 2].map((i) =>
+    numberField({
+      label: eulerLabel(st().order, st().frame, i),
+      name: `gimbal-angles-${i}`,
+      get: () => st().angles[i]!,
+      set: (x) =>
+        store.setState({
+          angles: st()
+            .angles.map((c, k) => (k === i ? String(x) : String(c)))
+            .join(','),
+        }),
+      slider: { min: -180, max: 180, step: 0.5 },
+      unit: '°',
+    }),
+  );
+
+  const meterBar = h('div', { class: 'meter-fill' });
+  const meterValue = h('output', { 'data-readout': 'lock-measure' });
+  const meter = h(
+    'div',
+    {
+      class: 'lock-meter',
+      role: 'meter',
+      'aria-valuemin': '0',
+      'aria-valuemax': '1',
+      'aria-label': 'Gimbal lock measure',
+    },
+    h('div', { class: 'meter-track' }, meterBar),
+    meterValue,
+  );
+  const lockText = h('p', {
+    class: 'lock-text',
+    'aria-live': 'polite',
+    'data-readout': 'lock-text',
+  });
+
+  // A small turn about the lost axis: the t moves 5°, the Euler angles jump.
+  const jumpText = h('p', { class: 'hint', 'data-readout': 'jump' });
+  const jumpButton = h(
+    'button',
+    { type: 'button', 'data-action': 'lost-turn' },
+    'Turn the t 5° about the lost axis',
+  );
+  let animation = 0;
+  jumpButton.addEventListener('click', () => {
+    cancelAnimationFrame(animation);
+    const s0 = st();
+    const q0 = store.derived.quat;
+    const { axis } = gimbalLostAxis(rad(s0.angles), s0.order, s0.frame);
+    const q1 = quatMultiply(quatFromAxisAngle(axis, 5 * DEG), q0);
+    const start = performance.now();
+    const duration = reducedMotion() ? 0 : 1200;
+    const step = (now: number): void => {
+      const t = duration ? Math.min(1, (now - start) / duration) : 1;
+      const q = quatSlerp(q0, q1, t);
+      attempt(() => store.setState({ angles: nearestEuler(st(), q), mode: 'euler' }), report);
+      if (t < 1) animation = requestAnimationFrame(step);
+      else {
+        const d = st().angles.map((a, i) => a - s0.angles[i]!);
+        jumpText.textContent = `The t turned by 5° about (${axis.map((x) => textNumber(x, 3)).join(', ')}); to follow it the Euler angles changed by (${d
+          .map((x) => `${x >= 0 ? '+' : ''}${textNumber(x, 1)}°`)
+          .join(', ')}), while the quaternion moved by 5° along a great circle.`;
+      }
+    };
+    animation = requestAnimationFrame(step);
+  });
+  const lockPoseButton = h(
+    'button',
+    { type: 'button', 'data-action': 'lock-pose' },
+    'Go to gimbal lock',
+  );
+  lockPoseButton.addEventListener('click', () => {
+    const proper = st().order[0] === st().order[2];
+    const a = st().angles;
+    attempt(() => store.setState({ angles: [a[0], proper ? 0 : 90, a[2]], mode: 'euler' }), report);
+  });
+
+  // Interpolation: Euler angles linearly versus slerp, side by side.
+  const racers = [0, 1].map((k) => {
+    const v = new View3D({
+      label:
+        k === 0 ? 'The t moved by interpolating Euler angles linearly' : 'The t moved by slerp',
+      cameraPosition: [2.9, 2.1, 4.3],
+    });
+    const scene = createRotationScene(v, { bodyAxes: false });
+    return { view: v, scene };
+  });
+  let ends: [Vec3, Vec3] = [
+    [0, 80, 0],
+    [170, 80, 170],
+  ];
+  const scrub = h('input', {
+    type: 'range',
+    min: '0',
+    max: '1',
+    step: '0.005',
+    value: '0',
+    'aria-label': 'Interpolation parameter t',
+    'data-field': 'interp-t',
+  });
+  const interpText = h('p', { class: 'hint', 'data-readout': 'interp' });
+  const drawRace = (): void => {
+    const t = Number(scrub.value);
+    const s = st();
+    const [a, b] = ends;
+    const linear = a.map((x, i) => x + t * (unwrapNear(b[i]!, x) - x));
+    const qEuler = quatFromEuler(rad(linear), s.order, s.frame);
+    const qa = quatFromEuler(rad(a), s.order, s.frame);
+    const qb = quatFromEuler(rad(b), s.order, s.frame);
+    const qSlerp = quatSlerp(qa, qb, t);
+    racers[0]!.scene.setRotation(qEuler);
+    racers[1]!.scene.setRotation(qSlerp);
+    racers.forEach((r) => r.view.requestDraw());
+    const apart =
+      (2 *
+        Math.acos(Math.min(1, Math.abs(qEuler.reduce((acc, x, i) => acc + x * qSlerp[i]!, 0))))) /
+      DEG;
+    interpText.textContent = `t = ${t.toFixed(2)}: the two t's differ by ${textNumber(apart, 1)}°. From A = (${a.map((x) => textNumber(x, 0)).join(', ')})° to B = (${b
+      .map((x) => textNumber(x, 0))
+      .join(', ')})° in ${s.order} ${s.frame}.`;
+  };
+  scrub.addEventListener('input', drawRace);
+  const play = h('button', { type: 'button', 'data-action': 'interp-play' }, 'Play');
+  play.addEventListener('click', () => {
+    cancelAnimationFrame(animation);
+    const start = performance.now();
+    const step = (now: number): void => {
+      const t = reducedMotion() ? 1 : Math.min(1, (now - start) / 3000);
+      scrub.value = String(t);
+      drawRace();
+      if (t < 1) animation = requestAnimationFrame(step);
+    };
+    animation = requestAnimationFrame(step);
+  });
+  const setA = h('button', { type: 'button', 'data-action': 'interp-set-a' }, 'A = now');
+  const setB = h('button', { type: 'button', 'data-action': 'interp-set-b' }, 'B = now');
+  setA.addEventListener('click', () => {
+    ends = [[...st().angles] as unknown as Vec3, ends[1]];
+    drawRace();
+  });
+  setB.addEventListener('click', () => {
+    ends = [ends[0], [...st().angles] as unknown as Vec3];
+    drawRace();
+  });
+
+  const root = h(
+    'div',
+    { class: 'panel gimbal-panel' },
+    h(
+      'header',
+      { class: 'panel-head' },
+      h('h2', {}, 'The gimbal and gimbal lock (§3.2.2)'),
+      orderControl.element,
+      frameControl.element,
+    ),
+    h(
+      'div',
+      { class: 'rotation-main' },
+      h(
+        'div',
+        {},
+        view.element,
+        h(
+          'p',
+          { class: 'hint' },
+          'Drag a ring to turn it; drag around to orbit. Keys 1, 2, 3 turn the rings (Shift for back), arrows orbit.',
+        ),
+      ),
+      h(
+        'div',
+        { class: 'controls' },
+        ...angleFields.map((f) => f.element),
+        meter,
+        lockText,
+        h('div', { class: 'buttons' }, lockPoseButton, jumpButton),
+        jumpText,
+      ),
+    ),
+    h(
+      'section',
+      { class: 'race' },
+      h('h3', {}, 'Interpolating: Euler angles linearly (left) against slerp (right)'),
+      h('div', { class: 'race-views' }, ...racers.map((r) => r.view.element)),
+      h('div', { class: 'buttons' }, play, scrub, setA, setB),
+      interpText,
+    ),
+  );
+  container.append(root);
+
+  const controls = [orderControl, frameControl, ...angleFields];
+  const panel: Panel = {
+    update() {
+      const s = st();
+      controls.forEach((c) => c.update());
+      angleFields.forEach((f, i) => {
+        const l = f.element.querySelector('label');
+        if (l) l.textContent = eulerLabel(s.order, s.frame, i);
+      });
+      const measure = store.derived.gimbalLockMeasure;
+      meterBar.style.width = `${(measure * 100).toFixed(1)}%`;
+      meterBar.classList.toggle('low', measure < 0.1);
+      meter.setAttribute('aria-valuenow', measure.toFixed(3));
+      meterValue.textContent = `${measure.toFixed(3)} (${s.order[0] === s.order[2] ? '|sin β|' : '|cos β|'} of the middle angle)`;
+      if (measure < 0.03) {
+        const lost = gimbalLostAxis(rad(s.angles), s.order, s.frame);
+        lockText.textContent = `${store.derived.euler.gimbalLock ? 'Gimbal lock' : 'Nearly locked'}: the rings of rotations ${lost.aligned[0] + 1} and ${lost.aligned[1] + 1} turn about the same axis. Turning about (${lost.axis
+          .map((x) => textNumber(x, 3))
+          .join(', ')}) is lost: no small change of the three angles produces it.`;
+        lockText.classList.add('locked');
+      } else {
+        lockText.textContent = 'The three ring axes are independent: any small turn is reachable.';
+        lockText.classList.remove('locked');
+      }
+      view.requestDraw();
+      drawRace();
+    },
+    destroy() {
+      cancelAnimationFrame(animation);
+      view.element.removeEventListener('pointerdown', onDown, { capture: true });
+      gimbal?.dispose();
+      view.destroy();
+      racers.forEach((r) => {
+        r.scene.dispose();
+        r.view.destroy();
+      });
+      root.remove();
+    },
+  };
+  return panel;
+}
