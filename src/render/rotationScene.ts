@@ -2,8 +2,16 @@
  * The world of the rotation panel: the t, the global axes x, y, z (red, yellow, blue, §3.2),
  * the t's own axes u, v, w, and a faint unit sphere (Fig 14).
  */
-import { Group, Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
-import type { Quat } from '../core';
+import {
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Quaternion,
+  SphereGeometry,
+  Vector3,
+} from 'three';
+import type { Quat, Vec3 } from '../core';
 import { Disposer, axisTriad } from './axes';
 import { createT } from './tShape';
 import type { View3D } from './view3d';
@@ -12,7 +20,11 @@ export interface RotationScene {
   /** The group that turns (the t with its axes u, v, w). */
   readonly body: Group;
   readonly sphere: Mesh;
+  /** The rotation axis through the origin, with a handle where it meets the unit sphere. */
+  readonly axisHandle: Mesh;
   setRotation(q: Quat): void;
+  /** Shows the rotation axis (unit vector), or hides it (null). */
+  setAxis(axis: Vec3 | null): void;
   dispose(): void;
 }
 
@@ -38,15 +50,38 @@ export function createRotationScene(
     }),
   );
   const sphere = new Mesh(sphereGeometry, sphereMaterial);
-  view.scene.add(world, body, sphere);
+  const axisGroup = new Group();
+  const axisLine = new Mesh(
+    disposer.add(new CylinderGeometry(0.008, 0.008, 3.2, 8)),
+    disposer.add(new MeshBasicMaterial({ color: '#1e8449', transparent: true, opacity: 0.8 })),
+  );
+  const axisHandle = new Mesh(
+    disposer.add(new SphereGeometry(0.07, 20, 14)),
+    disposer.add(new MeshBasicMaterial({ color: '#1e8449' })),
+  );
+  axisHandle.name = 'axis-handle';
+  axisHandle.position.set(0, 1, 0);
+  axisGroup.add(axisLine, axisHandle);
+  view.scene.add(world, body, sphere, axisGroup);
   return {
     body,
     sphere,
+    axisHandle,
     setRotation(q) {
       body.quaternion.set(q[1], q[2], q[3], q[0]); // three.js stores x, y, z, w
     },
+    setAxis(axis) {
+      axisGroup.visible = axis !== null;
+      if (axis)
+        axisGroup.quaternion.copy(
+          new Quaternion().setFromUnitVectors(
+            new Vector3(0, 1, 0),
+            new Vector3(...axis).normalize(),
+          ),
+        );
+    },
     dispose() {
-      view.scene.remove(world, body, sphere);
+      view.scene.remove(world, body, sphere, axisGroup);
       disposer.dispose();
     },
   };

@@ -53,6 +53,38 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     gimbal!.highlight(
       lock < 0.03 ? gimbalLostAxis(rad(st().angles), st().order, st().frame).aligned : [],
     );
+    if (view.canvas.dataset.wantAnchors !== undefined) {
+      view.canvas.dataset.ringAnchors = JSON.stringify(ringAnchors());
+    }
+  };
+
+  /**
+   * For tests and automation: for each ring, a point of the canvas (CSS px) where that ring is the
+   * nearest thing under the pointer. Computed only when the canvas has `data-want-anchors`.
+   */
+  const ringAnchors = (): Record<number, [number, number] | null> => {
+    const out: Record<number, [number, number] | null> = {};
+    if (!gimbal) return out;
+    view.scene.updateMatrixWorld(true);
+    const w = view.canvas.clientWidth;
+    const hgt = view.canvas.clientHeight;
+    const meshes = gimbal.rings.map((r) => r.mesh);
+    for (const ring of gimbal.rings) {
+      out[ring.rotation] = null;
+      const radius = (ring.mesh.geometry as unknown as { parameters: { radius: number } })
+        .parameters.radius;
+      for (let k = 0; k < 24 && !out[ring.rotation]; k++) {
+        const a = ((k * 15 + 37) * Math.PI) / 180;
+        const local = new Vector3(radius * Math.cos(a), radius * Math.sin(a), 0);
+        const p = ring.mesh.localToWorld(local).project(view.camera);
+        raycaster.setFromCamera(new Vector2(p.x, p.y), view.camera);
+        const hit = raycaster.intersectObjects(meshes, false)[0];
+        if (hit?.object === ring.mesh && Math.abs(p.x) < 0.9 && Math.abs(p.y) < 0.9) {
+          out[ring.rotation] = [((p.x + 1) / 2) * w, ((1 - p.y) / 2) * hgt];
+        }
+      }
+    }
+    return out;
   };
 
   // Dragging a ring turns it about its own axis: the pointer's angle around that axis.

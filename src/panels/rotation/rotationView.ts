@@ -35,7 +35,41 @@ export function createRotationView(
     label: 'The t in 3-D: drag it to turn it, drag around it to orbit the view',
   });
   const scene = createRotationScene(view);
-  view.beforeDraw = () => scene.setRotation(store.derived.quat);
+  view.beforeDraw = () => {
+    scene.setRotation(store.derived.quat);
+    const { axis, angle } = store.derived.axisAngle;
+    const n = Math.hypot(...axis);
+    scene.setAxis(
+      angle === 0 && store.state.mode !== 'axis' ? null : [axis[0] / n, axis[1] / n, axis[2] / n],
+    );
+    if (view.canvas.dataset.wantAnchors !== undefined) {
+      // For tests and automation: where the axis handle is on the canvas (CSS px).
+      view.scene.updateMatrixWorld(true);
+      const p = scene.axisHandle.getWorldPosition(new Vector3()).project(view.camera);
+      const toCss = (v: Vector3): [number, number] => [
+        ((v.x + 1) / 2) * view.canvas.clientWidth,
+        ((1 - v.y) / 2) * view.canvas.clientHeight,
+      ];
+      view.canvas.dataset.axisHandle = JSON.stringify(toCss(p));
+      // And a point of the t that nothing covers.
+      const candidates = [
+        [0, 0, 0],
+        [0, 0.8, 0],
+        [0, -0.2, 0],
+        [-0.35, 0.47, 0],
+        [0.35, 0.47, 0],
+      ] as const;
+      for (const c of candidates) {
+        const w = scene.body.localToWorld(new Vector3(...c)).project(view.camera);
+        raycaster.setFromCamera(new Vector2(w.x, w.y), view.camera);
+        const first = raycaster.intersectObjects([scene.body, scene.axisHandle], true)[0];
+        if (first?.object.name === 't') {
+          view.canvas.dataset.tAnchor = JSON.stringify(toCss(w));
+          break;
+        }
+      }
+    }
+  };
 
   /** Applies a world-frame turn (three.js quaternion) after the current rotation. */
   const turnBy = (turn: Quaternion, from: Quat = store.derived.quat): void => {
@@ -47,6 +81,31 @@ export function createRotationView(
   // Capture phase on the wrapper runs before OrbitControls' own listener on the canvas.
   const raycaster = new Raycaster();
   let drag: { id: number; start: [number, number]; q0: Quat } | null = null;
+  let axisDrag: number | null = null;
+  const pointerNdc = (e: PointerEvent): Vector2 => {
+    const r = view.canvas.getBoundingClientRect();
+    return new Vector2(
+      ((e.clientX - r.left) / r.width) * 2 - 1,
+      -((e.clientY - r.top) / r.height) * 2 + 1,
+    );
+  };
+  const hitsHandle = (e: PointerEvent): boolean => {
+    raycaster.setFromCamera(pointerNdc(e), view.camera);
+    return (
+      scene.axisHandle.parent!.visible &&
+      raycaster.intersectObject(scene.axisHandle, false).length > 0
+    );
+  };
+  /** The point of the unit sphere under the pointer (or the nearest point of its rim). */
+  const spherePoint = (e: PointerEvent): Vector3 => {
+    raycaster.setFromCamera(pointerNdc(e), view.camera);
+    const { origin, direction } = raycaster.ray;
+    const b = origin.dot(direction);
+    const c = origin.lengthSq() - 1;
+    const disc = b * b - c;
+    const t = disc >= 0 ? -b - Math.sqrt(disc) : -b;
+    return origin.clone().addScaledVector(direction, t).normalize();
+  };
   const hitsT = (e: PointerEvent): boolean => {
     const r = view.canvas.getBoundingClientRect();
     const ndc = new Vector2(
@@ -57,7 +116,14 @@ export function createRotationView(
     return raycaster.intersectObject(scene.body, true).some((hit) => hit.object.name === 't');
   };
   const onDown = (e: PointerEvent): void => {
-    if (e.button !== 0 || !hitsT(e)) return;
+    if (e.button !== 0) return;
+    if (hitsHandle(e)) {
+      view.controls.enabled = false;
+      axisDrag = e.pointerId;
+      view.canvas.setPointerCapture(e.pointerId);
+      return;
+    }
+    if (!hitsT(e)) return;
     view.controls.enabled = false;
     drag = {
       id: e.pointerId,
@@ -68,6 +134,12 @@ export function createRotationView(
     view.canvas.classList.add('dragging');
   };
   const onMove = (e: PointerEvent): void => {
+    if (axisDrag === e.pointerId) {
+      const p = spherePoint(e);
+      const angle = store.state.mode === 'axis' ? store.state.angle : store.derived.axisAngle.angle;
+      attempt(() => store.setState({ axis: [p.x, p.y, p.z], angle }), report);
+      return;
+    }
     if (!drag || e.pointerId !== drag.id) return;
     turnBy(
       arcballTurn(view.camera, drag.start, toBall(view.canvas, e.clientX, e.clientY)),
@@ -75,13 +147,19 @@ export function createRotationView(
     );
   };
   const onUp = (e: PointerEvent): void => {
+    if (axisDrag === e.pointerId) {
+      axisDrag = null;
+      view.controls.enabled = true;
+      return;
+    }
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
     view.controls.enabled = true;
     view.canvas.classList.remove('dragging');
   };
   const onHover = (e: PointerEvent): void => {
-    if (!drag) view.canvas.style.cursor = hitsT(e) ? 'grab' : 'move';
+    if (!drag && axisDrag === null)
+      view.canvas.style.cursor = hitsHandle(e) || hitsT(e) ? 'grab' : 'move';
   };
   view.element.addEventListener('pointerdown', onDown, { capture: true });
   view.canvas.addEventListener('pointermove', onMove);
@@ -130,7 +208,7 @@ export function createRotationView(
   const help = h(
     'p',
     { class: 'hint view-help' },
-    'Drag the t to turn it; drag around it to orbit. Keys: arrows turn the t, Shift + arrows orbit, + / − zoom. ',
+    'Drag the t to turn it; drag the green handle to move the rotation axis over the sphere; drag around to orbit. Keys: arrows turn the t, Shift + arrows orbit, + / − zoom. ',
     h('label', {}, sphereToggle, ' unit sphere (Fig 14)'),
   );
   const element = h('div', { class: 'rotation-view' }, view.element, help);
