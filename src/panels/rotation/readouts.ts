@@ -83,7 +83,7 @@ export function createReadouts(): Readouts {
         .join(' \\\\ ');
       renderMath(
         euler.math,
-        `\\begin{array}{l} ${eulerTex}${derived.euler.gimbalLock ? ' \\\\ \\text{gimbal lock: a one-parameter family; the third angle is set to }0^\\circ' : ''} \\end{array}`,
+        `\\begin{array}{l} ${eulerTex}${derived.euler.gimbalLock ? ' \\\\ \\text{gimbal lock: a one-parameter family;} \\\\ \\text{the third angle is set to }0^\\circ' : ''} \\end{array}`,
         { display: true },
       );
       const u = derived.axisAngle.axis;
@@ -92,17 +92,17 @@ export function createReadouts(): Readouts {
       const trace = m[0][0] + m[1][1] + m[2][2];
       renderMath(
         axis.math,
-        `\\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${derived.axisAngle.angle === 0 && trace > 3 - 1e-12 ? '\\text{any axis (no turn)}' : texTuple(unit, digits)};\\quad \\operatorname{tr}\\mathbf{M} = ${texNumber(
+        `\\begin{gathered} \\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${derived.axisAngle.angle === 0 && trace > 3 - 1e-12 ? '\\text{any axis (no turn)}' : texTuple(unit, digits)} \\\\ \\operatorname{tr}\\mathbf{M} = ${texNumber(
           trace,
           digits + 2,
-        )} = 1 + 2\\cos\\theta \\Rightarrow \\theta = ${texDegrees(Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) / DEG, digits)}`,
+        )} = 1 + 2\\cos\\theta \\Rightarrow \\theta = ${texDegrees(Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) / DEG, digits)} \\end{gathered}`,
         { display: true },
       );
       const q = derived.quat;
       const face = quatRotate(q, [0, 0, 1]);
       renderMath(
         quat.math,
-        `q = \\left(\\cos\\tfrac{\\psi}{2},\\ \\sin\\tfrac{\\psi}{2}\\,\\mathbf{u}\\right) = ${texTuple(q, digits)};\\quad q\\,(0, 0, 0, 1)\\,q^{*} = \\left(0,\\ ${face.map((x) => texNumber(x, digits)).join(',\\ ')}\\right)`,
+        `\\begin{gathered} q = \\left(\\cos\\tfrac{\\psi}{2},\\ \\sin\\tfrac{\\psi}{2}\\,\\mathbf{u}\\right) = ${texTuple(q, digits)} \\\\ q\\,(0, 0, 0, 1)\\,q^{*} = \\left(0,\\ ${face.map((x) => texNumber(x, digits)).join(',\\ ')}\\right) \\end{gathered}`,
         { display: true },
       );
     },
