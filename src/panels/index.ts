@@ -7,6 +7,7 @@ import { h } from './panel';
 import { createRotationPanel } from './rotation/rotationPanel';
 import { createGimbalPanel } from './gimbal/gimbalPanel';
 import { createComposePanel } from './compose/composePanel';
+import { createAiryPanel } from './airy/airyPanel';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -43,5 +44,5 @@ export const PANELS: Readonly<Record<PanelName, PanelFactory>> = {
   compose: createComposePanel,
   scene: notYet('The 3-D scene (§2, Fig 5)'),
   picture: notYet('The picture plane (§2, §4)'),
-  airy: notYet('Airy’s balance of errors (§4)'),
+  airy: createAiryPanel,
 };

@@ -27,11 +27,21 @@ export interface Derived {
   readonly misrepresentation: number;
 }
 
-/** The perturbation h(θ) = a·sin(nπθ/θmax) of the `perturb` key (θ in radians). */
+/**
+ * The perturbation h(θ) of the `perturb` key (θ in radians): a·sin(nπθ/θmax), or with
+ * `perturbShape: 'bump'` the bump a·16(θ/θmax)²(1 − θ/θmax)², which peaks at a mid-way. Both
+ * vanish at 0 and at θmax.
+ */
 export function perturbation(state: LabState): ((theta: number) => number) | undefined {
   const [a, n] = state.perturb;
   if (a === 0) return undefined;
   const tm = state.thetaMax * DEG;
+  if (state.perturbShape === 'bump') {
+    return (t) => {
+      const x = t / tm;
+      return a * 16 * x * x * (1 - x) * (1 - x);
+    };
+  }
   return (t) => a * Math.sin((n * Math.PI * t) / tm);
 }
 

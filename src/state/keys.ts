@@ -10,6 +10,8 @@ import { EULER_ORDERS } from '../core';
 export type Mode = 'euler' | 'axis' | 'quat';
 export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';
 export type ProjectionName = 'linear' | 'airy';
+/** The family of Airy perturbations: a·sin(nπθ/θmax), or a bump a·16(θ/θmax)²(1 − θ/θmax)². */
+export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
 
 /** The state of a panel group. Angles in degrees. */
@@ -31,6 +33,8 @@ export interface LabState {
   readonly fov: number;
   readonly thetaMax: number;
   readonly perturb: readonly [number, number];
+  /** The family of the perturbation (an addition to the contract's keys). */
+  readonly perturbShape: PerturbShape;
   /** Compose panel (Fig 18, App 2): the first turn as polar angle θ, azimuth φ of its axis, and its angle. */
   readonly p: Triple;
   /** Compose panel: the second turn, as for `p`. */
@@ -63,6 +67,7 @@ const DEFAULTS: LabState = {
   fov: 90,
   thetaMax: 90,
   perturb: [0, 1],
+  perturbShape: 'sine',
   p: [30, 60, 140],
   q: [70, 80, 70],
 };
@@ -193,6 +198,7 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
       fail('perturb', 'expected a whole number n from 1 to 50', v);
     return [a, n] as const;
   },
+  perturbShape: (v) => choice('perturbShape', v, ['sine', 'bump'] as const),
   p: (v) => turn('p', v),
   q: (v) => turn('q', v),
 };

@@ -1,0 +1,475 @@
+/**
+ * The `airy` panel (§4): why Airy's projection looks as it does and how good it is. Plots of
+ * r(θ) (Fig 22 left) against linear perspective's tan θ and the equidistant θ; Q(θ)·sin θ
+ * (Fig 22 right); the area and shape errors ε_A, ε_D (Eq 22). Table 2 live, with a perturbation
+ * the learner shapes; Airy's balance radius and the free edge (notes 7, 8); Tissot indicatrices.
+ */
+import type { Vec3 } from '../../core';
+import {
+  airyErrors,
+  airyInverse,
+  airyMisrepresentation,
+  airyRadius,
+  projectAiry,
+  projectLinear,
+} from '../../core';
+import type { LabState, PerturbShape } from '../../state';
+import { misrepresentationOf, perturbation } from '../../state';
+import { LinePlot, sample } from '../../render/plot';
+import { renderMath } from '../../render/katex';
+import { textNumber } from '../../render/tex';
+import { attempt, numberField, selectField } from '../controls';
+import type { Panel, PanelContext } from '../panel';
+import { h } from '../panel';
+
+const DEG = Math.PI / 180;
+const C = { airy: '#2f6fd6', general: '#1e8449', tan: '#d1432f', equi: '#8a8a8a', h: '#9c1a8a' };
+
+/** Table 2 of the article: θmax (degrees), perturbation (a, n, with n as in the `perturb` key), printed value. */
+export const TABLE2: readonly {
+  readonly label: string;
+  readonly thetaMax: number;
+  readonly perturb: readonly [number, number];
+  readonly printed: string;
+}[] = [
+  { label: 'h = 0, θmax = 1', thetaMax: 180 / Math.PI, perturb: [0, 1], printed: '0.007260' },
+  { label: 'h = 0, θmax = π/2', thetaMax: 90, perturb: [0, 2], printed: '0.13325' },
+  { label: 'h = 0, θmax = 3π/4', thetaMax: 135, perturb: [0, 3], printed: '3.0601' },
+  { label: '−0.005 sin πθ', thetaMax: 180 / Math.PI, perturb: [-0.005, 1], printed: '0.007347' },
+  { label: '+0.01 sin πθ', thetaMax: 180 / Math.PI, perturb: [0.01, 1], printed: '0.007608' },
+  { label: '−0.002 sin 4θ', thetaMax: 90, perturb: [-0.002, 2], printed: '0.13329' },
+  { label: '+0.005 sin 4θ', thetaMax: 90, perturb: [0.005, 2], printed: '0.13349' },
+  { label: '−0.01 sin 4θ, 3π/4', thetaMax: 135, perturb: [-0.01, 3], printed: '3.0617' },
+  { label: '+0.01 sin 4θ, 3π/4', thetaMax: 135, perturb: [0.01, 3], printed: '3.0617' },
+];
+
+/** Significant digits as printed in Table 2 (the printed string's own precision). */
+function likePrinted(value: number, printed: string): string {
+  const digits = printed.replace(/^0\.0*/, '').replace('.', '').length;
+  return value.toPrecision(digits);
+}
+
+export function createAiryPanel({ store, container, report }: PanelContext): Panel {
+  const st = (): LabState => store.state;
+  const set = (input: Parameters<typeof store.setState>[0]) => store.setState(input);
+
+  const radiusPlot = new LinePlot({
+    title:
+      'r(θ): Airy (Eq 26) against linear perspective (tan θ) and the equidistant map (θ) — Fig 22, left',
+    xLabel: 'θ (radians)',
+    yLabel: 'r',
+    xDomain: [0, 2.7],
+    yDomain: [0, 4],
+  });
+  const qPlot = new LinePlot({
+    title: 'Q(θ)·sin θ, the misrepresentation density (Eq 23, 24) — Fig 22, right',
+    xLabel: 'θ (radians)',
+    yLabel: 'Q sin θ',
+    xDomain: [0, 2.4],
+    yDomain: [0, 3],
+  });
+  const errorPlot = new LinePlot({
+    title: 'The two local errors (Eq 22): area ε_A and shape ε_D',
+    xLabel: 'θ (radians)',
+    yLabel: 'error',
+    xDomain: [0, 2.4],
+    yDomain: [-0.6, 1.2],
+  });
+  const hPlot = new LinePlot({
+    title: 'The perturbation h(θ) added to r(θ): drag on the plot to shape it',
+    xLabel: 'θ (radians)',
+    yLabel: 'h',
+    xDomain: [0, 1],
+    yDomain: [-0.05, 0.05],
+    height: 220,
+  });
+  const iPlot = new LinePlot({
+    title: 'The integral against the amplitude a of h: its minimum is at a = 0',
+    xLabel: 'a',
+    yLabel: '∫ Q sin θ dθ',
+    xDomain: [-0.05, 0.05],
+    yDomain: [0, 1],
+    height: 220,
+  });
+
+  const thetaMaxField = numberField({
+    label: 'θmax',
+    name: 'thetaMax',
+    get: () => st().thetaMax,
+    set: (x) => set({ thetaMax: x }),
+    slider: { min: 1, max: 179, step: 0.5 },
+    unit: '°',
+  });
+  const balanceField = numberField({
+    label: 'balance radius β',
+    name: 'balance',
+    get: () => st().balance,
+    set: (x) => set({ balance: x }),
+    slider: { min: 0, max: 179, step: 0.5 },
+    unit: '°',
+  });
+  const ampField = numberField({
+    label: 'amplitude a',
+    name: 'perturb-a',
+    get: () => st().perturb[0],
+    set: (x) => set({ perturb: `${x},${st().perturb[1]}` }),
+    slider: { min: -0.05, max: 0.05, step: 0.0005 },
+  });
+  const nField = numberField({
+    label: 'n (sin nπθ/θmax)',
+    name: 'perturb-n',
+    get: () => st().perturb[1],
+    set: (x) => set({ perturb: `${st().perturb[0]},${x}` }),
+    slider: { min: 1, max: 8, step: 1 },
+  });
+  const shapeField = selectField<PerturbShape>({
+    label: 'h(θ)',
+    name: 'perturbShape',
+    options: [
+      ['sine', 'a·sin(nπθ/θmax)'],
+      ['bump', 'a bump: a·16x²(1−x)², x = θ/θmax'],
+    ],
+    get: () => st().perturbShape,
+    set: (perturbShape) => set({ perturbShape }),
+    report,
+  });
+
+  const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
+  const rows = h('tbody');
+  const table = h(
+    'table',
+    { class: 'table2', 'data-readout': 'table2' },
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', {}, 'Table 2 row'),
+        h('th', {}, 'printed'),
+        h('th', {}, 'computed now'),
+        h('th', {}, ''),
+      ),
+    ),
+    rows,
+  );
+  for (const row of TABLE2) {
+    const value = airyMisrepresentation(row.thetaMax * DEG, {
+      ...(row.perturb[0]
+        ? {
+            perturbation: (t: number) =>
+              row.perturb[0] * Math.sin((row.perturb[1] * Math.PI * t) / (row.thetaMax * DEG)),
+          }
+        : {}),
+    });
+    const button = h('button', { type: 'button', 'data-table2': row.label }, 'show');
+    button.addEventListener('click', () =>
+      attempt(
+        () =>
+          set({
+            thetaMax: row.thetaMax,
+            perturb: row.perturb as [number, number],
+            perturbShape: 'sine',
+            balance: 0,
+          }),
+        report,
+      ),
+    );
+    rows.append(
+      h(
+        'tr',
+        {},
+        h('td', {}, row.label),
+        h('td', {}, row.printed),
+        h('td', { 'data-computed': row.label }, likePrinted(value, row.printed)),
+        h('td', {}, button),
+      ),
+    );
+  }
+
+  const free = h('div', { class: 'free-edge', 'data-readout': 'free-edge' });
+  const freeButton = h(
+    'button',
+    { type: 'button', 'data-action': 'balance-thetamax' },
+    'Balance over the whole map: β = θmax',
+  );
+  freeButton.addEventListener('click', () =>
+    attempt(
+      () => set({ balance: Math.min(179, st().thetaMax), perturb: [0, st().perturb[1]] }),
+      report,
+    ),
+  );
+  const eq26Button = h('button', { type: 'button', 'data-action': 'balance-zero' }, 'Eq 26: β = 0');
+  eq26Button.addEventListener('click', () => attempt(() => set({ balance: 0 }), report));
+  const scale = h('div', { class: 'math', 'data-readout': 'scale' });
+
+  const tissotLinear = h('div', { class: 'tissot', 'data-readout': 'tissot-linear' });
+  const tissotAiry = h('div', { class: 'tissot', 'data-readout': 'tissot-airy' });
+
+  const root = h(
+    'div',
+    { class: 'panel airy-panel' },
+    h('header', { class: 'panel-head' }, h('h2', {}, 'Airy’s balance of errors (§4)')),
+    h(
+      'p',
+      { class: 'lead' },
+      'A wide view is a map of the sphere of directions around the eye. Linear perspective maps the angle θ from the line of sight to r = tan θ, which runs off to infinity at 90°. Airy chose r(θ) to make the summed squares of the area and shape errors as small as possible (Eq 22–26).',
+    ),
+    h('div', { class: 'plots' }, radiusPlot.element, qPlot.element, errorPlot.element),
+    h('div', { class: 'math', 'data-readout': 'eq26' }),
+    h('section', { class: 'readout' }, h('h3', {}, 'The scale at the centre (note 8)'), scale),
+    h(
+      'section',
+      { class: 'table-section' },
+      h('h3', {}, 'Table 2, live: the misrepresentation ∫₀^θmax Q sin θ dθ (Eq 24 without its 2π)'),
+      h(
+        'div',
+        { class: 'controls two' },
+        h(
+          'div',
+          {},
+          thetaMaxField.element,
+          balanceField.element,
+          h('div', { class: 'buttons' }, eq26Button, freeButton),
+        ),
+        h('div', {}, shapeField.element, ampField.element, nField.element),
+      ),
+      integral,
+      h('div', { class: 'plots' }, hPlot.element, iPlot.element),
+      table,
+    ),
+    h('section', { class: 'readout' }, h('h3', {}, 'A map whose edge is free (note 7)'), free),
+    h(
+      'section',
+      { class: 'readout' },
+      h('h3', {}, 'Distortion on the picture: Tissot indicatrices, linear (left) and Airy (right)'),
+      h(
+        'p',
+        { class: 'hint' },
+        'Small circles of equal angular size on the sphere of directions, drawn through each projection, out to half the field of view. Linear perspective stretches them radially towards its edge; Airy keeps them rounder and more even.',
+      ),
+      h('div', { class: 'tissots' }, tissotLinear, tissotAiry),
+    ),
+  );
+  container.append(root);
+  renderMath(
+    root.querySelector('[data-readout="eq26"]') as HTMLElement,
+    String.raw`r(\theta) = \tan\tfrac{\theta}{2} - \frac{2\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} \quad\text{(Eq 26)},\qquad r_\beta(\theta) = -2\left[\frac{\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} + \tan\tfrac{\theta}{2}\,\frac{\ln\cos\frac{\beta}{2}}{\tan^2\frac{\beta}{2}}\right] \quad\text{(Airy 1861)}`,
+    { display: true },
+  );
+
+  // Drag on the h plot to set the amplitude a (the value of h where it is largest).
+  let dragging = false;
+  const shapeAt = (theta: number): number => {
+    const s = st();
+    const unit = perturbation({ ...s, perturb: [1, s.perturb[1]] })!;
+    return unit(theta);
+  };
+  const onDrag = (e: PointerEvent): void => {
+    const [thetaPlot, y] = hPlot.dataAt(e);
+    const tm = st().thetaMax * DEG;
+    const theta = Math.max(1e-3, Math.min(tm - 1e-3, thetaPlot));
+    const u = shapeAt(theta);
+    if (Math.abs(u) < 0.2) return; // too near a zero of h to read an amplitude
+    const a = Math.max(-0.05, Math.min(0.05, y / u));
+    attempt(() => set({ perturb: [Number(a.toFixed(5)), st().perturb[1]] }), report);
+  };
+  hPlot.svg.addEventListener('pointerdown', (e) => {
+    dragging = true;
+    hPlot.svg.setPointerCapture(e.pointerId);
+    onDrag(e);
+  });
+  hPlot.svg.addEventListener('pointermove', (e) => dragging && onDrag(e));
+  hPlot.svg.addEventListener('pointerup', () => (dragging = false));
+  hPlot.svg.style.touchAction = 'none';
+  hPlot.svg.style.cursor = 'ns-resize';
+
+  let curveKey = '';
+  let curve: [number, number][] = [];
+
+  const fields = [thetaMaxField, balanceField, ampField, nField, shapeField];
+  return {
+    update() {
+      const s = st();
+      fields.forEach((f) => f.update());
+      nField.element.hidden = s.perturbShape === 'bump';
+      const beta = s.balance * DEG;
+      const tm = s.thetaMax * DEG;
+
+      radiusPlot.draw(
+        [
+          { name: 'Airy, Eq 26', color: C.airy, points: sample((t) => airyRadius(t), 0, 2.7) },
+          ...(s.balance > 0
+            ? [
+                {
+                  name: `Airy, β = ${textNumber(s.balance, 1)}°`,
+                  color: C.general,
+                  points: sample((t) => airyRadius(t, beta), 0, 2.7),
+                },
+              ]
+            : []),
+          {
+            name: 'linear: tan θ',
+            color: C.tan,
+            dash: '6 4',
+            points: sample((t) => (t < Math.PI / 2 - 0.02 ? Math.tan(t) : NaN), 0, 2.7),
+          },
+          { name: 'equidistant: θ', color: C.equi, dash: '2 4', points: sample((t) => t, 0, 2.7) },
+        ],
+        [
+          { x: 1, y: airyRadius(1), label: `r(1) = ${airyRadius(1).toFixed(4)}`, color: C.airy },
+          {
+            x: airyInverse(1),
+            y: 1,
+            label: `r = 1 at θ = ${airyInverse(1).toFixed(4)}`,
+            color: C.airy,
+            below: true,
+          },
+        ],
+      );
+      const qs = (b: number) =>
+        sample((t) => (t <= 0 ? 0 : airyErrors(t, b).q * Math.sin(t)), 0, Math.min(2.4, tm));
+      qPlot.setDomains(
+        [0, Math.max(0.2, Math.min(2.4, tm))],
+        [0, Math.max(0.01, Math.max(...qs(0).map((p) => p[1])) * 1.1)],
+      );
+      qPlot.draw([
+        { name: 'Eq 26', color: C.airy, points: qs(0) },
+        ...(s.balance > 0
+          ? [{ name: `β = ${textNumber(s.balance, 1)}°`, color: C.general, points: qs(beta) }]
+          : []),
+      ]);
+      const errs = (b: number, key: 'area' | 'shape') =>
+        sample((t) => (t <= 0 ? 0 : airyErrors(t, b)[key]), 0, Math.min(2.4, tm));
+      errorPlot.setDomains([0, Math.max(0.2, Math.min(2.4, tm))], [-0.6, 1.2]);
+      errorPlot.draw([
+        { name: 'ε_A (area), Eq 26', color: C.airy, points: errs(0, 'area') },
+        { name: 'ε_D (shape), Eq 26', color: C.airy, dash: '6 4', points: errs(0, 'shape') },
+        ...(s.balance > 0
+          ? [
+              {
+                name: `ε_A, β = ${textNumber(s.balance, 1)}°`,
+                color: C.general,
+                points: errs(beta, 'area'),
+              },
+              {
+                name: `ε_D, β = ${textNumber(s.balance, 1)}°`,
+                color: C.general,
+                dash: '6 4',
+                points: errs(beta, 'shape'),
+              },
+            ]
+          : []),
+      ]);
+
+      // Table 2 for the current state.
+      const value = store.derived.misrepresentation;
+      const base = misrepresentationOf({ ...s, perturb: [0, s.perturb[1]] });
+      const eq26 = misrepresentationOf({ ...s, balance: 0, perturb: [0, 1] });
+      renderMath(
+        integral,
+        String.raw`\int_0^{${textNumber(s.thetaMax, 2)}^\circ} Q(\theta)\sin\theta\,d\theta = ${value.toPrecision(6)}\quad\text{with } h = 0\!: ${base.toPrecision(6)}\quad(\text{difference } ${value === base ? '0' : (value - base >= 0 ? '+' : '') + (value - base).toExponential(3)})`,
+        { display: true },
+      );
+      const hf = perturbation(s);
+      hPlot.setDomains([0, tm], [-0.05, 0.05]);
+      hPlot.draw([
+        {
+          name: 'h(θ)',
+          color: C.h,
+          points: sample((t) => (hf ? hf(t) : 0), 0, tm, 120),
+          width: 2.5,
+        },
+      ]);
+      const key = `${s.thetaMax}/${s.balance}/${s.perturb[1]}/${s.perturbShape}`;
+      if (key !== curveKey) {
+        curveKey = key;
+        curve = [];
+        for (let k = -20; k <= 20; k++) {
+          const a = (k / 20) * 0.05;
+          curve.push([a, misrepresentationOf({ ...s, perturb: [a, s.perturb[1]] })]);
+        }
+      }
+      const ys = curve.map((p) => p[1]);
+      const lo = Math.min(...ys);
+      const hi = Math.max(...ys);
+      iPlot.setDomains([-0.05, 0.05], [lo - (hi - lo) * 0.05, hi + (hi - lo) * 0.1]);
+      iPlot.draw(
+        [{ name: '∫ Q sin θ dθ', color: C.h, points: curve }],
+        [{ x: s.perturb[0], y: value, label: `a = ${s.perturb[0]}`, color: '#111' }],
+      );
+
+      // Note 7: the free edge.
+      const balanced = misrepresentationOf({
+        ...s,
+        balance: Math.min(179.9, s.thetaMax),
+        perturb: [0, 1],
+      });
+      free.textContent = `For θmax = ${textNumber(s.thetaMax, 2)}°: Eq 26 gives ${eq26.toPrecision(4)}; Airy's general formula balanced over the whole map (β = θmax) gives ${balanced.toPrecision(4)} — ${(eq26 / balanced).toFixed(1)} times less misrepresentation. The article conjectures that Eq 26 is best for every θmax; that holds only if the map's edge is held fixed. Table 2's perturbations all vanish at θmax, so they test exactly that fixed-edge stationarity, which Eq 26 passes. A map's edge is free: let h(θmax) ≠ 0 and Eq 26 can be beaten, by Airy's own 1861 formula with β = θmax (note 7; at 1, π/2, 3π/4 the factors are 2.8, 3.4, 6.9).`;
+
+      renderMath(
+        scale,
+        String.raw`r(\theta) = \theta + \tfrac{\theta^3}{48} + \tfrac{\theta^5}{320} + \cdots \Rightarrow r'(0) = 1;\quad r(1) = ${airyRadius(1).toFixed(4)},\ r = 1 \text{ at } \theta = ${airyInverse(1).toFixed(4)}`,
+        { display: true },
+      );
+      scale.title =
+        'The scale is exactly 1 at the centre; r runs ahead of θ away from it, as a map that must shrink areas less towards its edge should. There is no discrepancy to account for (note 8).';
+
+      drawTissot(tissotLinear, 'linear', s);
+      drawTissot(tissotAiry, 'airy', s);
+    },
+    destroy() {
+      root.remove();
+    },
+  };
+}
+
+/** Draws Tissot indicatrices through one projection: small circles of angular radius 4°. */
+function drawTissot(target: HTMLElement, kind: 'linear' | 'airy', s: LabState): void {
+  const half = Math.min(s.fov / 2, 179) * DEG;
+  const limit = kind === 'linear' ? Math.min(half, 75 * DEG) : half;
+  const radius = 4 * DEG;
+  const beta = s.balance * DEG;
+  const project = (v: Vec3): [number, number] | null =>
+    kind === 'linear' ? projectLinear(v) : projectAiry(v, beta);
+  const rMax =
+    kind === 'linear' ? Math.tan(limit) : airyRadius(Math.min(limit, Math.PI - 1e-3), beta);
+  const size = 240;
+  const k = (size / 2 - 8) / Math.max(rMax, 1e-6);
+  const parts: string[] = [];
+  const dir = (theta: number, phi: number): Vec3 => [
+    Math.sin(theta) * Math.cos(phi),
+    Math.sin(theta) * Math.sin(phi),
+    Math.cos(theta),
+  ];
+  for (let theta = 0; theta <= limit + 1e-9; theta += 15 * DEG) {
+    const phis = theta === 0 ? [0] : Array.from({ length: 12 }, (_, i) => (i * Math.PI) / 6);
+    for (const phi of phis) {
+      const c = dir(theta, phi);
+      // Two directions perpendicular to c, to trace a small circle around it.
+      const e1: Vec3 =
+        theta === 0
+          ? [1, 0, 0]
+          : [Math.cos(theta) * Math.cos(phi), Math.cos(theta) * Math.sin(phi), -Math.sin(theta)];
+      const e2: Vec3 = [-Math.sin(phi), Math.cos(phi), 0];
+      const pts: string[] = [];
+      for (let i = 0; i <= 32; i++) {
+        const a = (i / 32) * 2 * Math.PI;
+        const v: Vec3 = [0, 1, 2].map(
+          (j) =>
+            Math.cos(radius) * c[j]! +
+            Math.sin(radius) * (Math.cos(a) * e1[j]! + Math.sin(a) * e2[j]!),
+        ) as unknown as Vec3;
+        const p = project(v);
+        if (!p) break;
+        pts.push(`${(size / 2 + p[0] * k).toFixed(1)},${(size / 2 - p[1] * k).toFixed(1)}`);
+      }
+      if (pts.length > 2) parts.push(`<polygon points="${pts.join(' ')}" />`);
+    }
+  }
+  const rim =
+    kind === 'linear'
+      ? ''
+      : `<circle cx="${size / 2}" cy="${size / 2}" r="${(rMax * k).toFixed(1)}" class="rim" />`;
+  target.innerHTML = `<svg viewBox="0 0 ${size} ${size}" role="img" aria-label="Tissot indicatrices, ${kind === 'linear' ? 'linear perspective' : "Airy's projection"}">${rim}<g class="ellipses">${parts.join('')}</g></svg><p class="hint">${kind === 'linear' ? `linear, out to ${textNumber(limit / DEG, 0)}°` : `Airy, out to ${textNumber(limit / DEG, 0)}°`}</p>`;
+}

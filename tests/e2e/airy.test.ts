@@ -1,0 +1,154 @@
+/**
+ * The airy panel in a real browser: Table 2 and note 7 reproduced through the panel, the
+ * perturbation shaped with the mouse, and the plots drawn wide and on a phone.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launch, openPage, readoutTex, shot } from './browser';
+import { drag, labState } from './helpers';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+async function open(path: string, viewport?: { width: number; height: number }) {
+  const o = await openPage(browser, path, viewport);
+  await o.page.waitForFunction(
+    () =>
+      !!document
+        .querySelector('perspective-lab')
+        ?.shadowRoot?.querySelector('.airy-panel svg path'),
+  );
+  return o;
+}
+
+const derivedI = (page: Page) =>
+  page.evaluate(
+    () =>
+      (
+        document.querySelector('perspective-lab') as unknown as {
+          derived: { misrepresentation: number };
+        }
+      ).derived.misrepresentation,
+  );
+
+describe('Table 2 and note 7 through the panel', () => {
+  it('every row of Table 2, shown with one click, gives the printed value (W13)', async () => {
+    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const lab = page.locator('perspective-lab');
+    const rows = await lab.locator('table.table2 tbody tr').all();
+    expect(rows).toHaveLength(9);
+    for (const row of rows) {
+      const [name, printed, computed] = await row.locator('td').allTextContents();
+      expect(computed, name).toBe(printed);
+      await row.locator('button').click();
+      const value = await derivedI(page);
+      const digits = printed!.replace(/^0\.0*/, '').replace('.', '').length;
+      expect(value.toPrecision(digits), name).toBe(printed);
+      expect(await readoutTex(page, 'misrepresentation')).toContain(value.toPrecision(6));
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('note 7: balancing over the whole map gives 0.002604, 0.03909, 0.4407 (2.8×, 3.4×, 6.9× lower)', async () => {
+    const { page, context } = await open('index.html?panel=airy');
+    const lab = page.locator('perspective-lab');
+    for (const [thetaMax, value, ratio] of [
+      [180 / Math.PI, '0.002604', '2.8'],
+      [90, '0.03909', '3.4'],
+      [135, '0.4407', '6.9'],
+    ] as const) {
+      await page.evaluate(
+        (t) =>
+          (
+            document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+          ).setState({ thetaMax: t, balance: 0, perturb: [0, 1] }),
+        thetaMax,
+      );
+      await lab.locator('[data-action="balance-thetamax"]').click();
+      expect((await labState(page)).balance).toBeCloseTo(thetaMax, 9);
+      expect((await derivedI(page)).toPrecision(4)).toBe(value);
+      expect(await lab.locator('[data-readout="free-edge"]').textContent()).toContain(
+        `${ratio} times less`,
+      );
+    }
+    await context.close();
+  });
+});
+
+describe('shaping the perturbation', () => {
+  it('dragging on the h plot changes the integral, which never falls below h = 0', async () => {
+    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const lab = page.locator('perspective-lab');
+    const svg = lab.locator('figure.plot svg').nth(3); // the h(θ) plot
+    const box = (await svg.boundingBox())!;
+    const base = await derivedI(page);
+    const seen: number[] = [];
+    for (const [fx, fy] of [
+      [0.25, 0.3],
+      [0.5, 0.7],
+      [0.75, 0.45],
+      [0.3, 0.55],
+    ] as const) {
+      await drag(
+        page,
+        [box.x + box.width * 0.5, box.y + box.height * 0.5],
+        [box.x + box.width * fx, box.y + box.height * fy],
+        6,
+      );
+      const s = await labState(page);
+      const value = await derivedI(page);
+      seen.push(value);
+      if (s.perturb[0] !== 0) expect(value).toBeGreaterThan(base);
+      expect(value).toBeGreaterThanOrEqual(base * (1 - 1e-12));
+    }
+    expect(new Set(seen.map((v) => v.toPrecision(8))).size).toBeGreaterThan(1);
+    // The bump family too.
+    await lab.locator('[data-field="perturbShape"]').selectOption('bump');
+    await drag(
+      page,
+      [box.x + box.width * 0.5, box.y + box.height * 0.5],
+      [box.x + box.width * 0.5, box.y + box.height * 0.2],
+      6,
+    );
+    expect((await labState(page)).perturb[0]).not.toBe(0);
+    expect(await derivedI(page)).toBeGreaterThan(base);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('plots', () => {
+  it('render at wide and phone sizes', async () => {
+    for (const [name, viewport] of [
+      ['wide', { width: 1280, height: 900 }],
+      ['phone', { width: 390, height: 844 }],
+    ] as const) {
+      const { page, context } = await open(
+        'index.html?panel=airy&preset=table2&balance=60',
+        viewport,
+      );
+      const lab = page.locator('perspective-lab');
+      const paths = await lab
+        .locator('figure.plot svg path[data-series]')
+        .evaluateAll((ps) => ps.map((p) => (p.getAttribute('d') ?? '').length));
+      expect(paths.length).toBeGreaterThanOrEqual(8);
+      for (const len of paths) expect(len).toBeGreaterThan(20);
+      const first = lab.locator('figure.plot svg').first();
+      const b = (await first.boundingBox())!;
+      expect(b.width).toBeGreaterThan(250);
+      expect(await lab.locator('.tissot polygon').count()).toBeGreaterThan(30);
+      const overflow = await page.evaluate(
+        () => document.documentElement.scrollWidth - window.innerWidth,
+      );
+      expect(overflow).toBeLessThanOrEqual(0);
+      await page.screenshot({ path: shot(`airy-${name}`), fullPage: true });
+      await context.close();
+    }
+  });
+});
