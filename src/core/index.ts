@@ -41,9 +41,15 @@ export {
   wrapAngle,
 } from './euler';
 export type { Box } from './scenes';
-export { figure6Boxes } from './scenes';
+export type { Polyline, SceneCircle } from './scenes';
+export { archesScene, circlePoints, figure6Boxes, tOutlinePoints, wheelScene } from './scenes';
 export { rotationsFromDirectionCosines } from './directionCosines';
 export { gimbalLostAxis } from './gimbal';
+export { directionFromViewer, directionToViewer, toViewer } from './viewer';
+export type { PictureProjection, Projector } from './picture';
+export { projectPolyline, projector } from './picture';
+export type { ConicImage, ConicKind } from './conic';
+export { axleAngle, conicImage } from './conic';
 export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';
 export {
   quatConjugate,

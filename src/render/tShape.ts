@@ -3,31 +3,14 @@
  * at the identity, stem along +y, crossbar above the middle, foot curling towards +x. Front and
  * back faces have different colours, so each of the 24 axis-aligned orientations looks different.
  */
-import { ExtrudeGeometry, Group, Mesh, MeshStandardMaterial, Shape } from 'three';
+import { ExtrudeGeometry, Group, Mesh, MeshStandardMaterial, Shape, Vector2 } from 'three';
+import { tOutlinePoints } from '../core';
 
 export const T_COLORS = { front: '#f08a24', back: '#6a4fc2', side: '#e9e4d8' } as const;
 
-/** The outline of the t (counter-clockwise), about 2 units tall, centred near the origin. */
+/** The outline of the t as a three.js shape, from the core's outline (one source for both). */
 export function tOutline(): Shape {
-  const s = new Shape();
-  s.moveTo(-0.16, 1.0);
-  s.lineTo(-0.16, 0.6);
-  s.lineTo(-0.46, 0.6);
-  s.lineTo(-0.46, 0.34);
-  s.lineTo(-0.16, 0.34);
-  s.lineTo(-0.16, -0.36);
-  s.quadraticCurveTo(-0.16, -0.82, 0.26, -0.82); // the foot, outside
-  s.quadraticCurveTo(0.52, -0.82, 0.62, -0.56);
-  s.lineTo(0.42, -0.5); // its tip
-  s.quadraticCurveTo(0.36, -0.56, 0.26, -0.56); // the foot, inside
-  s.quadraticCurveTo(0.16, -0.56, 0.16, -0.3);
-  s.lineTo(0.16, 0.34);
-  s.lineTo(0.5, 0.34);
-  s.lineTo(0.5, 0.6);
-  s.lineTo(0.16, 0.6);
-  s.lineTo(0.16, 0.95);
-  s.closePath();
-  return s;
+  return new Shape(tOutlinePoints().map(([x, y]) => new Vector2(x, y)));
 }
 
 /** The extruded t, centred on z = 0, with materials [back, front, side]. */

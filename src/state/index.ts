@@ -6,3 +6,4 @@ export * from './url';
 export * from './derived';
 export { rotationOf, reconcile } from './rotation';
 export * from './continuity';
+export * from './world';

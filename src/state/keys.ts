@@ -33,6 +33,8 @@ export interface LabState {
   readonly fov: number;
   readonly thetaMax: number;
   readonly perturb: readonly [number, number];
+  /** The wheel of the `wheels` scene (an addition): centre x, y, z, axle yaw and tilt in degrees. */
+  readonly wheel: readonly [number, number, number, number, number];
   /** The family of the perturbation (an addition to the contract's keys). */
   readonly perturbShape: PerturbShape;
   /** Compose panel (Fig 18, App 2): the first turn as polar angle θ, azimuth φ of its axis, and its angle. */
@@ -68,6 +70,7 @@ const DEFAULTS: LabState = {
   thetaMax: 90,
   perturb: [0, 1],
   perturbShape: 'sine',
+  wheel: [0, -1, 4, 35, 0],
   p: [30, 60, 140],
   q: [70, 80, 70],
 };
@@ -199,6 +202,11 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
     return [a, n] as const;
   },
   perturbShape: (v) => choice('perturbShape', v, ['sine', 'bump'] as const),
+  wheel: (v) => {
+    const w = numbers('wheel', v, 5) as [number, number, number, number, number];
+    if (Math.abs(w[4]) > 90) fail('wheel', 'expected the tilt (fifth number) from −90 to 90', v);
+    return w;
+  },
   p: (v) => turn('p', v),
   q: (v) => turn('q', v),
 };

@@ -131,8 +131,30 @@ export class LabStore {
     return () => this.#listeners.delete(listener);
   }
 
+  #hover: string | null = null;
+  readonly #hoverListeners = new Set<(id: string | null) => void>();
+
+  /**
+   * What the learner points at (a corner of Table 1, say), shared by the panels of the group so
+   * that it is highlighted in all of them. Transient: not part of the state or the URL.
+   */
+  get hover(): string | null {
+    return this.#hover;
+  }
+
+  setHover(id: string | null): void {
+    if (id === this.#hover) return;
+    this.#hover = id;
+    for (const fn of [...this.#hoverListeners]) fn(id);
+  }
+
+  onHover(fn: (id: string | null) => void): () => void {
+    this.#hoverListeners.add(fn);
+    return () => this.#hoverListeners.delete(fn);
+  }
+
   /** How many listeners are attached (for leak tests). */
   get listenerCount(): number {
-    return this.#listeners.size;
+    return this.#listeners.size + this.#hoverListeners.size;
   }
 }

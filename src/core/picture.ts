@@ -1,0 +1,107 @@
+/**
+ * Drawing the picture (§2, §4): the polylines of a scene projected through linear perspective
+ * (straight edges stay straight, clipped at a near plane) or Airy's projection (straight edges
+ * become curves, subdivided adaptively until the chord is within a tolerance of the curve).
+ */
+import type { Vec2, Vec3 } from './types';
+import { projectAiryUnchecked, balanceCoefficient } from './airy';
+
+export type PictureProjection = 'linear' | 'airy';
+
+/** Projects a point of the viewer's frame, or null where it has no image. */
+export type Projector = (p: Vec3) => Vec2 | null;
+
+/** The projector for a projection: linear on the plane z = d, or Airy with balance radius β (radians). */
+export function projector(kind: PictureProjection, d = 1, balanceRadius = 0): Projector {
+  if (kind === 'linear') return (p) => (p[2] > 0 ? [(p[0] * d) / p[2], (p[1] * d) / p[2]] : null);
+  const c = balanceCoefficient(balanceRadius);
+  return (p) => {
+    const q = projectAiryUnchecked(p, c);
+    return q ? [q[0] * d, q[1] * d] : null;
+  };
+}
+
+const mid = (a: Vec3, b: Vec3): Vec3 => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
+
+/**
+ * The images of a polyline (points in the viewer's frame) as 2-D polylines, broken where the
+ * line leaves the picture (behind the eye). `tolerance` is in picture units: for Airy, segments
+ * are split until the image of each midpoint is within it of the chord (at most 2¹² pieces a
+ * segment). For linear perspective, segments are clipped at z = near.
+ */
+export function projectPolyline(
+  points: readonly Vec3[],
+  kind: PictureProjection,
+  project: Projector,
+  tolerance: number,
+  near = 1e-3,
+): Vec2[][] {
+  const out: Vec2[][] = [];
+  let current: Vec2[] = [];
+  const flush = (): void => {
+    if (current.length > 1) out.push(current);
+    current = [];
+  };
+  const push = (p: Vec2): void => {
+    const last = current[current.length - 1];
+    if (!last || last[0] !== p[0] || last[1] !== p[1]) current.push(p);
+  };
+  for (let i = 0; i + 1 < points.length; i++) {
+    let a = points[i]!;
+    let b = points[i + 1]!;
+    if (kind === 'linear') {
+      if (a[2] < near && b[2] < near) {
+        flush();
+        continue;
+      }
+      const clip = (p: Vec3, q: Vec3): Vec3 => {
+        const t = (near - p[2]) / (q[2] - p[2]);
+        return [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), near];
+      };
+      if (a[2] < near) {
+        flush();
+        a = clip(a, b);
+      }
+      const endsVisible = b[2] >= near;
+      if (!endsVisible) b = clip(a, b);
+      push(project(a)!);
+      push(project(b)!);
+      if (!endsVisible) flush();
+      continue;
+    }
+    const pa = project(a);
+    const pb = project(b);
+    if (!pa || !pb) {
+      flush();
+      continue;
+    }
+    push(pa);
+    subdivide(a, b, pa, pb, 0);
+  }
+  flush();
+  return out;
+
+  function subdivide(a: Vec3, b: Vec3, pa: Vec2, pb: Vec2, depth: number): void {
+    const m = mid(a, b);
+    const pm = project(m);
+    if (!pm) {
+      flush();
+      return;
+    }
+    const cu = (pa[0] + pb[0]) / 2;
+    const cv = (pa[1] + pb[1]) / 2;
+    const off = Math.hypot(pm[0] - cu, pm[1] - cv);
+    if ((off <= tolerance && depth >= 1) || depth >= 12) {
+      if (depth >= 12 && off > 50 * tolerance) {
+        // A jump (the line passes close behind the eye): break the curve here.
+        flush();
+        push(pb);
+        return;
+      }
+      push(pb);
+      return;
+    }
+    subdivide(a, m, pa, pm, depth + 1);
+    subdivide(m, b, pm, pb, depth + 1);
+  }
+}

@@ -1,0 +1,220 @@
+/**
+ * The `scene` panel (§2, Fig 1, 5): the 3-D world seen from outside — the eye, the picture
+ * plane, the viewer's horizon, the scene, and Dürer's strings from Table 1's corners. Drag to
+ * orbit; drag the black eye to move the viewer (Shift: up and down), the green aim to turn and
+ * tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn
+ * and tilt, [ ] change d.
+ */
+import { Plane, Raycaster, Vector2, Vector3 } from 'three';
+import type { Vec3 } from '../../core';
+import { directionFromViewer } from '../../core';
+import type { LabState } from '../../state';
+import { worldOf } from '../../state';
+import { Disposer } from '../../render/axes';
+import { createViewerRig } from '../../render/viewerRig';
+import { View3D } from '../../render/view3d';
+import { createWorldMeshes, toThree } from '../../render/worldMeshes';
+import { attempt } from '../controls';
+import type { Panel, PanelContext } from '../panel';
+import { h } from '../panel';
+import { pictureExtent } from '../picture/picturePanel';
+
+const DEG = Math.PI / 180;
+
+export function createScenePanel({ store, container, report }: PanelContext): Panel {
+  const st = (): LabState => store.state;
+  const view = new View3D({
+    label:
+      'The scene from outside: the eye, the picture plane and the world. Drag the handles to move the viewer.',
+    cameraPosition: [11, 9, 6],
+    fov: 45,
+  });
+  view.controls.target.set(0, -0.5, -5);
+  view.controls.maxDistance = 80;
+  view.controls.update();
+  const rig = createViewerRig();
+  view.scene.add(rig.group);
+  let disposer = new Disposer();
+  let worldKey = '';
+  let worldGroup: ReturnType<typeof createWorldMeshes> | null = null;
+
+  view.beforeDraw = () => {
+    const s = st();
+    const key = `${s.scene}/${s.wheel.join(',')}/${s.scene === 't' ? store.derived.quat.join(',') : ''}`;
+    const world = worldOf(s, store.derived.quat);
+    if (key !== worldKey) {
+      worldKey = key;
+      if (worldGroup) view.scene.remove(worldGroup);
+      disposer.dispose();
+      disposer = new Disposer();
+      worldGroup = createWorldMeshes(world, s.scene, disposer);
+      view.scene.add(worldGroup);
+    }
+    const half = Math.min(pictureExtent({ ...s, projection: 'linear', d: 1 }), 3) * s.d;
+    rig.update({
+      eye: s.eye as Vec3,
+      yaw: s.yaw * DEG,
+      pitch: s.pitch * DEG,
+      d: s.d,
+      halfWidth: half,
+      strings: world.corners.map((c) => c.p),
+    });
+    if (view.canvas.dataset.wantAnchors !== undefined) {
+      // For tests and automation: where the handles are on the canvas (CSS px).
+      view.scene.updateMatrixWorld(true);
+      const at = (m: typeof rig.eyeHandle): [number, number] => {
+        const p = m.getWorldPosition(new Vector3()).project(view.camera);
+        return [
+          ((p.x + 1) / 2) * view.canvas.clientWidth,
+          ((1 - p.y) / 2) * view.canvas.clientHeight,
+        ];
+      };
+      view.canvas.dataset.handles = JSON.stringify({
+        eye: at(rig.eyeHandle),
+        aim: at(rig.aimHandle),
+        pane: at(rig.paneHandle),
+      });
+    }
+  };
+
+  // Handles.
+  const raycaster = new Raycaster();
+  type Drag = { id: number; kind: 'eye' | 'aim' | 'pane'; plane: Plane; vertical: boolean };
+  let drag: Drag | null = null;
+  const ndc = (e: PointerEvent): Vector2 => {
+    const r = view.canvas.getBoundingClientRect();
+    return new Vector2(
+      ((e.clientX - r.left) / r.width) * 2 - 1,
+      -((e.clientY - r.top) / r.height) * 2 + 1,
+    );
+  };
+  const onDown = (e: PointerEvent): void => {
+    if (e.button !== 0) return;
+    raycaster.setFromCamera(ndc(e), view.camera);
+    const hit = raycaster.intersectObjects(
+      [rig.eyeHandle, rig.aimHandle, rig.paneHandle],
+      false,
+    )[0];
+    if (!hit) return;
+    const kind = hit.object.name as Drag['kind'];
+    const s = st();
+    const eye = toThree(s.eye as Vec3);
+    const camDir = view.camera.getWorldDirection(new Vector3());
+    let plane: Plane;
+    const vertical = kind === 'eye' && e.shiftKey;
+    if (kind === 'eye' && !vertical)
+      plane = new Plane().setFromNormalAndCoplanarPoint(new Vector3(0, 1, 0), eye);
+    else plane = new Plane().setFromNormalAndCoplanarPoint(camDir.clone().negate(), hit.point);
+    view.controls.enabled = false;
+    drag = { id: e.pointerId, kind, plane, vertical };
+    view.canvas.setPointerCapture(e.pointerId);
+  };
+  const onMove = (e: PointerEvent): void => {
+    if (!drag || e.pointerId !== drag.id) return;
+    raycaster.setFromCamera(ndc(e), view.camera);
+    const p = raycaster.ray.intersectPlane(drag.plane, new Vector3());
+    if (!p) return;
+    const s = st();
+    const a: Vec3 = [p.x, p.y, -p.z]; // back to the article's frame
+    if (drag.kind === 'eye') {
+      const eye: Vec3 = drag.vertical ? [s.eye[0], a[1], s.eye[2]] : [a[0], s.eye[1], a[2]];
+      attempt(
+        () => store.setState({ eye: eye.map((x) => Number(x.toFixed(4))) as unknown as Vec3 }),
+        report,
+      );
+    } else if (drag.kind === 'aim') {
+      const v = [a[0] - s.eye[0], a[1] - s.eye[1], a[2] - s.eye[2]];
+      const yaw = Math.atan2(v[0]!, v[2]!) / DEG;
+      const pitch = Math.atan2(v[1]!, Math.hypot(v[0]!, v[2]!)) / DEG;
+      attempt(
+        () =>
+          store.setState({
+            yaw: Number(yaw.toFixed(3)),
+            pitch: Number(Math.max(-89, Math.min(89, pitch)).toFixed(3)),
+          }),
+        report,
+      );
+    } else {
+      const sight = directionFromViewer([0, 0, 1], s.yaw * DEG, s.pitch * DEG);
+      const along =
+        (a[0] - s.eye[0]) * sight[0] + (a[1] - s.eye[1]) * sight[1] + (a[2] - s.eye[2]) * sight[2];
+      attempt(
+        () => store.setState({ d: Number(Math.max(0.1, Math.min(20, along)).toFixed(4)) }),
+        report,
+      );
+    }
+  };
+  const onUp = (e: PointerEvent): void => {
+    if (!drag || e.pointerId !== drag.id) return;
+    drag = null;
+    view.controls.enabled = true;
+  };
+  view.element.addEventListener('pointerdown', onDown, { capture: true });
+  view.canvas.addEventListener('pointermove', onMove);
+  view.canvas.addEventListener('pointerup', onUp);
+  view.canvas.addEventListener('pointercancel', onUp);
+  view.canvas.addEventListener('keydown', (e) => {
+    const s = st();
+    const step = e.shiftKey ? 1 : 0.25;
+    const fwd = directionFromViewer([0, 0, 1], s.yaw * DEG, 0);
+    const right = directionFromViewer([1, 0, 0], s.yaw * DEG, 0);
+    const move = (v: Vec3, k: number) =>
+      store.setState({
+        eye: s.eye.map((x, i) => Number((x + k * v[i]!).toFixed(4))) as unknown as Vec3,
+      });
+    const actions: Record<string, () => void> = {
+      w: () => move(fwd, step),
+      s: () => move(fwd, -step),
+      a: () => move(right, -step),
+      d: () => move(right, step),
+      r: () => move([0, 1, 0], step),
+      f: () => move([0, 1, 0], -step),
+      ArrowLeft: () => store.setState({ yaw: s.yaw - 5 }),
+      ArrowRight: () => store.setState({ yaw: s.yaw + 5 }),
+      ArrowUp: () => store.setState({ pitch: Math.min(90, s.pitch + 5) }),
+      ArrowDown: () => store.setState({ pitch: Math.max(-90, s.pitch - 5) }),
+      '[': () => store.setState({ d: Math.max(0.1, Number((s.d - 0.1).toFixed(4))) }),
+      ']': () => store.setState({ d: Number((s.d + 0.1).toFixed(4)) }),
+    };
+    const act = actions[e.key.length === 1 ? e.key.toLowerCase() : e.key];
+    if (act) {
+      e.preventDefault();
+      attempt(act, report);
+    }
+  });
+
+  const readout = h('p', { class: 'hint', 'data-readout': 'viewer' });
+  const root = h(
+    'div',
+    { class: 'panel scene-panel' },
+    h(
+      'header',
+      { class: 'panel-head' },
+      h('h2', {}, 'The scene, the eye and the picture plane (§2, Fig 5)'),
+    ),
+    view.element,
+    h(
+      'p',
+      { class: 'hint' },
+      'Drag empty space to orbit. Drag the black eye to move the viewer (Shift: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
+    ),
+    readout,
+  );
+  container.append(root);
+
+  return {
+    update() {
+      const s = st();
+      readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.`;
+      view.requestDraw();
+    },
+    destroy() {
+      view.element.removeEventListener('pointerdown', onDown, { capture: true });
+      if (worldGroup) view.scene.remove(worldGroup);
+      disposer.dispose();
+      rig.dispose();
+      view.destroy();
+      root.remove();
+    },
+  };
+}

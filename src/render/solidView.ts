@@ -1,0 +1,140 @@
+/**
+ * A solid, shaded picture of the world as the eye sees it, in linear perspective or in Airy's
+ * projection, at any field of view: the world is rendered once into a cube map at the eye, then
+ * every pixel of the picture is traced back to its direction — through Eq 1 for linear
+ * perspective, through the inverse of Airy's r(θ) (Newton's method in the shader) for Airy —
+ * and looked up in the cube map.
+ */
+import {
+  CubeCamera,
+  HalfFloatType,
+  Matrix3,
+  Mesh,
+  OrthographicCamera,
+  PlaneGeometry,
+  Scene,
+  ShaderMaterial,
+  Vector3,
+  WebGLCubeRenderTarget,
+} from 'three';
+import type { Group } from 'three';
+import { getSharedRenderer } from './sharedRenderer';
+
+const vertexShader = /* glsl */ `
+varying vec2 vUv;
+void main() {
+  vUv = uv;
+  gl_Position = vec4(position.xy, 0.0, 1.0);
+}`;
+
+const fragmentShader = /* glsl */ `
+precision highp float;
+uniform samplerCube envMap;
+uniform int airy;          // 0: linear, 1: Airy
+uniform float halfWidth;   // half the picture's width, in picture units (d = 1)
+uniform float aspect;      // width / height
+uniform float c;           // Airy's balance coefficient ln cos(β/2)/tan²(β/2) (−1/2 for Eq 26)
+uniform float rMax;        // the edge of the map
+uniform mat3 viewToWorld;  // viewer frame → article frame
+varying vec2 vUv;
+
+float lnCosHalf(float t) { return log(max(cos(t * 0.5), 1e-30)); }
+float airyR(float t) {
+  if (t < 1e-3) return t * (0.5 - c) + t * t * t * (-1.0 / 48.0 - c / 12.0);
+  float T = tan(t * 0.5);
+  return -2.0 * lnCosHalf(t) / T - 2.0 * c * T;
+}
+float airyDr(float t) {
+  if (t < 1e-3) return 0.5 - c;
+  float T = tan(t * 0.5);
+  return 1.0 + (1.0 + T * T) * (lnCosHalf(t) / (T * T) - c);
+}
+
+void main() {
+  vec2 p = (vUv * 2.0 - 1.0) * vec2(halfWidth, halfWidth / aspect);
+  vec3 dir;
+  if (airy == 0) {
+    dir = normalize(vec3(p, 1.0));
+  } else {
+    float r = length(p);
+    if (r > rMax) { gl_FragColor = vec4(0.96, 0.95, 0.92, 1.0); return; }
+    // Invert r(θ): Newton's method from θ = r, kept inside (0, π).
+    float t = clamp(r, 1e-4, 3.0);
+    for (int i = 0; i < 12; i++) {
+      t = clamp(t - (airyR(t) - r) / max(airyDr(t), 1e-3), 1e-5, 3.1415);
+    }
+    float phi = atan(p.y, p.x);
+    dir = vec3(sin(t) * cos(phi), sin(t) * sin(phi), cos(t));
+  }
+  vec3 w = viewToWorld * dir;
+  gl_FragColor = textureCube(envMap, vec3(w.x, w.y, -w.z));
+}`;
+
+export interface SolidViewSettings {
+  readonly airy: boolean;
+  readonly halfWidth: number;
+  readonly balanceCoefficient: number;
+  readonly rMax: number;
+  /** Columns: the viewer's x, y, z axes in the article's frame. */
+  readonly viewToWorld: readonly number[];
+  /** The eye in the article's frame. */
+  readonly eye: readonly [number, number, number];
+}
+
+export class SolidRenderer {
+  readonly target = new WebGLCubeRenderTarget(512, { type: HalfFloatType });
+  readonly cube = new CubeCamera(0.05, 400, this.target);
+  readonly quadScene = new Scene();
+  readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  readonly material: ShaderMaterial;
+  readonly #quad: Mesh;
+
+  constructor() {
+    this.material = new ShaderMaterial({
+      vertexShader,
+      fragmentShader,
+      uniforms: {
+        envMap: { value: this.target.texture },
+        airy: { value: 0 },
+        halfWidth: { value: 1 },
+        aspect: { value: 4 / 3 },
+        c: { value: -0.5 },
+        rMax: { value: 10 },
+        viewToWorld: { value: new Matrix3() },
+      },
+      depthTest: false,
+      depthWrite: false,
+    });
+    this.#quad = new Mesh(new PlaneGeometry(2, 2), this.material);
+    this.quadScene.add(this.#quad);
+  }
+
+  /** Renders the world's cube map at the eye (once per change of world or eye). */
+  capture(world: Scene | Group, eye: readonly [number, number, number]): boolean {
+    const shared = getSharedRenderer();
+    if (!shared || shared.lost) return false;
+    this.cube.position.copy(new Vector3(eye[0], eye[1], -eye[2]));
+    this.cube.update(shared.renderer, world as Scene);
+    return true;
+  }
+
+  /** Draws the picture for these settings into a canvas. */
+  draw(canvas: HTMLCanvasElement, s: SolidViewSettings): boolean {
+    const shared = getSharedRenderer();
+    if (!shared) return false;
+    const u = this.material.uniforms;
+    u.airy!.value = s.airy ? 1 : 0;
+    u.halfWidth!.value = s.halfWidth;
+    u.aspect!.value = canvas.clientWidth / Math.max(1, canvas.clientHeight);
+    u.c!.value = s.balanceCoefficient;
+    u.rMax!.value = s.rMax;
+    (u.viewToWorld!.value as Matrix3).fromArray(s.viewToWorld as number[]);
+    return shared.draw(this.quadScene, this.camera, canvas);
+  }
+
+  dispose(): void {
+    this.target.dispose();
+    this.material.dispose();
+    this.#quad.geometry.dispose();
+  }
+}

@@ -1,0 +1,295 @@
+/**
+ * The perspective lab in a real browser: the Table 1 and Fig 7 presets show the article's
+ * figures, dragging the viewer moves the picture exactly as the core says, linear ↔ Airy keeps the
+ * state, and the solid views render and agree with the wireframe at sampled points.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import type { Vec3 } from '../../src/core';
+import { airyRadius, figure6Boxes, projectAiry, projectLinear, toViewer } from '../../src/core';
+import { launch, openPage, readoutTex, shot } from './browser';
+import { drag, labState, setLabState, waitForDraw } from './helpers';
+
+const DEG = Math.PI / 180;
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+async function open(path: string, viewport?: { width: number; height: number }) {
+  const o = await openPage(browser, path, viewport);
+  await o.page.waitForFunction(
+    () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
+  );
+  await waitForDraw(o.page);
+  return o;
+}
+
+/** Table 1's rows as shown: [label, x, y, z, u, v]. */
+async function table1(page: Page): Promise<string[][]> {
+  return page
+    .locator('perspective-lab table.table1 tr[data-corner]')
+    .evaluateAll((rows) =>
+      rows.map((r) => [...r.querySelectorAll('td')].map((td) => td.textContent ?? '')),
+    );
+}
+
+/** The centre of a corner marker in picture units, read back from the SVG. */
+async function cornerImage(page: Page, id: string): Promise<[number, number]> {
+  return page.evaluate((cid) => {
+    const root = document.querySelector('perspective-lab')!.shadowRoot!;
+    const c = root.querySelector(`.picture-svg circle[data-corner="${cid}"]`)!;
+    return [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))] as [number, number];
+  }, id);
+}
+
+describe('presets show the article’s figures (§2)', () => {
+  it('table1: Table 1 (with z = 4, note 2) and the blue box’s vanishing points (W1, W2)', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=table1');
+    const rows = await table1(page);
+    expect(rows.map((r) => r.slice(1).join(' '))).toEqual([
+      '1.000 −1.000 4.000 0.250 −0.250',
+      '1.866 −1.000 4.500 0.415 −0.222',
+      '1.366 −1.000 5.366 0.255 −0.186',
+      '0.500 −1.000 4.866 0.103 −0.206',
+    ]);
+    const vp = await readoutTex(page, 'vanishing');
+    expect(vp).toContain('blue right-hand edges: }(1.732,\\ 0.000)');
+    expect(vp).toContain('blue left-hand edges: }(-0.577,\\ 0.000)');
+    expect(vp).toContain('green left-hand edges: }(0.000,\\ 0.000)');
+    expect(vp).toMatch(/u_g = -0\.5774,\\ -d\^2\/u_b = -0\.5774/);
+    await page.screenshot({ path: shot('picture-table1'), fullPage: true });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('fig7: 3 m lower, looking up 30°: (0.381, −0.106) and the third vanishing point (0, √3) (W3)', async () => {
+    const { page, context } = await open('index.html?panel=picture&preset=fig7');
+    const rows = await table1(page);
+    expect(rows[1]!.slice(4)).toEqual(['0.381', '−0.106']);
+    expect(await readoutTex(page, 'vanishing')).toContain('blue verticals: }(0.000,\\ 1.732)');
+    await context.close();
+  });
+});
+
+describe('the viewer', () => {
+  it('dragging the aim and the eye moves the picture exactly as the core projects it', async () => {
+    const { page, context, errors } = await open('index.html?panel=lab&preset=table1');
+    const lab = page.locator('perspective-lab');
+    const canvas = lab.locator('.scene-panel canvas');
+    await canvas.scrollIntoViewIfNeeded();
+    await canvas.evaluate((c) => ((c as HTMLCanvasElement).dataset.wantAnchors = ''));
+    await setLabState(page, { d: 1.01 });
+    await setLabState(page, { d: 1 });
+    await waitForDraw(page);
+    const box = (await canvas.boundingBox())!;
+    const handles = JSON.parse((await canvas.getAttribute('data-handles'))!) as Record<
+      string,
+      [number, number]
+    >;
+    const before = await cornerImage(page, 'blue-2');
+    await drag(
+      page,
+      [box.x + handles.aim![0], box.y + handles.aim![1]],
+      [box.x + handles.aim![0] - 30, box.y + handles.aim![1] - 20],
+      8,
+    );
+    await waitForDraw(page);
+    const s1 = await labState(page);
+    expect(s1.yaw !== 0 || s1.pitch !== 0).toBe(true);
+    const handles2 = JSON.parse((await canvas.getAttribute('data-handles'))!) as Record<
+      string,
+      [number, number]
+    >;
+    await drag(
+      page,
+      [box.x + handles2.eye![0], box.y + handles2.eye![1]],
+      [box.x + handles2.eye![0] + 25, box.y + handles2.eye![1] + 10],
+      8,
+    );
+    await waitForDraw(page);
+    const s = await labState(page);
+    expect(s.eye[0] !== 0 || s.eye[2] !== 0).toBe(true);
+    expect(s.eye[1]).toBe(0); // a plain drag keeps the eye's height
+    // The corner's image in the SVG is where the core says it is.
+    const after = await cornerImage(page, 'blue-2');
+    expect(after).not.toEqual(before);
+    const corner = figure6Boxes().find((b) => b.name === 'blue')!.corners[1]!;
+    const uv = projectLinear(toViewer(corner, s.eye as Vec3, s.yaw * DEG, s.pitch * DEG), s.d)!;
+    const k = (800 / 2 - 20) / (s.d * Math.tan((Math.min(s.fov / 2, 85) * Math.PI) / 180));
+    expect(after[0]).toBeCloseTo(400 + k * uv[0], 6);
+    expect(after[1]).toBeCloseTo(300 - k * uv[1], 6);
+    // And Table 1 follows.
+    const rows = await table1(page);
+    expect(rows[1]![4]).toBe(uv[0].toFixed(3).replace('-', '−'));
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keyboard: W moves forward, arrows turn, [ ] change d', async () => {
+    const { page, context } = await open('index.html?panel=scene&preset=table1');
+    const canvas = page.locator('perspective-lab .scene-panel canvas');
+    await canvas.focus();
+    await page.keyboard.press('w');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press(']');
+    const s = await labState(page);
+    expect(s.eye[2]).toBeCloseTo(0.25, 9);
+    expect(s.yaw).toBe(5);
+    expect(s.d).toBeCloseTo(1.1, 9);
+    await context.close();
+  });
+});
+
+describe('linear and Airy', () => {
+  it('switching changes the picture and keeps the state', async () => {
+    const { page, context } = await open('index.html?panel=picture&preset=fig23&projection=linear');
+    const lab = page.locator('perspective-lab');
+    const paths = () =>
+      lab
+        .locator('.picture-svg path[data-line]')
+        .evaluateAll((ps) => ps.map((p) => p.getAttribute('d')));
+    const linear = await paths();
+    const s0 = await labState(page);
+    await lab.locator('[data-field="projection:airy"]').click();
+    const airy = await paths();
+    const s1 = await labState(page);
+    expect(s1).toEqual({ ...s0, projection: 'airy' });
+    expect(airy).not.toEqual(linear);
+    // Airy bends straight edges: its paths have many more points.
+    const count = (ds: (string | null)[]) =>
+      ds.reduce((n, d) => n + (d?.match(/L/g)?.length ?? 0), 0);
+    expect(count(airy)).toBeGreaterThan(count(linear));
+    await lab.locator('[data-field="projection:linear"]').click();
+    expect(await paths()).toEqual(linear);
+    await context.close();
+  });
+
+  it('the solid views render and agree with the wireframe at sampled points', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=120');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-field="projection:airy"]').click();
+    await page.waitForTimeout(300);
+    await waitForDraw(page);
+    const s = await labState(page);
+    const probe = async (which: 'linear' | 'airy', p: Vec3): Promise<[number, number, number]> => {
+      const canvas = lab.locator(`canvas[data-solid="${which}"]`);
+      await canvas.scrollIntoViewIfNeeded();
+      await waitForDraw(page);
+      const half =
+        which === 'linear'
+          ? Math.tan(((s.fov / 2) * Math.PI) / 180)
+          : airyRadius(((s.fov / 2) * Math.PI) / 180);
+      const uv = which === 'linear' ? projectLinear(p)! : projectAiry(p)!;
+      return canvas.evaluate(
+        (c, [u, v, hw]) => {
+          const el = c as HTMLCanvasElement;
+          const aspect = el.width / el.height;
+          const x = Math.round(((u / hw + 1) / 2) * el.width);
+          const y = Math.round(((1 - v / (hw / aspect)) / 2) * el.height);
+          const d = el.getContext('2d')!.getImageData(x, y, 1, 1).data;
+          return [d[0]!, d[1]!, d[2]!] as [number, number, number];
+        },
+        [uv[0], uv[1], half] as const,
+      );
+    };
+    const boxes = figure6Boxes();
+    const faceCentre = (name: string): Vec3 => {
+      const b = boxes.find((x) => x.name === name)!;
+      const c = b.corners;
+      // The middle of the face nearest the eye: corners 0, 1, 5, 4 (front), nudged towards the eye.
+      const m = [0, 1, 5, 4]
+        .map((i) => c[i]!)
+        .reduce((a, p) => [a[0] + p[0] / 4, a[1] + p[1] / 4, a[2] + p[2] / 4] as Vec3, [
+          0, 0, 0,
+        ] as Vec3);
+      return [m[0] * 0.995, m[1] * 0.995, m[2] * 0.995];
+    };
+    for (const which of ['linear', 'airy'] as const) {
+      const green = await probe(which, faceCentre('green'));
+      const blue = await probe(which, faceCentre('blue'));
+      const sky = await probe(which, [0, 3, 5]);
+      expect(green[1], `${which}: green box is green`).toBeGreaterThan(green[0] + 20);
+      expect(green[1]).toBeGreaterThan(green[2]);
+      expect(blue[2], `${which}: blue box is blue`).toBeGreaterThan(blue[0] + 40);
+      expect(sky[2], `${which}: sky behind`).toBeGreaterThan(200);
+    }
+    await lab.locator('section:has(canvas[data-solid])').screenshot({ path: shot('solid-views') });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('fields of view past 180° show Airy and say why linear cannot', async () => {
+    const { page, context } = await open('index.html?panel=picture&preset=fig23&fov=220');
+    const captions = await page
+      .locator('perspective-lab .solid-views figcaption')
+      .allTextContents();
+    expect(captions[0]).toMatch(/cannot show 220°/);
+    expect(captions[1]).toMatch(/Airy \(Eq 26\), 220°/);
+    await page.screenshot({ path: shot('picture-airy-220'), fullPage: true });
+    await context.close();
+  });
+});
+
+describe('Table 1, circles and wheels', () => {
+  it('pointing at a row of Table 1 highlights its corner in the picture', async () => {
+    const { page, context } = await open('index.html?panel=picture&preset=table1');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('table.table1 tr[data-corner="blue-3"]').hover();
+    expect(
+      await lab.locator('.picture-svg circle[data-corner="blue-3"]').getAttribute('class'),
+    ).toContain('hot');
+    await lab.locator('.picture-svg circle[data-corner="blue-1"]').hover();
+    expect(
+      await lab.locator('table.table1 tr[data-corner="blue-1"]').getAttribute('class'),
+    ).toContain('hot');
+    await context.close();
+  });
+
+  it('Fig 8 step by step, with the semi-axes of §2.2 (W5)', async () => {
+    const { page, context } = await open('index.html?panel=picture');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-picture-preset="Fig 8 view"]').click();
+    const circle = await readoutTex(page, 'circle');
+    // The first inlay: r = 2.5 at (0, −3, 10): a = 2.5/√(100 − 6.25), b = 7.5/93.75, c = −30/93.75.
+    expect(circle).toContain(
+      `a = \\tfrac{r d}{\\sqrt{z_0^2 - r^2}} = ${(2.5 / Math.sqrt(93.75)).toFixed(4)}`,
+    );
+    expect(circle).toContain(`b = \\tfrac{r |y_0| d}{z_0^2 - r^2} = ${(7.5 / 93.75).toFixed(4)}`);
+    for (let step = 1; step <= 5; step++) {
+      await lab.locator('[data-action="fig8-step"]').click();
+      expect(await lab.locator(`.picture-svg [data-fig8-step="${step}"]`).count()).toBe(1);
+    }
+    await context.close();
+  });
+
+  it('Wootton’s rule: exactly 90° at the centre of the picture, not to the side (W15, Fig 12, 13)', async () => {
+    const { page, context } = await open('index.html?panel=picture');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-picture-preset="Wheel (Fig 12)"]').click();
+    expect(await lab.locator('[data-readout="wootton"]').textContent()).toContain('is 90.00°');
+    await lab.locator('[data-picture-preset="Wheel to the side (Fig 13)"]').click();
+    const side = (await lab.locator('[data-readout="wootton"]').textContent())!;
+    const angle = Number(/is ([\d.]+)°/.exec(side)![1]);
+    expect(Math.abs(angle - 90)).toBeGreaterThan(1);
+    await page.screenshot({ path: shot('picture-wheel-side'), fullPage: true });
+    await context.close();
+  });
+
+  it('works on a phone', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=fig23', {
+      width: 390,
+      height: 844,
+    });
+    const overflow = await page.evaluate(
+      () => document.documentElement.scrollWidth - window.innerWidth,
+    );
+    expect(overflow).toBeLessThanOrEqual(0);
+    await page.screenshot({ path: shot('picture-phone'), fullPage: true });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
