@@ -4,6 +4,8 @@ import type { Vec3 } from '../../src/core';
 import {
   axleAngle,
   circleImage,
+  circlePoints,
+  wheelScene,
   conicImage,
   directionFromViewer,
   directionToViewer,
@@ -134,6 +136,39 @@ describe('axleAngle: Wootton’s rule (§2.3)', () => {
         },
       ),
     );
+  });
+
+  it('agrees with an independent measurement: the longest chord of the projected rim', () => {
+    for (const placement of [
+      [3, -0.5, 3.5, 35, 0],
+      [1, -0.5, 5, 35, 0],
+      [-2, 1, 6, 120, 30],
+    ] as const) {
+      const w = wheelScene(placement);
+      const c = w.circles[0]!;
+      const pts = circlePoints(c.centre, c.normal, c.radius, 0, 2 * Math.PI, 720).map((p) =>
+        projectLinear(p)!,
+      );
+      let best = 0;
+      let dir = [1, 0];
+      for (let i = 0; i < pts.length; i++)
+        for (let j = i + 1; j < pts.length; j++) {
+          const d = Math.hypot(pts[i]![0] - pts[j]![0], pts[i]![1] - pts[j]![1]);
+          if (d > best) {
+            best = d;
+            dir = [pts[i]![0] - pts[j]![0], pts[i]![1] - pts[j]![1]];
+          }
+        }
+      const a0 = projectLinear(w.axle[0])!;
+      const a1 = projectLinear(w.axle[1])!;
+      const ax = [a1[0] - a0[0], a1[1] - a0[1]];
+      const measured = Math.acos(
+        Math.abs(dir[0]! * ax[0]! + dir[1]! * ax[1]!) /
+          Math.hypot(dir[0]!, dir[1]!) /
+          Math.hypot(ax[0]!, ax[1]!),
+      );
+      expect(Math.abs(measured - axleAngle(c.centre, c.normal, c.radius)) / DEG).toBeLessThan(0.3);
+    }
   });
 
   it('drifts from 90° as the wheel moves to the side (Fig 13)', () => {

@@ -149,8 +149,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
           yaw: 0,
           pitch: 0,
           projection: 'linear',
-          wheel: [3, -0.5, 3.5, 35, 0],
-          fov: 110,
+          wheel: [2.5, -0.5, 5, 35, 0],
+          fov: 90,
         },
       ],
     ] as const
