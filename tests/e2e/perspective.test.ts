@@ -247,6 +247,13 @@ describe('Table 1, circles and wheels', () => {
       await lab.locator('table.table1 tr[data-corner="blue-1"]').getAttribute('class'),
     ).toContain('hot');
     await context.close();
+    // In the whole lab the 3-D scene marks the same corner.
+    const whole = await open('index.html?preset=table1');
+    const all = whole.page.locator('perspective-lab');
+    await all.locator('table.table1 tr[data-corner="blue-2"]').hover();
+    await waitForDraw(whole.page);
+    expect(await all.locator('.scene-panel canvas').getAttribute('data-hot')).toBe('blue-2');
+    await whole.context.close();
   });
 
   it('Fig 8 step by step, with the semi-axes of §2.2 (W5)', async () => {
@@ -271,6 +278,11 @@ describe('Table 1, circles and wheels', () => {
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-picture-preset="Wheel (Fig 12)"]').click();
     expect(await lab.locator('[data-readout="wootton"]').textContent()).toContain('is 90.00°');
+    // Turning the wheel at the centre keeps 90°; moving it sideways with its own field does not.
+    await lab.locator('[data-field="wheel-4"]').fill('45');
+    expect(await lab.locator('[data-readout="wootton"]').textContent()).toContain('is 90.00°');
+    await lab.locator('[data-field="wheel-0"]').fill('2');
+    expect(await lab.locator('[data-readout="wootton"]').textContent()).not.toContain('is 90.00°');
     await lab.locator('[data-picture-preset="Wheel to the side (Fig 13)"]').click();
     const side = (await lab.locator('[data-readout="wootton"]').textContent())!;
     const angle = Number(/is ([\d.]+)°/.exec(side)![1]);

@@ -159,6 +159,30 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     b.addEventListener('click', () => attempt(() => set(input as never), report));
     return b;
   });
+  const wheelFields = (['x', 'y', 'z', 'axle yaw', 'axle tilt'] as const).map((label, i) =>
+    numberField({
+      label: `wheel ${label}`,
+      name: `wheel-${i}`,
+      get: () => st().wheel[i]!,
+      set: (x) =>
+        set({
+          wheel: st()
+            .wheel.map((c, k) => (k === i ? String(x) : String(c)))
+            .join(','),
+        }),
+      slider:
+        i < 3
+          ? { min: i === 2 ? 1 : -6, max: i === 2 ? 12 : 6, step: 0.05 }
+          : { min: i === 3 ? -180 : -90, max: i === 3 ? 180 : 90, step: 1 },
+      ...(i >= 3 ? { unit: '°' } : {}),
+    }),
+  );
+  const wheelBox = h(
+    'fieldset',
+    { class: 'rep editing', 'data-rep': 'wheel' },
+    h('legend', {}, 'The wheel: place and turn it (§2.3)'),
+    ...wheelFields.map((f) => f.element),
+  );
   const stepButton = h(
     'button',
     { type: 'button', 'data-action': 'fig8-step' },
@@ -310,6 +334,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       h('h3', {}, 'Circles in perspective (§2.2, Fig 8, 10, 11)'),
       circleOut,
       wheelOut,
+      wheelBox,
     ),
     solidSection,
     errata,
@@ -378,7 +403,10 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   const panel: Panel = {
     update() {
       const s = st();
-      [projectionControl, sceneControl, fovField, balanceField, dField].forEach((c) => c.update());
+      [projectionControl, sceneControl, fovField, balanceField, dField, ...wheelFields].forEach(
+        (c) => c.update(),
+      );
+      wheelBox.hidden = s.scene !== 'wheels';
       balanceField.element.hidden = s.projection !== 'airy';
       const world = worldOf(s, store.derived.quat);
       const { toView, dirToView } = viewerOf(s);

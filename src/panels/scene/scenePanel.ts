@@ -5,7 +5,7 @@
  * tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn
  * and tilt, [ ] change d.
  */
-import { Plane, Raycaster, Vector2, Vector3 } from 'three';
+import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
 import type { Vec3 } from '../../core';
 import { directionFromViewer } from '../../core';
 import type { LabState } from '../../state';
@@ -34,6 +34,14 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   view.controls.update();
   const rig = createViewerRig();
   view.scene.add(rig.group);
+  // The corner the learner points at (in any panel of the group) is marked here too.
+  const hotMarker = new Mesh(
+    new SphereGeometry(0.13, 16, 12),
+    new MeshBasicMaterial({ color: '#ffb300' }),
+  );
+  hotMarker.visible = false;
+  view.scene.add(hotMarker);
+  const stopHover = store.onHover(() => view.requestDraw());
   let disposer = new Disposer();
   let worldKey = '';
   let worldGroup: ReturnType<typeof createWorldMeshes> | null = null;
@@ -59,6 +67,10 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       halfWidth: half,
       strings: world.corners.map((c) => c.p),
     });
+    const hot = world.corners.find((c) => c.id === store.hover);
+    hotMarker.visible = !!hot;
+    if (hot) hotMarker.position.copy(toThree(hot.p));
+    view.canvas.dataset.hot = store.hover ?? '';
     if (view.canvas.dataset.wantAnchors !== undefined) {
       // For tests and automation: where the handles are on the canvas (CSS px).
       view.scene.updateMatrixWorld(true);
@@ -209,6 +221,9 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       view.requestDraw();
     },
     destroy() {
+      stopHover();
+      hotMarker.geometry.dispose();
+      (hotMarker.material as MeshBasicMaterial).dispose();
       view.element.removeEventListener('pointerdown', onDown, { capture: true });
       if (worldGroup) view.scene.remove(worldGroup);
       disposer.dispose();
