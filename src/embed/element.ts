@@ -4,18 +4,34 @@
  * host page: bad attribute values are reported in the panel and the last valid state stays.
  */
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
-import { PANEL_NAMES, STATE_KEYS, acquireStore, releaseStore } from '../state';
+import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
+import { View3D } from '../render/view3d';
+import { contextsCreated } from '../render/sharedRenderer';
 import type { Derived } from '../state';
 import type { Panel } from '../panels';
 import { PANELS, panelCss } from '../panels';
 import { h } from '../panels/panel';
-import { katexCss, registerKatexFonts } from '../render/katex';
+import { constructSheet, katexCss, registerKatexFonts } from '../render/katex';
+
+let sharedSheet: CSSStyleSheet | null | undefined;
 
 const STATE_ATTRIBUTES: readonly string[] = [...STATE_KEYS, 'preset'];
 
 export class PerspectiveLabElement extends HTMLElement {
+  static #mounted = 0;
+
+  /** Counts for leak tests and diagnostics: live views, mounted panels, groups, WebGL contexts. */
+  static debug(): { views: number; panels: number; groups: number; contexts: number } {
+    return {
+      views: View3D.live,
+      panels: PerspectiveLabElement.#mounted,
+      groups: groupCount(),
+      contexts: contextsCreated(),
+    };
+  }
+
   static get observedAttributes(): string[] {
-    return ['panel', 'group', ...STATE_ATTRIBUTES];
+    return ['panel', 'group', 'aspect', ...STATE_ATTRIBUTES];
   }
 
   #store: LabStore | null = null;
@@ -53,12 +69,19 @@ export class PerspectiveLabElement extends HTMLElement {
       registerKatexFonts(this.ownerDocument);
       if (!this.shadowRoot) {
         const root = this.attachShadow({ mode: 'open' });
-        const style = h('style', {});
-        style.textContent = `${katexCss}\n${panelCss}`;
+        // One constructed stylesheet shared by every element (strict-CSP safe), else a <style>.
+        sharedSheet ??= constructSheet(`${katexCss}\n${panelCss}`);
+        if (sharedSheet) root.adoptedStyleSheets = [sharedSheet];
+        else {
+          const style = h('style', {});
+          style.textContent = `${katexCss}\n${panelCss}`;
+          root.append(style);
+        }
         this.#status = h('p', { class: 'status', role: 'status', 'aria-live': 'polite' });
         this.#body = h('div', { class: 'body' });
-        root.append(style, this.#status, this.#body);
+        root.append(this.#status, this.#body);
       }
+      this.#applyAspect();
       this.#connectStore();
       this.#mount();
     } catch (e) {
@@ -75,7 +98,9 @@ export class PerspectiveLabElement extends HTMLElement {
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
     if (!this.isConnected || !this.#store) return;
     try {
-      if (name === 'panel') {
+      if (name === 'aspect') {
+        this.#applyAspect();
+      } else if (name === 'panel') {
         this.#unmount();
         this.#mount();
       } else if (name === 'group') {
@@ -90,6 +115,24 @@ export class PerspectiveLabElement extends HTMLElement {
     } catch (e) {
       this.#report(e instanceof Error ? e.message : String(e));
     }
+  }
+
+  /** `aspect="16/9"` (or "1.5"): the width-to-height ratio of the panel's views. */
+  #applyAspect(): void {
+    const text = this.getAttribute('aspect');
+    if (text === null) {
+      this.style.removeProperty('--pl-aspect');
+      return;
+    }
+    const m = /^\s*(\d+(?:\.\d+)?)\s*(?:[/:]\s*(\d+(?:\.\d+)?))?\s*$/.exec(text);
+    const ratio = m ? Number(m[1]) / (m[2] ? Number(m[2]) : 1) : NaN;
+    if (!(ratio >= 0.25 && ratio <= 4)) {
+      this.#report(
+        `aspect: expected a ratio such as 16/9 or 1.5 between 0.25 and 4, got "${text.slice(0, 32)}"`,
+      );
+      return;
+    }
+    this.style.setProperty('--pl-aspect', String(ratio));
   }
 
   #ensureStore(): LabStore {
@@ -144,10 +187,12 @@ export class PerspectiveLabElement extends HTMLElement {
     const container = h('div', { class: 'panel-root', 'data-panel': name });
     this.#body.append(container);
     this.#panel = factory({ store: this.#store, container, report: (m) => this.#report(m) });
+    PerspectiveLabElement.#mounted++;
     this.#panel.update();
   }
 
   #unmount(): void {
+    if (this.#panel) PerspectiveLabElement.#mounted--;
     this.#panel?.destroy();
     this.#panel = null;
     if (this.#body) this.#body.textContent = '';

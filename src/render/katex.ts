@@ -14,10 +14,27 @@ let fontsRegistered = false;
 export function registerKatexFonts(doc: Document = document): void {
   if (fontsRegistered) return;
   fontsRegistered = true;
-  const style = doc.createElement('style');
-  style.dataset.perspectiveLab = 'katex-fonts';
-  style.textContent = fontFaces(katexCss).join('\n');
-  doc.head.append(style);
+  const css = fontFaces(katexCss).join('\n');
+  // A constructed stylesheet: allowed under a strict Content-Security-Policy (no 'unsafe-inline').
+  const sheet = constructSheet(css);
+  if (sheet) doc.adoptedStyleSheets = [...doc.adoptedStyleSheets, sheet];
+  else {
+    const style = doc.createElement('style');
+    style.dataset.perspectiveLab = 'katex-fonts';
+    style.textContent = css;
+    doc.head.append(style);
+  }
+}
+
+/** A constructed stylesheet of `css`, or null where the browser cannot make one. */
+export function constructSheet(css: string): CSSStyleSheet | null {
+  try {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(css);
+    return sheet;
+  } catch {
+    return null;
+  }
 }
 
 /**

@@ -20,6 +20,11 @@ export interface SharedRenderer {
 let shared: SharedRenderer | null | undefined;
 let failure = '';
 
+/** How many WebGL contexts this module has created (always 0 or 1; for tests). */
+export function contextsCreated(): number {
+  return shared ? 1 : 0;
+}
+
 /** Why WebGL is unavailable, after `getSharedRenderer` returned null. */
 export function webglFailure(): string {
   return failure;

@@ -15,6 +15,8 @@ export interface View3DOptions {
 }
 
 export class View3D {
+  /** How many views exist (for leak tests). */
+  static live = 0;
   readonly element: HTMLDivElement;
   readonly canvas: HTMLCanvasElement;
   readonly scene = new Scene();
@@ -24,11 +26,17 @@ export class View3D {
   beforeDraw: (() => void) | null = null;
   #frame = 0;
   #resize: ResizeObserver;
+  #visibility: IntersectionObserver | null = null;
+  /** True while the view is on (or near) the screen; only then does it draw. */
+  #visible = typeof IntersectionObserver === 'undefined';
+  #dirty = true;
+  #wheel: (e: WheelEvent) => void;
   #stopRestore: (() => void) | null = null;
   #message: HTMLElement;
   draws = 0;
 
   constructor(options: View3DOptions) {
+    View3D.live++;
     this.element = document.createElement('div');
     this.element.className = 'view3d';
     this.canvas = document.createElement('canvas');
@@ -55,6 +63,21 @@ export class View3D {
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.target.set(0, 0, 0);
     this.controls.enablePan = false;
+    // No scroll hijacking: the wheel scrolls the page; Ctrl + wheel (or a pinch) zooms the view.
+    this.controls.enableZoom = false;
+    this.#wheel = (e: WheelEvent) => {
+      if (!e.ctrlKey) return;
+      e.preventDefault();
+      const factor = Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.01)) * 0.2);
+      const offset = this.camera.position.clone().sub(this.controls.target).multiplyScalar(factor);
+      const len = offset.length();
+      if (len >= this.controls.minDistance && len <= this.controls.maxDistance) {
+        this.camera.position.copy(this.controls.target).add(offset);
+        this.controls.update();
+        this.requestDraw();
+      }
+    };
+    this.canvas.addEventListener('wheel', this.#wheel, { passive: false });
     this.controls.minDistance = 2;
     this.controls.maxDistance = 20;
     this.controls.addEventListener('change', () => this.requestDraw());
@@ -62,15 +85,33 @@ export class View3D {
     this.#resize = new ResizeObserver(() => this.requestDraw());
     this.#resize.observe(this.canvas);
 
+    // WebGL starts lazily, when a view first nears the viewport; views off screen do not draw.
+    if (typeof IntersectionObserver !== 'undefined') {
+      this.#visibility = new IntersectionObserver(
+        (entries) => {
+          this.#visible = entries.some((e) => e.isIntersecting);
+          if (this.#visible && this.#dirty) this.requestDraw();
+        },
+        { rootMargin: '200px' },
+      );
+      this.#visibility.observe(this.canvas);
+    }
+  }
+
+  #ensureRenderer(): ReturnType<typeof getSharedRenderer> {
     const shared = getSharedRenderer();
-    if (!shared)
+    if (!shared) {
       this.#message.textContent = `3-D view unavailable: WebGL could not start (${webglFailure() || 'no WebGL'}). Every number and formula still works.`;
-    else this.#stopRestore = shared.onRestore(() => this.requestDraw());
+    } else if (!this.#stopRestore) {
+      this.#stopRestore = shared.onRestore(() => this.requestDraw());
+    }
+    return shared;
   }
 
   /** Schedules one draw on the next animation frame. */
   requestDraw(): void {
-    if (this.#frame) return;
+    this.#dirty = true;
+    if (!this.#visible || this.#frame) return;
     this.#frame = requestAnimationFrame(() => {
       this.#frame = 0;
       this.drawNow();
@@ -79,8 +120,10 @@ export class View3D {
 
   /** Draws immediately. */
   drawNow(): void {
-    const shared = getSharedRenderer();
-    if (!shared || this.canvas.clientWidth === 0) return;
+    if (!this.#visible || this.canvas.clientWidth === 0) return;
+    const shared = this.#ensureRenderer();
+    if (!shared) return;
+    this.#dirty = false;
     const aspect = this.canvas.clientWidth / Math.max(1, this.canvas.clientHeight);
     if (Math.abs(this.camera.aspect - aspect) > 1e-9) {
       this.camera.aspect = aspect;
@@ -116,8 +159,11 @@ export class View3D {
   }
 
   destroy(): void {
+    View3D.live--;
     cancelAnimationFrame(this.#frame);
     this.#resize.disconnect();
+    this.#visibility?.disconnect();
+    this.canvas.removeEventListener('wheel', this.#wheel);
     this.#stopRestore?.();
     this.controls.dispose();
     this.element.remove();

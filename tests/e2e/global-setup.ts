@@ -23,10 +23,9 @@ async function waitFor(url: string, ms: number): Promise<void> {
 
 export default async function setup(project: TestProject): Promise<() => void> {
   if (!process.env.E2E_SKIP_BUILD) {
-    const build = spawnSync('node_modules/.bin/vite', ['build', '--logLevel', 'warn'], {
-      stdio: 'inherit',
-    });
-    if (build.status !== 0) throw new Error('vite build failed');
+    // The project's whole build: the app, dist/perspective-lab.js and the offline file.
+    const build = spawnSync('npm', ['run', 'build', '--silent'], { stdio: 'inherit' });
+    if (build.status !== 0) throw new Error('npm run build failed');
   }
   const server = spawn(
     'node_modules/.bin/vite',

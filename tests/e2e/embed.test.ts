@@ -1,0 +1,291 @@
+/**
+ * Embedding (issue 6) on dist/embed-demo.html: a mock article with a dozen panels of every kind,
+ * two linked groups, aggressive host styles and a strict Content-Security-Policy.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { pathToFileURL } from 'node:url';
+import { resolve } from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { baseUrl, launch, shot } from './browser';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** Counts the WebGL contexts the page creates, before any of its scripts run. */
+const COUNT_CONTEXTS = () => {
+  const w = window as unknown as { __webgl: number };
+  w.__webgl = 0;
+  const original = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (
+    this: HTMLCanvasElement,
+    type: string,
+    ...rest: unknown[]
+  ) {
+    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && /webgl/.test(type) && !(this as unknown as { __counted?: boolean }).__counted) {
+      (this as unknown as { __counted?: boolean }).__counted = true;
+      w.__webgl++;
+    }
+    return ctx;
+  } as typeof original;
+};
+
+async function demo(
+  viewport = { width: 1100, height: 900 },
+): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  await page.addInitScript(COUNT_CONTEXTS);
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !/GPU stall|ReadPixels/.test(m.text()))
+      errors.push(`console: ${m.text()}`);
+  });
+  await page.goto(new URL('embed-demo.html', baseUrl()).href);
+  await page.waitForFunction(() =>
+    [...document.querySelectorAll('perspective-lab')].every((el) =>
+      el.shadowRoot?.querySelector('.panel'),
+    ),
+  );
+  return { page, errors, close: () => context.close() };
+}
+
+const debug = (page: Page) =>
+  page.evaluate(() =>
+    (
+      customElements.get('perspective-lab') as unknown as { debug(): Record<string, number> }
+    ).debug(),
+  );
+
+async function scrollThrough(page: Page): Promise<void> {
+  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  for (let y = 0; y <= height; y += 600) {
+    await page.evaluate((top) => window.scrollTo(0, top), y);
+    await page.waitForTimeout(60);
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
+}
+
+describe('the embed demo page', () => {
+  it('renders every panel under a strict CSP with one WebGL context for the page', async () => {
+    const { page, errors, close } = await demo();
+    const panels = await page.evaluate(() =>
+      [...document.querySelectorAll('perspective-lab')].map((el) => ({
+        id: el.id,
+        kind: el.getAttribute('panel'),
+        status: el.shadowRoot!.querySelector('.status')?.textContent ?? '',
+        height: el.getBoundingClientRect().height,
+      })),
+    );
+    expect(panels.length).toBeGreaterThanOrEqual(12);
+    expect(new Set(panels.map((p) => p.kind))).toEqual(
+      new Set(['rotation', 'gimbal', 'compose', 'scene', 'picture', 'airy']),
+    );
+    for (const p of panels) {
+      expect(p.status, p.id).toBe('');
+      expect(p.height, p.id).toBeGreaterThan(200);
+    }
+    await scrollThrough(page);
+    expect(await page.evaluate(() => (window as unknown as { __webgl: number }).__webgl)).toBe(1);
+    expect((await debug(page)).contexts).toBe(1);
+    // KaTeX typeset inside shadow roots, with its fonts registered at document level.
+    const fonts = await page.evaluate(async () => {
+      await document.fonts.ready;
+      return [...document.fonts].filter((f) => f.family.includes('KaTeX') && f.status === 'loaded')
+        .length;
+    });
+    expect(fonts).toBeGreaterThan(0);
+    expect(errors, 'no CSP violations or errors').toEqual([]);
+    await page.screenshot({ path: shot('embed-demo'), fullPage: true });
+    await close();
+  });
+
+  it('linked groups stay linked and the others stay separate', async () => {
+    const { page, close } = await demo();
+    const state = (id: string) =>
+      page.evaluate(
+        (i) => (document.getElementById(i) as unknown as { state: Record<string, unknown> }).state,
+        id,
+      );
+    await page.evaluate(() =>
+      (document.getElementById('r1') as unknown as { setState(x: unknown): void }).setState({
+        angles: [10, 20, 30],
+      }),
+    );
+    expect((await state('g1')).angles).toEqual([10, 20, 30]);
+    expect((await state('r2')).angles).not.toEqual([10, 20, 30]);
+    await page.evaluate(() =>
+      (document.getElementById('p1') as unknown as { setState(x: unknown): void }).setState({
+        yaw: 12,
+      }),
+    );
+    expect((await state('s1')).yaw).toBe(12);
+    expect((await state('p2')).yaw).toBe(0);
+    expect((await state('r1')).yaw).toBe(0);
+    // statechange bubbles out of the shadow root to the host page.
+    const detail = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          document.addEventListener(
+            'statechange',
+            (e) => resolve((e as CustomEvent).detail.pitch),
+            { once: true },
+          );
+          (document.getElementById('s1') as unknown as { setState(x: unknown): void }).setState({
+            pitch: 7,
+          });
+        }),
+    );
+    expect(detail).toBe(7);
+    await close();
+  });
+
+  it('the host’s styles reach neither into the panels nor get changed by them', async () => {
+    const { page, close } = await demo();
+    const inside = await page.evaluate(() => {
+      const b = document.getElementById('r1')!.shadowRoot!.querySelector('button')!;
+      const cs = getComputedStyle(b);
+      return { border: cs.borderStyle, size: cs.fontSize };
+    });
+    expect(inside.border).not.toBe('dotted');
+    expect(inside.size).not.toBe('30px');
+    const outside = await page.evaluate(() => ({
+      p: getComputedStyle(document.querySelector('article p')!).textAlign,
+      body: getComputedStyle(document.body).fontFamily,
+      sheets: document.styleSheets.length,
+      adopted: document.adoptedStyleSheets.map((s) =>
+        [...s.cssRules].every((r) => r.constructor.name === 'CSSFontFaceRule'),
+      ),
+    }));
+    expect(outside.p).toBe('justify');
+    expect(outside.body).toMatch(/Georgia/);
+    expect(outside.sheets).toBe(1); // only the host's own stylesheet
+    expect(outside.adopted).toEqual([true]); // we add font faces at document level, nothing else
+    await close();
+  });
+
+  it('the wheel scrolls the page; Ctrl + wheel zooms the view', async () => {
+    const { page, close } = await demo();
+    const canvas = page.locator('#r1').locator('.rotation-view canvas');
+    await canvas.scrollIntoViewIfNeeded();
+    const box = (await canvas.boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    const y0 = await page.evaluate(() => window.scrollY);
+    await page.mouse.wheel(0, 300);
+    await page.waitForTimeout(200);
+    const y1 = await page.evaluate(() => window.scrollY);
+    expect(y1).toBeGreaterThan(y0);
+    const b2 = (await canvas.boundingBox())!;
+    await page.mouse.move(b2.x + b2.width / 2, b2.y + b2.height / 2);
+    const before = await canvas.screenshot();
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -200);
+    await page.keyboard.up('Control');
+    await page.waitForTimeout(200);
+    expect(await page.evaluate(() => window.scrollY)).toBe(y1);
+    expect((await canvas.screenshot()).equals(before)).toBe(false);
+    await close();
+  });
+
+  it('adding and removing panels a hundred times leaves nothing behind', async () => {
+    const { page, errors, close } = await demo();
+    await scrollThrough(page);
+    const start = await debug(page);
+    await page.evaluate(async () => {
+      const kinds = ['rotation', 'gimbal', 'compose', 'scene', 'picture', 'airy'];
+      const host = document.querySelector('article')!;
+      for (let i = 0; i < 100; i++) {
+        const el = document.createElement('perspective-lab');
+        el.setAttribute('panel', kinds[i % kinds.length]!);
+        if (i % 2) el.setAttribute('group', 'churn');
+        host.prepend(el);
+        await new Promise((r) => requestAnimationFrame(() => r(null)));
+        el.remove();
+      }
+    });
+    const end = await debug(page);
+    expect(end).toEqual(start);
+    expect(await page.evaluate(() => (window as unknown as { __webgl: number }).__webgl)).toBe(1);
+    expect(errors).toEqual([]);
+    await close();
+  });
+});
+
+describe('other ways in', () => {
+  it('an iframe of index.html?panel=… posts its height and state to the parent', async () => {
+    const context = await browser.newContext({ viewport: { width: 1000, height: 800 } });
+    const page = await context.newPage();
+    await page.goto(new URL('embed-demo.html', baseUrl()).href);
+    const messages = await page.evaluate(
+      (src) =>
+        new Promise<{ type: string }[]>((resolve) => {
+          const got: { type: string }[] = [];
+          window.addEventListener('message', (e) => {
+            if (typeof e.data?.type === 'string' && e.data.type.startsWith('perspective-lab:'))
+              got.push(e.data);
+            if (
+              got.some((m) => m.type === 'perspective-lab:height') &&
+              got.some((m) => m.type === 'perspective-lab:state')
+            )
+              resolve(got);
+          });
+          const f = document.createElement('iframe');
+          f.src = src;
+          f.style.width = '900px';
+          document.body.prepend(f);
+        }),
+      new URL('index.html?panel=rotation&preset=eq9', baseUrl()).href,
+    );
+    const state = messages.find((m) => m.type === 'perspective-lab:state') as unknown as {
+      state: { angles: number[] };
+    };
+    expect(state.state.angles).toEqual([45, 30, 18]);
+    const height = messages.find((m) => m.type === 'perspective-lab:height') as unknown as {
+      height: number;
+    };
+    expect(height.height).toBeGreaterThan(300);
+    await context.close();
+  });
+
+  it('the offline file works opened from disk', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(
+      pathToFileURL(resolve('dist/perspective-lab-offline.html')).href + '?preset=eq9',
+    );
+    await page.waitForFunction(
+      () =>
+        !!document
+          .querySelector('perspective-lab')
+          ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
+    );
+    const tex = await page.evaluate(
+      () =>
+        document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.querySelector('[data-readout="matrix"] annotation')!.textContent,
+    );
+    expect(tex).toContain('0.612 & -0.612 & 0.500');
+    const drawn = await page.evaluate(async () => {
+      await new Promise((r) => setTimeout(r, 300));
+      const c = document
+        .querySelector('perspective-lab')!
+        .shadowRoot!.querySelector('.rotation-view canvas') as HTMLCanvasElement;
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let ink = 0;
+      for (let i = 3; i < d.length; i += 4) if (d[i]! > 0) ink++;
+      return ink;
+    });
+    expect(drawn).toBeGreaterThan(1000);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
