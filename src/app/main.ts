@@ -7,6 +7,7 @@ import { definePerspectiveLab } from '../embed/element';
 import type { PerspectiveLabElement } from '../embed/element';
 import type { LabState } from '../state';
 import { PANEL_NAMES, queryFromState, readQuery } from '../state';
+import { setUpClassroom } from './classroom';
 
 definePerspectiveLab();
 
@@ -28,6 +29,9 @@ if (note && (notes.length || problems.length))
   note.textContent = [...notes, ...problems].join(' · ');
 
 const inFrame = window.parent !== window;
+const tourBar = document.getElementById('tour');
+if (tourBar && panelName === 'lab' && !inFrame) setUpClassroom(el, tourBar);
+else tourBar?.remove();
 if (panelName !== 'lab') document.body.classList.add('single');
 
 function writeUrl(state: LabState): void {

@@ -57,6 +57,29 @@ export class PerspectiveLabElement extends HTMLElement {
     this.#ensureStore().setState(partial);
   }
 
+  /**
+   * Points at part of the panel for a tour: scrolls it into view and rings it. `selector` is a
+   * CSS selector inside the shadow root (e.g. '[data-readout="table1"]'); null clears it.
+   * Returns whether something was found.
+   */
+  spotlight(selector: string | null): boolean {
+    const root = this.shadowRoot;
+    if (!root) return false;
+    for (const el of root.querySelectorAll('.spotlight')) el.classList.remove('spotlight');
+    if (!selector) return true;
+    let target: Element | null;
+    try {
+      target = root.querySelector(selector);
+    } catch {
+      return false; // not a valid selector
+    }
+    if (!target) return false;
+    target.classList.add('spotlight');
+    const reduce = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    target.scrollIntoView({ behavior: reduce ? 'auto' : 'smooth', block: 'center' });
+    return true;
+  }
+
   /** Applies what it can of text values (attributes, URLs); returns the refusals. Never throws. */
   applyText(input: Readonly<Record<string, string>>): string[] {
     const errors = this.#ensureStore().applyLenient(input);

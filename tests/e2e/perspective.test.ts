@@ -250,7 +250,10 @@ describe('Table 1, circles and wheels', () => {
     // In the whole lab the 3-D scene marks the same corner.
     const whole = await open('index.html?preset=table1');
     const all = whole.page.locator('perspective-lab');
-    await all.locator('table.table1 tr[data-corner="blue-2"]').hover();
+    // The 3-D view draws only when on screen: bring it into view, then point at the row
+    // (a synthetic pointer event, so that the mouse itself stays where it is).
+    await all.locator('.scene-panel canvas').scrollIntoViewIfNeeded();
+    await all.locator('table.table1 tr[data-corner="blue-2"]').dispatchEvent('pointerenter');
     await waitForDraw(whole.page);
     expect(await all.locator('.scene-panel canvas').getAttribute('data-hot')).toBe('blue-2');
     await whole.context.close();

@@ -12,6 +12,7 @@ import {
   directionFromViewer,
   axleAngle,
   circleImage,
+  coneHalfAngle,
   conicImage,
   projectPolyline,
   projector,
@@ -20,7 +21,7 @@ import {
 import type { LabState, ProjectionName, SceneName } from '../../state';
 import { viewerOf, worldOf } from '../../state';
 import { renderMath } from '../../render/katex';
-import { AmbientLight, Color, DirectionalLight, Scene } from 'three';
+import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 'three';
 import { Disposer } from '../../render/axes';
 import { getSharedRenderer, webglFailure } from '../../render/sharedRenderer';
 import { SolidRenderer } from '../../render/solidView';
@@ -66,7 +67,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   const layers = {
     frame: svgEl('g'),
     horizon: svgEl('g'),
-    lines: svgEl('g'),
+    lines: svgEl('g', { class: 'scene-lines' }),
     extra: svgEl('g'),
     points: svgEl('g'),
   };
@@ -231,7 +232,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   const solid = getSharedRenderer() ? new SolidRenderer() : null;
   const worldScene = new Scene();
   worldScene.background = new Color('#dfe9f5');
-  worldScene.add(new AmbientLight('#ffffff', 1.3));
+  worldScene.add(new AmbientLight('#ffffff', 1.6));
+  worldScene.add(new HemisphereLight('#ffffff', '#b9ad95', 1.4));
   const sun = new DirectionalLight('#ffffff', 2.4);
   sun.position.set(6, 12, 4);
   worldScene.add(sun);
@@ -599,6 +601,11 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
             const e = circleImage(inlay.radius, y0, z0, s.d);
             circleTex.push(
               `\\text{§2.2 (Fig 8): } a = \\tfrac{r d}{\\sqrt{z_0^2 - r^2}} = ${texNumber(e.a, 4)},\\ b = \\tfrac{r |y_0| d}{z_0^2 - r^2} = ${texNumber(e.b, 4)},\\ c = ${texNumber(e.c, 4)},\\ \\delta = ${texNumber(e.delta, 4)}`,
+            );
+            // Appendix 1 (W15): the half-angle of the cone of rays across the circle.
+            const alpha = coneHalfAngle(inlay.radius, inlay.radius, z0);
+            circleTex.push(
+              `\\text{Appendix 1: } \\tan\\alpha = \\tfrac{a}{\\sqrt{z_0^2 - b^2}} = ${texNumber(Math.tan(alpha), 4)}\\ (\\alpha = ${texNumber(alpha / DEG, 2)}^\\circ) = a/d\\ \\text{of §2.2}`,
             );
             drawFig8(layers.extra, e, inlay.radius, y0, z0, s.d, X, Y, fig8Step);
           }

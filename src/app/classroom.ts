@@ -1,0 +1,88 @@
+/**
+ * Classroom use of index.html: the guided tour (W1–W15) and presentation mode — full screen,
+ * large type, thick lines, high contrast, driven from the keyboard (← → step, Space plays,
+ * P presents, Esc leaves).
+ */
+import type { PerspectiveLabElement } from '../embed/element';
+import { TOUR } from './tour';
+
+export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): void {
+  let index = -1;
+  const title = bar.querySelector<HTMLElement>('[data-tour="title"]')!;
+  const text = bar.querySelector<HTMLElement>('[data-tour="text"]')!;
+  const counter = bar.querySelector<HTMLElement>('[data-tour="counter"]')!;
+  const prev = bar.querySelector<HTMLButtonElement>('[data-tour="prev"]')!;
+  const next = bar.querySelector<HTMLButtonElement>('[data-tour="next"]')!;
+  const present = bar.querySelector<HTMLButtonElement>('[data-tour="present"]')!;
+
+  const go = (i: number): void => {
+    index = Math.max(0, Math.min(TOUR.length - 1, i));
+    const step = TOUR[index]!;
+    el.applyText(
+      Object.fromEntries(
+        Object.entries(step.state).map(([k, v]) => [k, Array.isArray(v) ? v.join(',') : String(v)]),
+      ),
+    );
+    if (step.before) {
+      const root = el.shadowRoot!;
+      const details = root.querySelector<HTMLDetailsElement>('.rotation-panel details.figures');
+      if (details) details.open = true;
+      root
+        .querySelector<HTMLButtonElement>(`.rotation-panel [data-figure="${step.before}"]`)
+        ?.click();
+    }
+    requestAnimationFrame(() => el.spotlight(step.target));
+    title.textContent = `${step.id}: ${step.title}`;
+    text.textContent = step.text;
+    counter.textContent = `${index + 1} / ${TOUR.length}`;
+    prev.disabled = index === 0;
+    next.disabled = index === TOUR.length - 1;
+    bar.dataset.step = step.id;
+    history.replaceState(null, '', `${location.pathname}${location.search}#tour=${step.id}`);
+  };
+  const play = (): void => {
+    const step = TOUR[index];
+    const button = step?.play ? el.shadowRoot?.querySelector<HTMLButtonElement>(step.play) : null;
+    if (button) button.click();
+    else go(index + 1);
+  };
+  const togglePresent = (on = !document.body.classList.contains('present')): void => {
+    document.body.classList.toggle('present', on);
+    el.toggleAttribute('present', on);
+    present.setAttribute('aria-pressed', String(on));
+    if (on && !document.fullscreenElement)
+      document.documentElement.requestFullscreen?.().catch(() => {});
+    if (!on && document.fullscreenElement) document.exitFullscreen?.().catch(() => {});
+    if (index < 0) go(0);
+  };
+
+  prev.addEventListener('click', () => go(index - 1));
+  next.addEventListener('click', () => go(index + 1));
+  present.addEventListener('click', () => togglePresent());
+  document.addEventListener('fullscreenchange', () => {
+    if (!document.fullscreenElement && document.body.classList.contains('present'))
+      togglePresent(false);
+  });
+  document.addEventListener('keydown', (e) => {
+    // Keys typed into a field, or used by a focused 3-D view, are not the tour's.
+    const inside = e.composedPath()[0] as HTMLElement | undefined;
+    if (
+      inside &&
+      (/^(INPUT|SELECT|TEXTAREA|CANVAS)$/.test(inside.tagName) || inside.isContentEditable)
+    )
+      return;
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    if (e.key === 'ArrowRight' || e.key === 'PageDown') go(index + 1);
+    else if (e.key === 'ArrowLeft' || e.key === 'PageUp') go(index - 1);
+    else if (e.key === ' ' && index >= 0) play();
+    else if (e.key === 'p' || e.key === 'P') togglePresent();
+    else if (e.key === 'Escape' && document.body.classList.contains('present'))
+      togglePresent(false);
+    else return;
+    e.preventDefault();
+  });
+
+  const fromHash = /tour=(W\d+)/.exec(location.hash)?.[1];
+  const start = TOUR.findIndex((s) => s.id === fromHash);
+  if (start >= 0) go(start);
+}

@@ -1,0 +1,145 @@
+/**
+ * The guided tour: the article's worked examples W1–W15 in order. Each step loads a preset,
+ * says in two or three sentences what to look at, and points at it.
+ */
+export interface TourStep {
+  readonly id: string;
+  readonly title: string;
+  readonly text: string;
+  /** State keys (and presets) to load. */
+  readonly state: Readonly<Record<string, unknown>>;
+  /** What to point at, inside the lab's shadow root. */
+  readonly target: string;
+  /** A button inside the lab to press when the teacher presses Space (an animation). */
+  readonly play?: string;
+  /** A figure gallery to open first, if any. */
+  readonly before?: string;
+}
+
+export const TOUR: readonly TourStep[] = [
+  {
+    id: 'W1',
+    title: 'Table 1: corners projected by Eq 1',
+    text: 'Each corner (x, y, z) lands on the picture at (x/z, y/z) when the picture plane is at d = 1. The first row is at z = 4 — the printed −4 would put it behind the eye.',
+    state: { preset: 'table1' },
+    target: '.picture-panel [data-readout="table1"]',
+  },
+  {
+    id: 'W2',
+    title: 'Vanishing points and the reciprocal rule (Eq 3, 4)',
+    text: 'Parallel edges meet at (bx/bz, by/bz). The blue box’s two families of horizontal edges vanish at u = √3 and u = −1/√3 on the horizon: perpendicular directions give u_g = −1/u_b.',
+    state: { preset: 'table1' },
+    target: '.picture-panel [data-readout="vanishing"]',
+  },
+  {
+    id: 'W3',
+    title: 'Three-point perspective (Fig 7, Eq 5)',
+    text: 'Lower the eye by 3 m and look up 30°: the corner (1.866, −1, 4.5) moves to (1.866, −0.518, 4.90) and is drawn at (0.381, −0.106). The verticals now vanish too, at (0, √3).',
+    state: { preset: 'fig7' },
+    target: '.picture-panel .picture-svg',
+  },
+  {
+    id: 'W4',
+    title: 'The three boxes of Fig 6, from outside',
+    text: 'The green box faces us (one vanishing point), the blue and red boxes are turned 30° (two). The red strings are Dürer’s: from each corner of Table 1 to the eye, through the pane.',
+    state: { preset: 'table1' },
+    target: '.scene-panel .view3d',
+  },
+  {
+    id: 'W5',
+    title: 'A circle becomes an ellipse (§2.2, Fig 8)',
+    text: 'A horizontal circle straight ahead projects to an ellipse whose centre is not the image of the circle’s centre. Press “Fig 8: next step” to build it as the article does.',
+    state: {
+      scene: 'arches',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      projection: 'linear',
+      fov: 90,
+      d: 1,
+    },
+    target: '.picture-panel [data-readout="circle"]',
+    play: '[data-action="fig8-step"]',
+  },
+  {
+    id: 'W6',
+    title: 'Three turns about the global axes (Eq 8, 9)',
+    text: '45° about z, then 30° about y, then 18° about x. The matrix is the product of the three, last first; its axis is the eigenvector (0.475, 0.357, 0.805) and its angle 60.025° comes from the trace.',
+    state: { preset: 'eq9' },
+    target: '.rotation-panel [data-readout="matrix"]',
+  },
+  {
+    id: 'W7',
+    title: 'The direction-cosine sudoku (Eq 10–12)',
+    text: 'Three direction cosines leave four proper rotations; Eq 11 and Eq 12 are two of them, reached by quite different Euler angles.',
+    state: { preset: 'eq11' },
+    target: '.rotation-panel details.figures',
+    before: 'sudoku',
+  },
+  {
+    id: 'W8',
+    title: 'Turns do not commute (Fig 16)',
+    text: '90° about x then 90° about z leaves the face pointing along +x; the other order leaves it along −y.',
+    state: { preset: 'fig16' },
+    target: '.rotation-panel details.figures',
+    before: 'fig16',
+  },
+  {
+    id: 'W9',
+    title: 'Two turns are one turn (Fig 20)',
+    text: 'Each of those composites is a single 120° turn about a body diagonal: (1, 1, 1)/√3 for one order, (1, −1, 1)/√3 for the other. All eight diagonals are shown.',
+    state: { preset: 'fig20' },
+    target: '.rotation-panel details.figures',
+    before: 'fig20',
+  },
+  {
+    id: 'W10',
+    title: 'Rodrigues’ construction (Appendix 2)',
+    text: '+140° about p, then +70° about q, is one turn of 193.5° about r = (0.5806, 0.4882, 0.6516); the angle of the triangle at R is 83.3°. The quaternion product agrees.',
+    state: { preset: 'app2' },
+    target: '.compose-panel [data-readout="compose-eq17"]',
+  },
+  {
+    id: 'W11',
+    title: 'Eq 21b rotates a vector',
+    text: 'The quaternion of Rx90 takes the face normal (0, 0, 1) to (0, −1, 0); that of Rz90 takes it on to (1, 0, 0). The readout applies Eq 21b to the current rotation.',
+    state: { preset: 'fig16' },
+    target: '.rotation-panel [data-readout="quat"]',
+  },
+  {
+    id: 'W12',
+    title: 'Airy’s r(θ) (Eq 26, Fig 22)',
+    text: 'Airy’s radius grows like θ + θ³/48 near the centre: r(1) = 1.0244, and r = 1 at θ = 0.9774. Linear perspective’s tan θ runs away long before 90°.',
+    state: { preset: 'table2' },
+    target: '.airy-panel figure.plot',
+  },
+  {
+    id: 'W13',
+    title: 'Table 2, live',
+    text: 'Every perturbation that vanishes at both ends raises the misrepresentation: the curve’s minimum is at a = 0. Drag on the h(θ) plot to try your own.',
+    state: { preset: 'table2' },
+    target: '.airy-panel table.table2',
+  },
+  {
+    id: 'W14',
+    title: 'The arches in Airy’s projection (Figs 9, 23)',
+    text: 'The same arcade through a 160° field of view: linear perspective squeezes it into the middle, Airy’s projection bends straight lines but keeps shapes and areas in balance.',
+    state: { preset: 'fig23' },
+    target: '.picture-panel .solid-views',
+  },
+  {
+    id: 'W15',
+    title: 'The cone of rays (Appendix 1) and Wootton’s wheels',
+    text: 'The rays from the eye to a circle form an elliptical cone with tan α = a/√(z0² − b²). A wheel at the centre of the picture has the major axis of its ellipse exactly at right angles to the axle.',
+    state: {
+      scene: 'wheels',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      projection: 'linear',
+      wheel: [0, 0, 4, 35, 20],
+      fov: 60,
+    },
+    target: '.picture-panel [data-readout="wootton"]',
+  },
+];

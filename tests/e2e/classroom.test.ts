@@ -1,0 +1,107 @@
+/**
+ * Classroom use: the guided tour through W1–W15 and presentation mode, driven from the keyboard.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { launch, openPage, readoutTex, shot } from './browser';
+import { labState } from './helpers';
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+describe('the guided tour', () => {
+  it('steps through W1–W15 with the keyboard, loading each preset and pointing at it', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html');
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.airy-panel'),
+    );
+    const seen: string[] = [];
+    for (let i = 0; i < 15; i++) {
+      await page.keyboard.press('ArrowRight');
+      await page.waitForTimeout(120);
+      const step = await page.locator('#tour').getAttribute('data-step');
+      seen.push(step!);
+      const pointed = await page.evaluate(
+        () =>
+          document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.spotlight')
+            .length,
+      );
+      expect(pointed, `${step} points at something`).toBe(1);
+      if (step === 'W1') expect((await labState(page)).scene).toBe('boxes');
+      if (step === 'W3') expect((await labState(page)).pitch).toBe(30);
+      if (step === 'W6')
+        expect(await readoutTex(page, 'matrix')).toContain('0.612 & -0.612 & 0.500');
+      if (step === 'W10') expect((await labState(page)).mode).toBe('axis');
+      if (step === 'W5') {
+        // Space plays the step: the next stage of Fig 8's construction.
+        await page.keyboard.press(' ');
+        expect(
+          await page.evaluate(
+            () =>
+              !!document
+                .querySelector('perspective-lab')!
+                .shadowRoot!.querySelector('[data-fig8-step="1"]'),
+          ),
+        ).toBe(true);
+      }
+      if (step === 'W15')
+        expect(await page.locator('#tour [data-tour="text"]').textContent()).toMatch(/tan α/);
+    }
+    expect(seen).toEqual(Array.from({ length: 15 }, (_, i) => `W${i + 1}`));
+    expect(new URL(page.url()).hash).toBe('#tour=W15');
+    await page.keyboard.press('ArrowLeft');
+    expect(await page.locator('#tour').getAttribute('data-step')).toBe('W14');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keys typed into a field are not taken by the tour', async () => {
+    const { page, context } = await openPage(browser, 'index.html#tour=W6');
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
+    );
+    expect(await page.locator('#tour').getAttribute('data-step')).toBe('W6');
+    const field = page.locator('perspective-lab [data-field="angles-0"]').first();
+    await field.focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('p');
+    expect(await page.locator('#tour').getAttribute('data-step')).toBe('W6');
+    expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(false);
+    await context.close();
+  });
+});
+
+describe('presentation mode', () => {
+  it('P presents: large type and thick lines; Esc leaves', async () => {
+    const { page, context } = await openPage(browser, 'index.html?preset=table1');
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
+    );
+    const size = () =>
+      page.evaluate(() => getComputedStyle(document.querySelector('perspective-lab')!).fontSize);
+    const stroke = () =>
+      page.evaluate(
+        () =>
+          getComputedStyle(
+            document
+              .querySelector('perspective-lab')!
+              .shadowRoot!.querySelector('.picture-svg .scene-lines path')!,
+          ).strokeWidth,
+      );
+    const before = [await size(), await stroke()];
+    await page.keyboard.press('p');
+    expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(true);
+    expect(await page.locator('perspective-lab').getAttribute('present')).toBe('');
+    expect(parseFloat(await size())).toBeGreaterThan(parseFloat(before[0]!));
+    expect(parseFloat(await stroke())).toBeGreaterThan(parseFloat(before[1]!));
+    await page.screenshot({ path: shot('present') });
+    await page.keyboard.press('Escape');
+    expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(false);
+    await context.close();
+  });
+});
