@@ -217,6 +217,72 @@ describe('the embed demo page', () => {
   });
 });
 
+describe('sizes and touch', () => {
+  it('panels size to their container, and the aspect attribute shapes the views', async () => {
+    const { page, close } = await demo();
+    const ratio = await page.evaluate(() => {
+      const c = document
+        .getElementById('s1')!
+        .shadowRoot!.querySelector('.view3d canvas')!
+        .getBoundingClientRect();
+      return c.width / c.height;
+    });
+    expect(ratio).toBeCloseTo(16 / 9, 1);
+    const widths = await page.evaluate(() =>
+      ['r2', 'r3'].map((id) => document.getElementById(id)!.getBoundingClientRect().width),
+    );
+    const article = await page.evaluate(
+      () => document.querySelector('article')!.getBoundingClientRect().width,
+    );
+    for (const w of widths) expect(w).toBeLessThan(article / 2 + 10); // two to a row in the grid
+    await page.evaluate(() => document.getElementById('s1')!.setAttribute('aspect', 'banana'));
+    expect(
+      await page.evaluate(
+        () => document.getElementById('s1')!.shadowRoot!.querySelector('.status')!.textContent,
+      ),
+    ).toMatch(/aspect: expected a ratio/);
+    await close();
+  });
+
+  it('works by touch on a tablet: taps do what hovers and clicks do', async () => {
+    const context = await browser.newContext({
+      viewport: { width: 820, height: 1180 },
+      hasTouch: true,
+      isMobile: true,
+    });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(new URL('index.html?panel=picture&preset=table1', baseUrl()).href);
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('table.table1'),
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('table.table1 tr[data-corner="blue-4"]').tap();
+    expect(
+      await lab.locator('.picture-svg circle[data-corner="blue-4"]').getAttribute('class'),
+    ).toContain('hot');
+    await lab.locator('[data-field="projection:airy"]').tap();
+    expect(
+      await page.evaluate(
+        () =>
+          (
+            document.querySelector('perspective-lab') as unknown as {
+              state: { projection: string };
+            }
+          ).state.projection,
+      ),
+    ).toBe('airy');
+    const overflow = await page.evaluate(
+      () => document.documentElement.scrollWidth - window.innerWidth,
+    );
+    expect(overflow).toBeLessThanOrEqual(0);
+    await page.screenshot({ path: shot('tablet-picture') });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('other ways in', () => {
   it('an iframe of index.html?panel=… posts its height and state to the parent', async () => {
     const context = await browser.newContext({ viewport: { width: 1000, height: 800 } });

@@ -20,7 +20,8 @@ import type { GimbalScene } from '../../render/gimbalScene';
 import { createGimbalScene } from '../../render/gimbalScene';
 import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
-import { textNumber } from '../../render/tex';
+import { texNumber, textNumber } from '../../render/tex';
+import { renderMath } from '../../render/katex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
@@ -217,6 +218,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
 
   const meterBar = h('div', { class: 'meter-fill' });
   const meterValue = h('output', { 'data-readout': 'lock-measure' });
+  const lockMath = h('div', { class: 'math', 'data-readout': 'lock-math', 'aria-live': 'polite' });
   const meter = h(
     'div',
     {
@@ -373,6 +375,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         ...angleFields.map((f) => f.element),
         meter,
         lockText,
+        lockMath,
         h('div', { class: 'buttons' }, lockPoseButton, jumpButton),
         jumpText,
       ),
@@ -402,6 +405,13 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       meterBar.classList.toggle('low', measure < 0.1);
       meter.setAttribute('aria-valuenow', measure.toFixed(3));
       meterValue.textContent = `${measure.toFixed(3)} (${s.order[0] === s.order[2] ? '|sin β|' : '|cos β|'} of the middle angle)`;
+      // The measure in the article's terms: the three ring axes as the columns of a determinant.
+      const proper = s.order[0] === s.order[2];
+      renderMath(
+        lockMath,
+        `\\left|\\det\\begin{pmatrix}\\mathbf{g}_1 & \\mathbf{g}_2 & \\mathbf{g}_3\\end{pmatrix}\\right| = ${proper ? '|\\sin' : '|\\cos'}\\,\\beta| = ${proper ? '|\\sin' : '|\\cos'}\\,${texNumber(s.angles[1], 2)}^\\circ| = ${texNumber(measure, 4)}`,
+        { display: true },
+      );
       if (measure < 0.03) {
         const lost = gimbalLostAxis(rad(s.angles), s.order, s.frame);
         lockText.textContent = `${store.derived.euler.gimbalLock ? 'Gimbal lock' : 'Nearly locked'}: the rings of rotations ${lost.aligned[0] + 1} and ${lost.aligned[1] + 1} turn about the same axis. Turning about (${lost.axis

@@ -28,7 +28,7 @@ export interface Readouts {
 }
 
 function block(name: string, title: string, note?: string): { el: HTMLElement; math: HTMLElement } {
-  const math = h('div', { class: 'math', 'data-readout': name });
+  const math = h('div', { class: 'math', 'data-readout': name, 'aria-live': 'polite' });
   const el = h('section', { class: 'readout' }, h('h3', {}, title), math);
   if (note) el.append(h('p', { class: 'erratum' }, note));
   return { el, math };

@@ -17,6 +17,8 @@ import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
+import { renderMath } from '../../render/katex';
+import { texNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/picturePanel';
 
 const DEG = Math.PI / 180;
@@ -196,6 +198,11 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   });
 
   const readout = h('p', { class: 'hint', 'data-readout': 'viewer' });
+  const viewerMath = h('div', {
+    class: 'math',
+    'data-readout': 'viewer-math',
+    'aria-live': 'polite',
+  });
   const root = h(
     'div',
     { class: 'panel scene-panel' },
@@ -211,6 +218,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       'Drag empty space to orbit. Drag the black eye to move the viewer (Shift: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
     ),
     readout,
+    viewerMath,
   );
   container.append(root);
 
@@ -218,6 +226,12 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     update() {
       const s = st();
       readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.`;
+      // §2, Eq 1 and 5: a point P is first taken into the viewer's frame, then projected.
+      renderMath(
+        viewerMath,
+        `P' = R_{\\text{up}}(${texNumber(s.pitch, 1)}^\\circ)\\,R_{\\text{turn}}(${texNumber(s.yaw, 1)}^\\circ)\\,\\bigl(P - (${s.eye.map((x) => texNumber(x, 2)).join(',\\,')})\\bigr),\\qquad (u, v) = \\tfrac{${texNumber(s.d, 2)}}{z'}\\,(x', y')\\ \\text{(Eq 1)}`,
+        { display: true },
+      );
       view.requestDraw();
     },
     destroy() {
