@@ -212,11 +212,31 @@ export function eulerFromMatrix(m: Mat3, order: EulerOrder, frame: EulerFrame): 
       : [wrapAngle(v[2]), wrapAngle(v[1]), wrapAngle(v[0])];
 
   if (locked) {
-    // Third angle 0: M = R2·R1 (extrinsic) or M = R1·R2 (intrinsic); peel off R2.
-    const b = inOrder(solutions[0])[1];
-    const r2t = transpose3(rotAxis(x2, b));
-    const r1 = extrinsic ? mul3(r2t, m) : mul3(m, r2t);
-    return { solutions: [[wrapAngle(angleAbout(i1, r1)), b, 0]], gimbalLock: true };
+    // Third angle 0: M = R2·R1 (extrinsic) or M = R1·R2 (intrinsic); peel off R2. Inside the lock
+    // band the sign of the middle angle's small part is not in the entries read above (for
+    // proper Euler orders sin β ≥ 0 was assumed), so both signs are tried and the one that
+    // rebuilds m best is kept.
+    const b0 = inOrder(solutions[0])[1];
+    let best: Vec3 = [0, b0, 0];
+    let bestError = Infinity;
+    // The mirror of β about the lock: −β near 0 or π (proper Euler), ±π − β near ±π/2 (Tait–Bryan).
+    const mirror = isProperEuler(order)
+      ? wrapAngle(-b0)
+      : wrapAngle((b0 < 0 ? -Math.PI : Math.PI) - b0);
+    for (const b of mirror === b0 ? [b0] : [b0, mirror]) {
+      const r2t = transpose3(rotAxis(x2, b));
+      const r1 = extrinsic ? mul3(r2t, m) : mul3(m, r2t);
+      const candidate: Vec3 = [wrapAngle(angleAbout(i1, r1)), b, 0];
+      const rebuilt = eulerMatrix(candidate, order, frame);
+      let error = 0;
+      for (let r = 0; r < 3; r++)
+        for (let c = 0; c < 3; c++) error = Math.max(error, Math.abs(rebuilt[r]![c]! - m[r]![c]!));
+      if (error < bestError) {
+        bestError = error;
+        best = candidate;
+      }
+    }
+    return { solutions: [best], gimbalLock: true };
   }
   const first = inOrder(solutions[0]);
   const second = inOrder(solutions[1]);

@@ -3,6 +3,9 @@
  * beside the field and the last valid state stays. While a field has focus, updates from the
  * store do not overwrite what the learner is typing.
  */
+import type { EulerFrame, EulerOrder } from '../core';
+import { EULER_ORDERS } from '../core';
+import type { LabStore } from '../state';
 import { h } from './panel';
 
 let nextId = 0;
@@ -152,4 +155,37 @@ export function segmented<T extends string>(o: SelectOptions<T>): Control {
       for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.value === v));
     },
   };
+}
+
+/**
+ * The Euler order and frame selects shared by the rotation and gimbal panels. `alsoEuler` makes
+ * a change of either switch the representation being edited to Euler angles (the gimbal's way).
+ */
+export function orderAndFrame(
+  store: LabStore,
+  report: (m: string | null) => void,
+  alsoEuler = false,
+): [Control, Control] {
+  const extra = alsoEuler ? ({ mode: 'euler' } as const) : {};
+  return [
+    selectField<EulerOrder>({
+      label: 'Order (as applied)',
+      name: 'order',
+      options: EULER_ORDERS.map((o) => [o, o] as const),
+      get: () => store.state.order,
+      set: (order) => store.setState({ order, ...extra }),
+      report,
+    }),
+    selectField<EulerFrame>({
+      label: 'Axes',
+      name: 'frame',
+      options: [
+        ['extrinsic', 'global (extrinsic)'],
+        ['intrinsic', 'the t’s own (intrinsic)'],
+      ],
+      get: () => store.state.frame,
+      set: (frame) => store.setState({ frame, ...extra }),
+      report,
+    }),
+  ];
 }

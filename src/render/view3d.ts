@@ -139,6 +139,49 @@ export class View3D {
     }
   }
 
+  /**
+   * Lets a drag that starts on something of the view's own (a handle, the object, a ring) take
+   * the pointer instead of orbiting: `start` decides from the pointerdown (return a value to take
+   * the drag, or null to let the view orbit), `move` gets every move of that pointer, `end` its
+   * release. The listener runs in the capture phase, before the orbit controls', which are off
+   * for the length of the drag. Returns the function that removes it.
+   */
+  onDrag<T>(handlers: {
+    start: (e: PointerEvent) => T | null;
+    move: (e: PointerEvent, taken: T) => void;
+    end?: (taken: T) => void;
+  }): () => void {
+    let active: { id: number; taken: T } | null = null;
+    const down = (e: PointerEvent): void => {
+      if (e.button !== 0 || active) return;
+      const taken = handlers.start(e);
+      if (taken === null) return;
+      active = { id: e.pointerId, taken };
+      this.controls.enabled = false;
+      this.canvas.setPointerCapture?.(e.pointerId);
+    };
+    const move = (e: PointerEvent): void => {
+      if (active && e.pointerId === active.id) handlers.move(e, active.taken);
+    };
+    const up = (e: PointerEvent): void => {
+      if (!active || e.pointerId !== active.id) return;
+      const { taken } = active;
+      active = null;
+      this.controls.enabled = true;
+      handlers.end?.(taken);
+    };
+    this.element.addEventListener('pointerdown', down, { capture: true });
+    this.canvas.addEventListener('pointermove', move);
+    this.canvas.addEventListener('pointerup', up);
+    this.canvas.addEventListener('pointercancel', up);
+    return () => {
+      this.element.removeEventListener('pointerdown', down, { capture: true });
+      this.canvas.removeEventListener('pointermove', move);
+      this.canvas.removeEventListener('pointerup', up);
+      this.canvas.removeEventListener('pointercancel', up);
+    };
+  }
+
   /** Orbits the camera about the target by small angles (keyboard equivalent of a drag). */
   orbit(dAzimuth: number, dPolar: number): void {
     const offset = new Vector3().subVectors(this.camera.position, this.controls.target);

@@ -177,6 +177,29 @@ describe('matrixToEuler', () => {
     }
   });
 
+  it('inside the lock band the middle angle keeps its sign', () => {
+    // Found by a property test of the store (seed -1807520974): XZX with β = −5e-10 rad and the
+    // other angles 0 came back with β = +5e-10, off by 1e-9. With the sign kept the only error left
+    // is the one the contract allows: a two-angle triple (third angle 0) cannot hold the last
+    // O(|cos β|·|c|) or O(|sin β|·|c|) of the third angle.
+    for (const [order, frame] of ALL) {
+      const lock = isProperEuler(order) ? 0 : Math.PI / 2;
+      for (const small of [-5e-10, 5e-10, -3e-8, 3e-8]) {
+        const exact = eulerToMatrix([0.4, lock + small, 0], order, frame);
+        const one = matrixToEuler(exact, order, frame);
+        expect(one.gimbalLock).toBe(true);
+        expectMatClose(eulerToMatrix(one.solutions[0]!, order, frame), exact, 1e-15);
+        const general = eulerToMatrix([0.4, lock + small, -0.3], order, frame);
+        const two = matrixToEuler(general, order, frame);
+        expectMatClose(
+          eulerToMatrix(two.solutions[0]!, order, frame),
+          general,
+          2 * Math.abs(small),
+        );
+      }
+    }
+  });
+
   it('agrees with three.js Euler.setFromRotationMatrix on the first solution', () => {
     fc.assert(
       fc.property(

@@ -2,18 +2,13 @@
  * The airy panel in a real browser: Table 2 and note 7 reproduced through the panel, the
  * perturbation shaped with the mouse, and the plots drawn wide and on a phone.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launch, openPage, readoutTex, shot } from './browser';
+import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { drag, labState } from './helpers';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 async function open(path: string, viewport?: { width: number; height: number }) {
   const o = await openPage(browser, path, viewport);

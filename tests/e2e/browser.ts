@@ -6,7 +6,7 @@ import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { chromium } from 'playwright-core';
-import { inject } from 'vitest';
+import { afterAll, beforeAll, inject } from 'vitest';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const FLAGS = [
@@ -62,4 +62,16 @@ export async function readoutTex(page: Page, name: string): Promise<string> {
     const node = el?.shadowRoot?.querySelector(`[data-readout="${n}"] annotation`);
     return node?.textContent ?? '';
   }, name);
+}
+
+/** One Chromium for a test file: launched before its tests, closed after them. */
+export function useBrowser(receive: (browser: Browser) => void, extraArgs: string[] = []): void {
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    browser = await launch(extraArgs);
+    receive(browser);
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
 }

@@ -1,18 +1,13 @@
 /**
  * Classroom use: the guided tour through W1–W15 and presentation mode, driven from the keyboard.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { launch, openPage, readoutTex, shot } from './browser';
+import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { labState } from './helpers';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 describe('the guided tour', () => {
   it('steps through W1–W15 with the keyboard, loading each preset and pointing at it', async () => {

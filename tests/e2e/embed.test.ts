@@ -2,19 +2,14 @@
  * Embedding (issue 6) on dist/embed-demo.html: a mock article with a dozen panels of every kind,
  * two linked groups, aggressive host styles and a strict Content-Security-Policy.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
-import { baseUrl, launch, shot } from './browser';
+import { baseUrl, shot, useBrowser } from './browser';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 /** Counts the WebGL contexts the page creates, before any of its scripts run. */
 const COUNT_CONTEXTS = () => {

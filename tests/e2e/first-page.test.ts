@@ -1,17 +1,12 @@
 /**
  * The first page in a real browser: Vite, TypeScript, the core, KaTeX and Chromium together.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { launch, openPage, readoutTex, shot } from './browser';
+import { openPage, readoutTex, shot, useBrowser } from './browser';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 describe('index.html', () => {
   it('shows the app and, typeset by KaTeX, the Eq 9 matrix with its axis and angle (W6)', async () => {

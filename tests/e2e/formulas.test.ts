@@ -2,18 +2,13 @@
  * Every formula the panels typeset is valid TeX: KaTeX marks a formula it cannot parse with
  * `.katex-error` (red source text). Open every panel with every preset and find none.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
-import { launch, openPage } from './browser';
+import { openPage, useBrowser } from './browser';
 import { PRESET_NAMES } from '../../src/state';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 describe('formulas', () => {
   it('no panel shows a KaTeX error for any preset', async () => {

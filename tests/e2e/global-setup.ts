@@ -5,7 +5,18 @@
 import { spawn, spawnSync } from 'node:child_process';
 import type { TestProject } from 'vitest/node';
 
-export const PORT = 4179;
+/** A port nobody is listening on (asked of the OS), so that parallel runs never collide. */
+async function freePort(): Promise<number> {
+  const { createServer } = await import('node:net');
+  return new Promise((resolve, reject) => {
+    const server = createServer();
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const address = server.address();
+      server.close(() => resolve(typeof address === 'object' && address ? address.port : 4179));
+    });
+  });
+}
 
 async function waitFor(url: string, ms: number): Promise<void> {
   const end = Date.now() + ms;
@@ -27,15 +38,16 @@ export default async function setup(project: TestProject): Promise<() => void> {
     const build = spawnSync('npm', ['run', 'build', '--silent'], { stdio: 'inherit' });
     if (build.status !== 0) throw new Error('npm run build failed');
   }
+  const port = await freePort();
   const server = spawn(
     'node_modules/.bin/vite',
     // --bypass-lock: a developer's own preview server of this project may be running.
-    ['preview', '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'],
+    ['preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'],
     { stdio: ['ignore', 'ignore', 'pipe'] },
   );
   let stderr = '';
   server.stderr?.on('data', (chunk: Buffer) => (stderr += chunk.toString()));
-  const base = `http://127.0.0.1:${PORT}/`;
+  const base = `http://127.0.0.1:${port}/`;
   try {
     await waitFor(base, 30_000);
   } catch (e) {

@@ -3,21 +3,16 @@
  * figures, dragging the viewer moves the picture exactly as the core says, linear ↔ Airy keeps the
  * state, and the solid views render and agree with the wireframe at sampled points.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { Vec3 } from '../../src/core';
 import { airyRadius, figure6Boxes, projectAiry, projectLinear, toViewer } from '../../src/core';
-import { launch, openPage, readoutTex, shot } from './browser';
+import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { drag, labState, setLabState, waitForDraw } from './helpers';
 
 const DEG = Math.PI / 180;
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 async function open(path: string, viewport?: { width: number; height: number }) {
   const o = await openPage(browser, path, viewport);

@@ -2,19 +2,14 @@
  * The rotation lab in a real browser: preset links, dragging the t, the view and the rings,
  * bad input in every field, and pictures that follow the orientation.
  */
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launch, openPage, readoutTex, shot } from './browser';
+import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
 import { rotationError } from '../state/support';
 
 let browser: Browser;
-beforeAll(async () => {
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+useBrowser((b) => (browser = b));
 
 /** A point (page px) on the t that the axis handle does not cover. */
 async function tPoint(page: Page): Promise<[number, number]> {

@@ -63,7 +63,11 @@ describe('LabStore', () => {
           const s = new LabStore();
           s.setState({ order, frame, angles: a });
           if (mode !== 'euler') s.setState({ mode } as never);
-          expect(rotationError(s.state)).toBeLessThan(1e-9);
+          // In gimbal lock the Euler triple (third angle 0) carries the rotation only to the
+          // contract's tolerance; elsewhere all representations agree to rounding.
+          expect(rotationError(s.state)).toBeLessThan(
+            s.derived.euler.gimbalLock && mode !== 'euler' ? 1e-6 : 1e-9,
+          );
           // derived.euler lists solutions of the same matrix.
           for (const sol of s.derived.euler.solutions) {
             const m = eulerToMatrix([sol[0] * DEG, sol[1] * DEG, sol[2] * DEG], order, frame);
@@ -74,7 +78,11 @@ describe('LabStore', () => {
           }
         },
       ),
-      { numRuns: 200 },
+      {
+        numRuns: 200,
+        // A case that once failed: deep in gimbal lock for a proper Euler order (see the core's euler tests).
+        examples: [['XZX', 'extrinsic', [0, -2.8647889756541162e-8, 0], 'quat']],
+      },
     );
   });
 

@@ -5,9 +5,8 @@
  * smoothly; and Euler-angle interpolation raced against slerp.
  */
 import { Plane, Raycaster, Vector2, Vector3 } from 'three';
-import type { EulerFrame, EulerOrder, Vec3 } from '../../core';
+import type { Vec3 } from '../../core';
 import {
-  EULER_ORDERS,
   gimbalLostAxis,
   quatFromAxisAngle,
   quatFromEuler,
@@ -22,7 +21,7 @@ import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
 import { texNumber, textNumber } from '../../render/tex';
 import { renderMath } from '../../render/katex';
-import { attempt, numberField, selectField } from '../controls';
+import { attempt, numberField, orderAndFrame } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
 import { eulerLabel } from '../rotation/rotationPanel';
@@ -90,8 +89,6 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
 
   // Dragging a ring turns it about its own axis: the pointer's angle around that axis.
   const raycaster = new Raycaster();
-  let drag: { id: number; rotation: number; plane: Plane; last: number; axis: Vector3 } | null =
-    null;
   const ray = (e: PointerEvent): void => {
     const r = view.canvas.getBoundingClientRect();
     raycaster.setFromCamera(
@@ -111,52 +108,42 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     const v = new Vector3().crossVectors(axis, u);
     return Math.atan2(hit.dot(v), hit.dot(u));
   };
-  const onDown = (e: PointerEvent): void => {
-    if (e.button !== 0 || !gimbal) return;
-    ray(e);
-    const hit = raycaster.intersectObjects(
-      gimbal.rings.map((r) => r.mesh),
-      false,
-    )[0];
-    if (!hit) return;
-    const ring = gimbal.rings.find((r) => r.mesh === hit.object)!;
-    const axis = new Vector3(
-      ...(['X', 'Y', 'Z'].map((l) => (l === st().order[ring.rotation] ? 1 : 0)) as [
-        number,
-        number,
-        number,
-      ]),
-    )
-      .transformDirection(ring.group.matrixWorld)
-      .normalize();
-    const plane = new Plane().setFromNormalAndCoplanarPoint(axis, new Vector3(0, 0, 0));
-    const a = angleOn(plane, axis);
-    if (a === null) return;
-    view.controls.enabled = false;
-    drag = { id: e.pointerId, rotation: ring.rotation, plane, last: a, axis };
-    view.canvas.setPointerCapture(e.pointerId);
-  };
-  const onMove = (e: PointerEvent): void => {
-    if (!drag || e.pointerId !== drag.id) return;
-    ray(e);
-    const a = angleOn(drag.plane, drag.axis);
-    if (a === null) return;
-    let delta = a - drag.last;
-    delta -= 2 * Math.PI * Math.round(delta / (2 * Math.PI));
-    drag.last = a;
-    const angles = [...st().angles];
-    angles[drag.rotation] = angles[drag.rotation]! + delta / DEG;
-    attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
-  };
-  const onUp = (e: PointerEvent): void => {
-    if (!drag || e.pointerId !== drag.id) return;
-    drag = null;
-    view.controls.enabled = true;
-  };
-  view.element.addEventListener('pointerdown', onDown, { capture: true });
-  view.canvas.addEventListener('pointermove', onMove);
-  view.canvas.addEventListener('pointerup', onUp);
-  view.canvas.addEventListener('pointercancel', onUp);
+  type RingDrag = { rotation: number; plane: Plane; last: number; axis: Vector3 };
+  const stopDrag = view.onDrag<RingDrag>({
+    start(e) {
+      if (!gimbal) return null;
+      ray(e);
+      const hit = raycaster.intersectObjects(
+        gimbal.rings.map((r) => r.mesh),
+        false,
+      )[0];
+      if (!hit) return null;
+      const ring = gimbal.rings.find((r) => r.mesh === hit.object)!;
+      const axis = new Vector3(
+        ...(['X', 'Y', 'Z'].map((l) => (l === st().order[ring.rotation] ? 1 : 0)) as [
+          number,
+          number,
+          number,
+        ]),
+      )
+        .transformDirection(ring.group.matrixWorld)
+        .normalize();
+      const plane = new Plane().setFromNormalAndCoplanarPoint(axis, new Vector3(0, 0, 0));
+      const a = angleOn(plane, axis);
+      return a === null ? null : { rotation: ring.rotation, plane, last: a, axis };
+    },
+    move(e, drag) {
+      ray(e);
+      const a = angleOn(drag.plane, drag.axis);
+      if (a === null) return;
+      let delta = a - drag.last;
+      delta -= 2 * Math.PI * Math.round(delta / (2 * Math.PI));
+      drag.last = a;
+      const angles = [...st().angles];
+      angles[drag.rotation] = angles[drag.rotation]! + delta / DEG;
+      attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
+    },
+  });
   view.canvas.addEventListener('keydown', (e) => {
     const map: Record<string, [number, number]> = {
       '1': [0, 1],
@@ -181,25 +168,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     }
   });
 
-  const orderControl = selectField<EulerOrder>({
-    label: 'Order (as applied)',
-    name: 'order',
-    options: EULER_ORDERS.map((o) => [o, o] as const),
-    get: () => st().order,
-    set: (order) => store.setState({ order, mode: 'euler' }),
-    report,
-  });
-  const frameControl = selectField<EulerFrame>({
-    label: 'Axes',
-    name: 'frame',
-    options: [
-      ['extrinsic', 'global (extrinsic)'],
-      ['intrinsic', 'the t’s own (intrinsic)'],
-    ],
-    get: () => st().frame,
-    set: (frame) => store.setState({ frame, mode: 'euler' }),
-    report,
-  });
+  const [orderControl, frameControl] = orderAndFrame(store, report, true);
   const angleFields = [0, 1, 2].map((i) =>
     numberField({
       label: eulerLabel(st().order, st().frame, i),
@@ -427,7 +396,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     },
     destroy() {
       cancelAnimationFrame(animation);
-      view.element.removeEventListener('pointerdown', onDown, { capture: true });
+      stopDrag();
       gimbal?.dispose();
       view.destroy();
       racers.forEach((r) => {

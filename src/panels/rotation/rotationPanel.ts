@@ -3,11 +3,10 @@
  * quaternion, with every representation and matrix in agreement.
  */
 import type { EulerFrame, EulerOrder } from '../../core';
-import { EULER_ORDERS } from '../../core';
 import type { LabState, Mode } from '../../state';
 import { PRESETS } from '../../state';
 import type { Control } from '../controls';
-import { numberField, segmented, selectField, attempt } from '../controls';
+import { numberField, segmented, orderAndFrame, attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
 import { createReadouts } from './readouts';
@@ -44,25 +43,7 @@ export function createRotationPanel({ store, container, report }: PanelContext):
     set: (mode) => set({ mode }),
     report,
   });
-  const orderControl = selectField<EulerOrder>({
-    label: 'Order (as applied)',
-    name: 'order',
-    options: EULER_ORDERS.map((o) => [o, o] as const),
-    get: () => st().order,
-    set: (order) => set({ order }),
-    report,
-  });
-  const frameControl = selectField<EulerFrame>({
-    label: 'Axes',
-    name: 'frame',
-    options: [
-      ['extrinsic', 'global (extrinsic)'],
-      ['intrinsic', 'the t’s own (intrinsic)'],
-    ],
-    get: () => st().frame,
-    set: (frame) => set({ frame }),
-    report,
-  });
+  const [orderControl, frameControl] = orderAndFrame(store, report);
 
   /** The tuple `v` with component i replaced, as text: the state schema parses and names errors. */
   const replaceAt = (v: readonly number[], i: number, x: number | string): string =>

@@ -77,11 +77,9 @@ export function createRotationView(
     attempt(() => store.setState(inputForRotation(store.state, next)), report);
   };
 
-  // Arcball: a drag that starts on the t turns the t; elsewhere OrbitControls orbits the view.
-  // Capture phase on the wrapper runs before OrbitControls' own listener on the canvas.
+  // A drag that starts on the t (or its axis handle) is ours; elsewhere the view orbits.
   const raycaster = new Raycaster();
-  let drag: { id: number; start: [number, number]; q0: Quat } | null = null;
-  let axisDrag: number | null = null;
+  let dragging = false;
   const pointerNdc = (e: PointerEvent): Vector2 => {
     const r = view.canvas.getBoundingClientRect();
     return new Vector2(
@@ -107,65 +105,48 @@ export function createRotationView(
     return origin.clone().addScaledVector(direction, t).normalize();
   };
   const hitsT = (e: PointerEvent): boolean => {
-    const r = view.canvas.getBoundingClientRect();
-    const ndc = new Vector2(
-      ((e.clientX - r.left) / r.width) * 2 - 1,
-      -((e.clientY - r.top) / r.height) * 2 + 1,
-    );
-    raycaster.setFromCamera(ndc, view.camera);
+    raycaster.setFromCamera(pointerNdc(e), view.camera);
     return raycaster.intersectObject(scene.body, true).some((hit) => hit.object.name === 't');
   };
-  const onDown = (e: PointerEvent): void => {
-    if (e.button !== 0) return;
-    if (hitsHandle(e)) {
-      view.controls.enabled = false;
-      axisDrag = e.pointerId;
-      view.canvas.setPointerCapture(e.pointerId);
-      return;
-    }
-    if (!hitsT(e)) return;
-    view.controls.enabled = false;
-    drag = {
-      id: e.pointerId,
-      start: toBall(view.canvas, e.clientX, e.clientY),
-      q0: store.derived.quat,
-    };
-    view.canvas.setPointerCapture(e.pointerId);
-    view.canvas.classList.add('dragging');
-  };
-  const onMove = (e: PointerEvent): void => {
-    if (axisDrag === e.pointerId) {
-      const p = spherePoint(e);
-      const angle = store.state.mode === 'axis' ? store.state.angle : store.derived.axisAngle.angle;
-      attempt(() => store.setState({ axis: [p.x, p.y, p.z], angle }), report);
-      return;
-    }
-    if (!drag || e.pointerId !== drag.id) return;
-    turnBy(
-      arcballTurn(view.camera, drag.start, toBall(view.canvas, e.clientX, e.clientY)),
-      drag.q0,
-    );
-  };
-  const onUp = (e: PointerEvent): void => {
-    if (axisDrag === e.pointerId) {
-      axisDrag = null;
-      view.controls.enabled = true;
-      return;
-    }
-    if (!drag || e.pointerId !== drag.id) return;
-    drag = null;
-    view.controls.enabled = true;
-    view.canvas.classList.remove('dragging');
-  };
+  // A drag on the axis handle moves the axis over the sphere; on the t, an arcball turn.
+  type Drag = { kind: 'axis' } | { kind: 't'; start: [number, number]; q0: Quat };
+  const stopDrag = view.onDrag<Drag>({
+    start(e) {
+      if (hitsHandle(e)) {
+        dragging = true;
+        return { kind: 'axis' };
+      }
+      if (!hitsT(e)) return null;
+      dragging = true;
+      view.canvas.classList.add('dragging');
+      return {
+        kind: 't',
+        start: toBall(view.canvas, e.clientX, e.clientY),
+        q0: store.derived.quat,
+      };
+    },
+    move(e, drag) {
+      if (drag.kind === 'axis') {
+        const p = spherePoint(e);
+        const angle =
+          store.state.mode === 'axis' ? store.state.angle : store.derived.axisAngle.angle;
+        attempt(() => store.setState({ axis: [p.x, p.y, p.z], angle }), report);
+      } else {
+        turnBy(
+          arcballTurn(view.camera, drag.start, toBall(view.canvas, e.clientX, e.clientY)),
+          drag.q0,
+        );
+      }
+    },
+    end() {
+      dragging = false;
+      view.canvas.classList.remove('dragging');
+    },
+  });
   const onHover = (e: PointerEvent): void => {
-    if (!drag && axisDrag === null)
-      view.canvas.style.cursor = hitsHandle(e) || hitsT(e) ? 'grab' : 'move';
+    if (!dragging) view.canvas.style.cursor = hitsHandle(e) || hitsT(e) ? 'grab' : 'move';
   };
-  view.element.addEventListener('pointerdown', onDown, { capture: true });
-  view.canvas.addEventListener('pointermove', onMove);
   view.canvas.addEventListener('pointermove', onHover);
-  view.canvas.addEventListener('pointerup', onUp);
-  view.canvas.addEventListener('pointercancel', onUp);
 
   const onKey = (e: KeyboardEvent): void => {
     const dirs: Record<string, [number, number]> = {
@@ -218,7 +199,7 @@ export function createRotationView(
     view,
     update: () => view.requestDraw(),
     destroy() {
-      view.element.removeEventListener('pointerdown', onDown, { capture: true });
+      stopDrag();
       scene.dispose();
       view.destroy();
     },

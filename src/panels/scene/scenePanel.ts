@@ -93,8 +93,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
 
   // Handles.
   const raycaster = new Raycaster();
-  type Drag = { id: number; kind: 'eye' | 'aim' | 'pane'; plane: Plane; vertical: boolean };
-  let drag: Drag | null = null;
+  type Drag = { kind: 'eye' | 'aim' | 'pane'; plane: Plane; vertical: boolean };
   const ndc = (e: PointerEvent): Vector2 => {
     const r = view.canvas.getBoundingClientRect();
     return new Vector2(
@@ -102,14 +101,13 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       -((e.clientY - r.top) / r.height) * 2 + 1,
     );
   };
-  const onDown = (e: PointerEvent): void => {
-    if (e.button !== 0) return;
+  const onDown = (e: PointerEvent): Drag | null => {
     raycaster.setFromCamera(ndc(e), view.camera);
     const hit = raycaster.intersectObjects(
       [rig.eyeHandle, rig.aimHandle, rig.paneHandle],
       false,
     )[0];
-    if (!hit) return;
+    if (!hit) return null;
     const kind = hit.object.name as Drag['kind'];
     const s = st();
     const eye = toThree(s.eye as Vec3);
@@ -119,12 +117,9 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     if (kind === 'eye' && !vertical)
       plane = new Plane().setFromNormalAndCoplanarPoint(new Vector3(0, 1, 0), eye);
     else plane = new Plane().setFromNormalAndCoplanarPoint(camDir.clone().negate(), hit.point);
-    view.controls.enabled = false;
-    drag = { id: e.pointerId, kind, plane, vertical };
-    view.canvas.setPointerCapture(e.pointerId);
+    return { kind, plane, vertical };
   };
-  const onMove = (e: PointerEvent): void => {
-    if (!drag || e.pointerId !== drag.id) return;
+  const onMove = (e: PointerEvent, drag: Drag): void => {
     raycaster.setFromCamera(ndc(e), view.camera);
     const p = raycaster.ray.intersectPlane(drag.plane, new Vector3());
     if (!p) return;
@@ -158,15 +153,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       );
     }
   };
-  const onUp = (e: PointerEvent): void => {
-    if (!drag || e.pointerId !== drag.id) return;
-    drag = null;
-    view.controls.enabled = true;
-  };
-  view.element.addEventListener('pointerdown', onDown, { capture: true });
-  view.canvas.addEventListener('pointermove', onMove);
-  view.canvas.addEventListener('pointerup', onUp);
-  view.canvas.addEventListener('pointercancel', onUp);
+  const stopDrag = view.onDrag<Drag>({ start: onDown, move: onMove });
   view.canvas.addEventListener('keydown', (e) => {
     const s = st();
     const step = e.shiftKey ? 1 : 0.25;
@@ -238,7 +225,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       stopHover();
       hotMarker.geometry.dispose();
       (hotMarker.material as MeshBasicMaterial).dispose();
-      view.element.removeEventListener('pointerdown', onDown, { capture: true });
+      stopDrag();
       if (worldGroup) view.scene.remove(worldGroup);
       disposer.dispose();
       rig.dispose();
