@@ -81,6 +81,7 @@ describe('shaping the perturbation', () => {
     const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
     const lab = page.locator('perspective-lab');
     const svg = lab.locator('figure.plot svg').nth(3); // the h(θ) plot
+    await svg.scrollIntoViewIfNeeded(); // a person scrolls to it before dragging on it
     const box = (await svg.boundingBox())!;
     const base = await derivedI(page);
     const seen: number[] = [];

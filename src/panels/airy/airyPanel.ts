@@ -134,7 +134,11 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     report,
   });
 
-  const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
+  const integral = h('div', {
+    class: 'math',
+    'data-readout': 'misrepresentation',
+    'aria-live': 'polite',
+  });
   const rows = h('tbody');
   const table = h(
     'table',
@@ -217,7 +221,17 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     ),
     h('div', { class: 'plots' }, radiusPlot.element, qPlot.element, errorPlot.element),
     h('div', { class: 'math', 'data-readout': 'eq26' }),
-    h('section', { class: 'readout' }, h('h3', {}, 'The scale at the centre (note 8)'), scale),
+    h(
+      'section',
+      { class: 'readout' },
+      h('h3', {}, 'The scale at the centre (note 8)'),
+      scale,
+      h(
+        'p',
+        { class: 'erratum', 'data-readout': 'note8' },
+        'The article cannot account for r(1) = 1.024 when it set the scale so that θ = 1 maps to r = 1. There is nothing to account for: that scale fixes only the centre, where the map is exactly true (r = θ to first order, r′(0) = 1). Away from the centre every azimuthal map stretches the rings around its centre — a ring of circumference 2π sin θ on the sphere becomes one of 2π r — and Airy’s balance answers by stretching radially too (r′ > 1), so that shapes stay closer to true. So r runs ahead of θ, by θ³/48 near the centre (note 8).',
+      ),
+    ),
     h(
       'section',
       { class: 'table-section' },
@@ -412,8 +426,6 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
         String.raw`r(\theta) = \theta + \tfrac{\theta^3}{48} + \tfrac{\theta^5}{320} + \cdots \Rightarrow r'(0) = 1;\quad r(1) = ${airyRadius(1).toFixed(4)},\ r = 1 \text{ at } \theta = ${airyInverse(1).toFixed(4)}`,
         { display: true },
       );
-      scale.title =
-        'The scale is exactly 1 at the centre; r runs ahead of θ away from it, as a map that must shrink areas less towards its edge should. There is no discrepancy to account for (note 8).';
 
       drawTissot(tissotLinear, 'linear', s);
       drawTissot(tissotAiry, 'airy', s);

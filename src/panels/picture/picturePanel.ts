@@ -196,7 +196,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
 
   const table = h('table', { class: 'table1', 'data-readout': 'table1' });
   const vpOut = h('div', { class: 'math', 'data-readout': 'vanishing' });
-  const hoverOut = h('div', { class: 'math', 'data-readout': 'hover' });
+  const hoverOut = h('div', { class: 'math', 'data-readout': 'hover', 'aria-live': 'polite' });
   const circleOut = h('div', { class: 'math', 'data-readout': 'circle' });
   const wheelOut = h('p', { class: 'lock-text', 'data-readout': 'wootton' });
   const errata = h(

@@ -122,6 +122,11 @@ export function createRotationPanel({ store, container, report }: PanelContext):
     h('legend', {}, 'Axis and angle (§3.3)'),
     h('div', { class: 'row3' }, ...axisFields.map((f) => f.element)),
     angleField.element,
+    h(
+      'p',
+      { class: 'erratum' },
+      'Any angle may be typed; the matrix keeps the turn in [0°, 180°] about ±u. §3.3 prints the range of a turn as “π < θ < π”; it means −π < θ ≤ π (note 9).',
+    ),
   );
   const quatBox = h(
     'fieldset',

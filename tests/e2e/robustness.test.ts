@@ -1,0 +1,257 @@
+/**
+ * Trying to break it (issue 7, robustness): seeded fuzzing of every state key through setState,
+ * attributes and the URL; markup and script payloads; WebGL switched off. Nothing may throw into
+ * the page, every panel keeps a valid state, and what was wrong is said.
+ */
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import type { Browser, Page } from 'playwright-core';
+import { STATE_KEYS } from '../../src/state';
+import type { LabState } from '../../src/state';
+import { rotationError } from '../state/support';
+import { baseUrl, openPage, useBrowser } from './browser';
+import { labState } from './helpers';
+
+let browser: Browser;
+useBrowser((b) => (browser = b));
+
+/** Values that have broken software before. */
+const BAD = [
+  'NaN',
+  'Infinity',
+  '-Infinity',
+  '',
+  ' ',
+  'ten',
+  '1e308',
+  '-0',
+  '1e999',
+  '1,',
+  ',',
+  '1,2,',
+  '1,,3',
+  '0x10',
+  '1.2.3',
+  '٣',
+  '1e-400',
+  'x'.repeat(5000),
+  '0,0,0',
+  '0,0,0,0',
+  '  45 , 30 ',
+  '360,360,360,360,360',
+];
+const PAYLOADS = [
+  '<img src=x onerror="window.__pwned=1">',
+  '"><script>window.__pwned=2</script>',
+  'javascript:window.__pwned=3',
+  '{{constructor.constructor("window.__pwned=4")()}}',
+  '</style><style>*{display:none}</style>',
+];
+
+function valid(s: LabState): void {
+  expect(rotationError(s)).toBeLessThan(1e-6);
+  for (const k of STATE_KEYS) {
+    const v = s[k] as unknown;
+    for (const x of Array.isArray(v) ? v : [v])
+      if (typeof x === 'number') expect(Number.isFinite(x), `${k}`).toBe(true);
+  }
+  expect(s.d).toBeGreaterThan(0);
+}
+
+async function open(
+  path: string,
+): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
+  const { page, context, errors } = await openPage(browser, path);
+  await page.waitForFunction(
+    () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
+  );
+  return { page, errors, close: () => context.close() };
+}
+
+describe('a seeded fuzzer', () => {
+  it('setState with bad values throws a RangeError naming the key and changes nothing', async () => {
+    const { page, errors, close } = await open('index.html?preset=table1');
+    const cases = fc.sample(
+      fc.tuple(fc.constantFrom(...STATE_KEYS, 'preset'), fc.constantFrom(...BAD, ...PAYLOADS)),
+      { numRuns: 150, seed: 20261213 },
+    );
+    for (const [key, value] of cases) {
+      const result = await page.evaluate(
+        ([k, v]) => {
+          const el = document.querySelector('perspective-lab') as unknown as {
+            state: unknown;
+            setState(x: unknown): void;
+          };
+          const before = JSON.stringify(el.state);
+          try {
+            el.setState({ [k]: v });
+            return { threw: null, same: JSON.stringify(el.state) === before };
+          } catch (e) {
+            return {
+              threw: `${(e as Error).name}: ${(e as Error).message}`,
+              same: JSON.stringify(el.state) === before,
+            };
+          }
+        },
+        [key, value] as const,
+      );
+      if (result.threw) {
+        expect(result.threw, `${key}=${value.slice(0, 30)}`).toMatch(
+          new RegExp(`^RangeError: (${key}|"${key}")`),
+        );
+        expect(result.same).toBe(true);
+      }
+      valid(await labState(page));
+    }
+    expect(
+      await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned),
+    ).toBeUndefined();
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it('bad attributes never throw into the page; the panel says what was wrong', async () => {
+    const { page, errors, close } = await open('index.html?panel=picture');
+    const cases = fc.sample(
+      fc.tuple(
+        fc.constantFrom(...STATE_KEYS, 'preset', 'aspect', 'panel'),
+        fc.constantFrom(...BAD, ...PAYLOADS),
+      ),
+      { numRuns: 120, seed: 7 },
+    );
+    for (const [key, value] of cases) {
+      await page.evaluate(
+        ([k, v]) => document.querySelector('perspective-lab')!.setAttribute(k, v),
+        [key, value] as const,
+      );
+      valid(await labState(page));
+    }
+    const status = await page.evaluate(
+      () =>
+        document.querySelector('perspective-lab')!.shadowRoot!.querySelector('.status')
+          ?.textContent ?? '',
+    );
+    expect(status.length).toBeGreaterThan(0);
+    expect(
+      await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned),
+    ).toBeUndefined();
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it('bad URL values of every key: the page loads, the state is valid, the payloads are text', async () => {
+    const cases = fc.sample(
+      fc.tuple(fc.constantFrom(...STATE_KEYS), fc.constantFrom(...BAD.slice(0, 17), ...PAYLOADS)),
+      { numRuns: 12, seed: 99 },
+    );
+    for (const [key, value] of cases) {
+      const { page, errors, close } = await open(
+        `index.html?${key}=${encodeURIComponent(value)}&preset=${encodeURIComponent(value)}`,
+      );
+      valid(await labState(page));
+      expect(
+        await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned),
+      ).toBeUndefined();
+      expect(await page.evaluate(() => document.querySelectorAll('img').length)).toBe(0);
+      expect(errors, `${key}=${value.slice(0, 30)}`).toEqual([]);
+      await close();
+    }
+  });
+});
+
+describe('WebGL unavailable', () => {
+  it('the vector picture, every number and formula still work; the 3-D views say why they are blank', async () => {
+    const noGl = await browser
+      .browserType()
+      .launch({
+        executablePath: browser.browserType().executablePath() || '/usr/bin/chromium',
+        args: [
+          '--no-sandbox',
+          '--disable-gpu',
+          '--disable-webgl',
+          '--disable-webgl2',
+          '--disable-background-networking',
+        ],
+      })
+      .catch(() => null);
+    const b = noGl ?? browser;
+    const context = await b.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    await page.addInitScript(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (
+        this: HTMLCanvasElement,
+        type: string,
+        ...rest: unknown[]
+      ) {
+        if (/webgl/.test(type)) return null;
+        return (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof original;
+    });
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(new URL('index.html?preset=table1', baseUrl()).href);
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.katex'),
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('.rotation-view canvas').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    expect(await lab.locator('.rotation-view .view-message').textContent()).toMatch(
+      /WebGL could not start/,
+    );
+    expect(await lab.locator('[data-readout="matrix"] .katex').count()).toBe(1);
+    expect(await lab.locator('.picture-svg .scene-lines path').count()).toBeGreaterThan(10);
+    expect(await lab.locator('[data-readout="solid-note"]').textContent()).toMatch(/need WebGL/);
+    expect(errors).toEqual([]);
+    await context.close();
+    await noGl?.close();
+  });
+});
+
+describe('exact singular cases through the UI', () => {
+  it('gimbal lock, 180° turns, θ → 0 and 180° in Airy, a point at the eye, lines parallel to the picture: no NaN or Infinity on screen', async () => {
+    const { page, errors, close } = await open('index.html?preset=table1');
+    const cases: Record<string, unknown>[] = [
+      { order: 'ZYX', angles: [30, 90, 20] },
+      { order: 'ZXZ', frame: 'intrinsic', angles: [30, 0, 20] },
+      { axis: [1, 1, 0], angle: 180 },
+      { quat: [0, 0, 0, 1] },
+      { axis: [0, 0, 1], angle: 0 },
+      { projection: 'airy', fov: 359, balance: 179.5 },
+      { projection: 'airy', fov: 0.001 },
+      { eye: [1, -1, 4], projection: 'linear' }, // the eye on a corner of Table 1
+      { eye: [1.866, -1, 4.5], projection: 'airy' },
+      { pitch: 90, eye: [0, 0, 0], projection: 'linear' }, // the verticals parallel to the picture
+      { thetaMax: 179.9, balance: 0, perturb: [1, 50] },
+      { thetaMax: 0.0001 },
+      { scene: 'wheels', wheel: [0, 0, 0.3, 0, 90] }, // the wheel around the eye
+      { scene: 't', d: 0.0001 },
+    ];
+    for (const c of cases) {
+      await page.evaluate(
+        (x) =>
+          (
+            document.querySelector('perspective-lab') as unknown as { setState(s: unknown): void }
+          ).setState(x),
+        c,
+      );
+      await page.waitForTimeout(30);
+      valid(await labState(page));
+      const text = await page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        const visible = [...root.querySelectorAll('*')]
+          .filter((e) => e.children.length === 0)
+          .map((e) => e.textContent ?? '');
+        const inputs = [...root.querySelectorAll('input')].map((i) => i.value);
+        const numbers = [...root.querySelectorAll('svg [cx], svg [d]')].map(
+          (e) => `${e.getAttribute('cx') ?? ''}${e.getAttribute('d') ?? ''}`,
+        );
+        return [...visible, ...inputs, ...numbers].join(' ');
+      });
+      expect(text, JSON.stringify(c)).not.toMatch(/NaN|Infinity/);
+    }
+    expect(errors).toEqual([]);
+    await close();
+  });
+});
