@@ -37,3 +37,18 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   el.append(...children);
   return el;
 }
+
+/**
+ * A gate that opens only when the values a panel draws from have changed since it last opened
+ * (and the first time): panels of a group skip redrawing for changes that are not theirs — a
+ * drag of the t need not redraw Airy's plots.
+ */
+export function changeGate(select: () => readonly unknown[]): () => boolean {
+  let last: string | null = null;
+  return () => {
+    const now = JSON.stringify(select());
+    if (now === last) return false;
+    last = now;
+    return true;
+  };
+}

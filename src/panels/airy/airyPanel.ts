@@ -20,7 +20,7 @@ import { renderMath } from '../../render/katex';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { changeGate, h } from '../panel';
 
 const DEG = Math.PI / 180;
 const C = { airy: '#2f6fd6', general: '#1e8449', tan: '#d1432f', equi: '#8a8a8a', h: '#9c1a8a' };
@@ -302,8 +302,14 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
   let curve: [number, number][] = [];
 
   const fields = [thetaMaxField, balanceField, ampField, nField, shapeField];
+  // Redraw only for the keys this panel shows (not for a drag of the t, say).
+  const mine = changeGate(() => {
+    const s = st();
+    return [s.thetaMax, s.balance, s.perturb, s.perturbShape, s.fov];
+  });
   return {
     update() {
+      if (!mine()) return;
       const s = st();
       fields.forEach((f) => f.update());
       nField.element.hidden = s.perturbShape === 'bump';

@@ -21,7 +21,7 @@ import { texDegrees, texNumber, texTuple } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { attempt, numberField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { changeGate, h } from '../panel';
 
 const DEG = Math.PI / 180;
 
@@ -155,8 +155,10 @@ export function createComposePanel({ store, container, report }: PanelContext): 
   container.append(root);
   const fields = [...pFields, ...qFields];
 
+  const mine = changeGate(() => [store.state.p, store.state.q]);
   return {
     update() {
+      if (!mine()) return;
       fields.forEach((f) => f.update());
       const c = composition(store.state.p, store.state.q);
       scene.update({ p: c.p, q: c.q, r: c.r, s: c.s });

@@ -29,7 +29,7 @@ import { createWorldMeshes } from '../../render/worldMeshes';
 import { texNumber, textNumber } from '../../render/tex';
 import { attempt, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { changeGate, h } from '../panel';
 
 const DEG = Math.PI / 180;
 const W = 800;
@@ -402,8 +402,26 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   }
 
   // --- drawing ------------------------------------------------------------------------------
+  // What the picture is drawn from: the viewer, the projection, the scene (and the t's turn).
+  const mine = changeGate(() => {
+    const s = st();
+    return [
+      s.scene,
+      s.eye,
+      s.yaw,
+      s.pitch,
+      s.d,
+      s.projection,
+      s.balance,
+      s.fov,
+      s.wheel,
+      s.scene === 't' ? store.derived.quat : 0,
+      fig8Step,
+    ];
+  });
   const panel: Panel = {
     update() {
+      if (!mine()) return;
       const s = st();
       [projectionControl, sceneControl, fovField, balanceField, dField, ...wheelFields].forEach(
         (c) => c.update(),

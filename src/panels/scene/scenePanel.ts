@@ -16,7 +16,7 @@ import { View3D } from '../../render/view3d';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { changeGate, h } from '../panel';
 import { renderMath } from '../../render/katex';
 import { texNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/picturePanel';
@@ -209,8 +209,22 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   );
   container.append(root);
 
+  const mine = changeGate(() => {
+    const s = st();
+    return [
+      s.scene,
+      s.eye,
+      s.yaw,
+      s.pitch,
+      s.d,
+      s.fov,
+      s.wheel,
+      s.scene === 't' ? store.derived.quat : 0,
+    ];
+  });
   return {
     update() {
+      if (!mine()) return;
       const s = st();
       readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.`;
       // §2, Eq 1 and 5: a point P is first taken into the viewer's frame, then projected.
