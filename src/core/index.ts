@@ -74,6 +74,7 @@ export {
   airyMisrepresentation,
   airyRadius,
   airyRadiusDerivative,
+  balanceCoefficient,
   projectAiry,
 } from './airy';
 export { rotationMatrixError } from './validate';

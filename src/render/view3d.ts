@@ -68,14 +68,7 @@ export class View3D {
     this.#wheel = (e: WheelEvent) => {
       if (!e.ctrlKey) return;
       e.preventDefault();
-      const factor = Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.01)) * 0.2);
-      const offset = this.camera.position.clone().sub(this.controls.target).multiplyScalar(factor);
-      const len = offset.length();
-      if (len >= this.controls.minDistance && len <= this.controls.maxDistance) {
-        this.camera.position.copy(this.controls.target).add(offset);
-        this.controls.update();
-        this.requestDraw();
-      }
+      this.zoom(Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.01)) * 0.2));
     };
     this.canvas.addEventListener('wheel', this.#wheel, { passive: false });
     this.controls.minDistance = 2;
@@ -180,6 +173,16 @@ export class View3D {
       this.canvas.removeEventListener('pointerup', up);
       this.canvas.removeEventListener('pointercancel', up);
     };
+  }
+
+  /** Moves the camera towards (factor < 1) or away from the target, within the allowed distances. */
+  zoom(factor: number): void {
+    const offset = this.camera.position.clone().sub(this.controls.target).multiplyScalar(factor);
+    const len = offset.length();
+    if (len < this.controls.minDistance || len > this.controls.maxDistance) return;
+    this.camera.position.copy(this.controls.target).add(offset);
+    this.controls.update();
+    this.requestDraw();
   }
 
   /** Orbits the camera about the target by small angles (keyboard equivalent of a drag). */

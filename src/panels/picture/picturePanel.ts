@@ -11,6 +11,7 @@ import {
   airyRadius,
   directionFromViewer,
   axleAngle,
+  balanceCoefficient,
   circleImage,
   coneHalfAngle,
   conicImage,
@@ -270,10 +271,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       ];
       const viewToWorld = cols.flat();
       const beta = s.balance * DEG;
-      const cBal =
-        beta < 1e-4
-          ? -0.5 + (beta * beta) / 16
-          : Math.log(Math.cos(beta / 2)) / Math.tan(beta / 2) ** 2;
+      const cBal = balanceCoefficient(beta);
       const linearFov = Math.min(s.fov, 170);
       const airyHalf = Math.min(s.fov / 2, 175) * DEG;
       solid.draw(solidCanvases[0]!, {

@@ -168,15 +168,7 @@ export function createRotationView(
       turnBy(new Quaternion().setFromAxisAngle(worldAxis, (d[0] || d[1]) * KEY_STEP));
     } else if (e.key === '+' || e.key === '=' || e.key === '-') {
       e.preventDefault();
-      const factor = e.key === '-' ? 1.1 : 1 / 1.1;
-      const offset = view.camera.position.clone().sub(view.controls.target).multiplyScalar(factor);
-      if (
-        offset.length() > view.controls.minDistance &&
-        offset.length() < view.controls.maxDistance
-      ) {
-        view.camera.position.copy(view.controls.target).add(offset);
-        view.controls.update();
-      }
+      view.zoom(e.key === '-' ? 1.1 : 1 / 1.1);
     }
   };
   view.canvas.addEventListener('keydown', onKey);

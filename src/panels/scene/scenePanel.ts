@@ -46,14 +46,15 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   const stopHover = store.onHover(() => view.requestDraw());
   let disposer = new Disposer();
   let worldKey = '';
+  let world: ReturnType<typeof worldOf> | null = null;
   let worldGroup: ReturnType<typeof createWorldMeshes> | null = null;
 
   view.beforeDraw = () => {
     const s = st();
     const key = `${s.scene}/${s.wheel.join(',')}/${s.scene === 't' ? store.derived.quat.join(',') : ''}`;
-    const world = worldOf(s, store.derived.quat);
-    if (key !== worldKey) {
+    if (key !== worldKey || !world) {
       worldKey = key;
+      world = worldOf(s, store.derived.quat);
       if (worldGroup) view.scene.remove(worldGroup);
       disposer.dispose();
       disposer = new Disposer();
