@@ -176,7 +176,10 @@ describe('circleImage (§2.2, Fig 8) and the elliptical cone (Appendix 1)', () =
             const [u, v] = projectLinear([r * Math.cos(beta), y0, z0 + r * Math.sin(beta)], d)!;
             expect((u * u) / (e.a * e.a) + ((v - e.c) * (v - e.c)) / (e.b * e.b)).toBeCloseTo(1, 9);
           }
-          expect(e.delta).toBeCloseTo((y0 * d) / z0 - e.c, 12);
+          // Two forms of the same δ: equal to rounding, relative to the size of c (large when z0 ≈ r).
+          expect(Math.abs(e.delta - ((y0 * d) / z0 - e.c))).toBeLessThan(
+            1e-12 * Math.max(1, Math.abs(e.c)),
+          );
         },
       ),
     );
