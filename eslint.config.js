@@ -74,7 +74,7 @@ export default tseslint.config(
     },
   },
   {
-    files: ['scripts/**', 'tests/**', '*.config.*'],
+    files: ['scripts/**', 'tests/**', 'bench/**', '*.config.*'],
     rules: { 'no-console': 'off' },
   },
 );

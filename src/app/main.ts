@@ -40,7 +40,30 @@ function writeUrl(state: LabState): void {
   if (inFrame) window.parent.postMessage({ type: 'perspective-lab:state', state }, '*');
 }
 
-el.addEventListener('statechange', (e) => writeUrl((e as CustomEvent<LabState>).detail));
+/**
+ * The address follows the state once it has been still for URL_QUIET_MS: a drag changes the
+ * state every frame, and every history.replaceState costs the browser real work (Chromium
+ * slows, then refuses, a page that calls it too often). The link is always the latest state.
+ */
+const URL_QUIET_MS = 200;
+let urlTimer = 0;
+const writeSoon = (): void => {
+  clearTimeout(urlTimer);
+  urlTimer = window.setTimeout(() => {
+    urlTimer = 0;
+    writeUrl(el.state);
+  }, URL_QUIET_MS);
+};
+const writeNow = (): void => {
+  if (!urlTimer) return;
+  clearTimeout(urlTimer);
+  urlTimer = 0;
+  writeUrl(el.state);
+};
+el.addEventListener('statechange', writeSoon);
+// Leaving, or copying the link from a hidden tab: write what is pending first.
+addEventListener('pagehide', writeNow);
+document.addEventListener('visibilitychange', writeNow);
 writeUrl(el.state);
 
 if (inFrame) {

@@ -46,8 +46,8 @@ export { archesScene, circlePoints, figure6Boxes, tOutlinePoints, wheelScene } f
 export { rotationsFromDirectionCosines } from './directionCosines';
 export { gimbalLostAxis } from './gimbal';
 export { directionFromViewer, directionToViewer, toViewer } from './viewer';
-export type { PictureProjection, Projector } from './picture';
-export { projectPolyline, projector } from './picture';
+export type { PictureBox, PictureProjection, Projector } from './picture';
+export { clipPolylines, projectPolyline, projector } from './picture';
 export type { ConicImage, ConicKind } from './conic';
 export { axleAngle, conicImage } from './conic';
 export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';
@@ -61,6 +61,7 @@ export {
   quatNorm,
   quatNormalize,
   quatRotate,
+  quatRotateAll,
   quatSlerp,
   quatToAxisAngle,
   quatToMatrix,

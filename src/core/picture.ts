@@ -105,3 +105,79 @@ export function projectPolyline(
     subdivide(m, b, pm, pb, depth + 1);
   }
 }
+
+/** An axis-aligned rectangle of the picture plane. */
+export interface PictureBox {
+  readonly minX: number;
+  readonly minY: number;
+  readonly maxX: number;
+  readonly maxY: number;
+}
+
+/**
+ * The parts of 2-D polylines that lie inside `box` (Liang–Barsky on each segment): a line that
+ * leaves the box is broken there and resumes where it comes back, with the exact crossing
+ * points. What a picture draws should be clipped first: near the eye (linear) and behind it
+ * (Airy) images reach enormous coordinates, and a renderer that dashes or rasterises such a
+ * line does work for millions of invisible pixels. Non-finite points break a line. A box with
+ * `minX > maxX` or `minY > maxY` is a RangeError.
+ */
+export function clipPolylines(parts: readonly (readonly Vec2[])[], box: PictureBox): Vec2[][] {
+  const { minX, minY, maxX, maxY } = box;
+  if (!(minX <= maxX && minY <= maxY))
+    throw new RangeError('box must have minX ≤ maxX and minY ≤ maxY');
+  const out: Vec2[][] = [];
+  for (const line of parts) {
+    let current: Vec2[] = [];
+    const flush = (): void => {
+      if (current.length > 1) out.push(current);
+      current = [];
+    };
+    for (let i = 0; i + 1 < line.length; i++) {
+      const a = line[i]!;
+      const b = line[i + 1]!;
+      const dx = b[0] - a[0];
+      const dy = b[1] - a[1];
+      if (![a[0], a[1], dx, dy].every(Number.isFinite)) {
+        flush();
+        continue;
+      }
+      // Liang–Barsky: the parameter range [t0, t1] of a + t(b − a) inside the box.
+      let t0 = 0;
+      let t1 = 1;
+      const edges: [number, number][] = [
+        [-dx, a[0] - minX],
+        [dx, maxX - a[0]],
+        [-dy, a[1] - minY],
+        [dy, maxY - a[1]],
+      ];
+      let inside = true;
+      for (const [p, q] of edges) {
+        if (p === 0) {
+          if (q < 0) inside = false;
+        } else {
+          const t = q / p;
+          if (p < 0) t0 = Math.max(t0, t);
+          else t1 = Math.min(t1, t);
+        }
+      }
+      if (!inside || t0 > t1) {
+        flush();
+        continue;
+      }
+      // A crossing lies on an edge: clamping corrects the rounding of far-away endpoints.
+      const at = (t: number): Vec2 => [
+        Math.min(maxX, Math.max(minX, a[0] + t * dx)),
+        Math.min(maxY, Math.max(minY, a[1] + t * dy)),
+      ];
+      const start: Vec2 = t0 === 0 ? a : at(t0);
+      const end: Vec2 = t1 === 1 ? b : at(t1);
+      if (t0 > 0) flush();
+      if (!current.length) current.push(start);
+      current.push(end);
+      if (t1 < 1) flush();
+    }
+    flush();
+  }
+  return out;
+}

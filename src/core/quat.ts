@@ -85,9 +85,90 @@ export function quatInverse(q: Quat): Quat {
  * v' = cos ψ·v + 2(V·v)V + 2λ(V × v), with λ = cos(ψ/2), V = sin(ψ/2)·u.
  */
 export function quatRotate(q: Quat, v: Vec3): Vec3 {
+  // The common case, checked inline because this runs per vertex: seven finite numbers and a
+  // norm well inside the floating-point range (the arithmetic first, since a NaN or an infinity
+  // anywhere makes `t` NaN; the type checks after, which then cost nothing). Eq 21b is quadratic
+  // in q, so dividing by |q|² is the same as normalising q first, without a square root. Any
+  // other input — a wrong length, a non-number, NaN, ±Infinity, a zero or extreme norm — takes
+  // the full checks below, whose RangeError names the argument. (This path also reads typed
+  // arrays of the right lengths.)
+  if (
+    q !== null &&
+    q !== undefined &&
+    v !== null &&
+    v !== undefined &&
+    q.length === 4 &&
+    v.length === 3
+  ) {
+    const l = q[0];
+    const x = q[1];
+    const y = q[2];
+    const z = q[3];
+    const a = v[0];
+    const b = v[1];
+    const c = v[2];
+    const n2 = l * l + x * x + y * y + z * z;
+    const t = a * 0 + b * 0 + c * 0;
+    if (
+      t === 0 &&
+      n2 > 1e-150 &&
+      n2 < 1e150 &&
+      typeof l === 'number' &&
+      typeof x === 'number' &&
+      typeof y === 'number' &&
+      typeof z === 'number' &&
+      typeof a === 'number' &&
+      typeof b === 'number' &&
+      typeof c === 'number'
+    ) {
+      const s = 1 / n2;
+      const cosPsi = (l * l - (x * x + y * y + z * z)) * s;
+      const vDotA = 2 * (x * a + y * b + z * c) * s;
+      const l2 = 2 * l * s;
+      return [
+        cosPsi * a + vDotA * x + l2 * (y * c - z * b),
+        cosPsi * b + vDotA * y + l2 * (z * a - x * c),
+        cosPsi * c + vDotA * z + l2 * (x * b - y * a),
+      ];
+    }
+  }
   checkNonZeroQuat(q, 'q');
   checkVec3(v, 'v');
   return qRotate(qNormalize(q), v);
+}
+
+/**
+ * Eq 21b for many points at once: `points` holds x, y, z of each point in turn (length a
+ * multiple of 3); each is turned by q (normalised first) into `out` (a new array by default;
+ * may be `points` itself). q is checked once; a non-finite coordinate is a RangeError naming its
+ * index, and then `out` is left as it was. For a mesh's vertices, a benchmark's million vectors.
+ */
+export function quatRotateAll(
+  q: Quat,
+  points: Float64Array,
+  out: Float64Array = new Float64Array(points.length),
+): Float64Array {
+  checkNonZeroQuat(q, 'q');
+  if (!(points instanceof Float64Array) || points.length % 3 !== 0)
+    throw new RangeError('points must be a Float64Array of x, y, z triples');
+  if (!(out instanceof Float64Array) || out.length !== points.length)
+    throw new RangeError(`out must be a Float64Array of length ${points.length}`);
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i]!;
+    if (p - p !== 0) throw new RangeError(`points[${i}] must be a finite number, got ${p}`);
+  }
+  const [l, x, y, z] = qNormalize(q);
+  const cosPsi = l * l - (x * x + y * y + z * z);
+  for (let i = 0; i < points.length; i += 3) {
+    const a = points[i]!;
+    const b = points[i + 1]!;
+    const c = points[i + 2]!;
+    const vDotA = 2 * (x * a + y * b + z * c);
+    out[i] = cosPsi * a + vDotA * x + 2 * l * (y * c - z * b);
+    out[i + 1] = cosPsi * b + vDotA * y + 2 * l * (z * a - x * c);
+    out[i + 2] = cosPsi * c + vDotA * z + 2 * l * (x * b - y * a);
+  }
+  return out;
 }
 
 /** The rotation matrix of q (normalised first). */

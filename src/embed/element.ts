@@ -6,7 +6,8 @@
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
 import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
 import { View3D } from '../render/view3d';
-import { contextsCreated } from '../render/sharedRenderer';
+import { contextsCreated, lastDraw } from '../render/sharedRenderer';
+import { setTimings, timings } from '../render/timing';
 import type { Derived } from '../state';
 import type { Panel } from '../panels';
 import { PANELS, panelCss } from '../panels';
@@ -21,13 +22,31 @@ export class PerspectiveLabElement extends HTMLElement {
   static #mounted = 0;
 
   /** Counts for leak tests and diagnostics: live views, mounted panels, groups, WebGL contexts. */
-  static debug(): { views: number; panels: number; groups: number; contexts: number } {
+  static debug(): {
+    views: number;
+    panels: number;
+    groups: number;
+    contexts: number;
+    lastDraw: { triangles: number; calls: number };
+  } {
     return {
       views: View3D.live,
       panels: PerspectiveLabElement.#mounted,
       groups: groupCount(),
       contexts: contextsCreated(),
+      lastDraw: { ...lastDraw },
     };
+  }
+
+  /**
+   * For benchmarks: `timings(true)` starts collecting the durations of timed steps (the vector
+   * picture's redraw, each solid view's draw), `timings(false)` stops; each call returns what
+   * was collected before it, in milliseconds, by step.
+   */
+  static timings(collect?: boolean): Record<string, number[]> {
+    const collected = timings();
+    if (collect !== undefined) setTimings(collect);
+    return collected;
   }
 
   static get observedAttributes(): string[] {

@@ -3,6 +3,7 @@
  */
 import type { PanelName } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
+import { whileVisible } from './panel';
 import { createRotationPanel } from './rotation/rotationPanel';
 import { createGimbalPanel } from './gimbal/gimbalPanel';
 import { createComposePanel } from './compose/composePanel';
@@ -13,28 +14,41 @@ import { createScenePanel } from './scene/scenePanel';
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
 
+/** Creates a panel that updates only while near the screen (see `whileVisible`). */
+function visibleOnly(factory: PanelFactory, context: PanelContext): Panel {
+  const before = context.container.lastElementChild;
+  const panel = factory(context);
+  const root = context.container.lastElementChild;
+  return root && root !== before ? whileVisible(panel, root) : panel;
+}
+
 function lab(context: PanelContext): Panel {
   // §3 (rotations), then §2 (the scene and its picture), then §4 (Airy's analysis).
   const parts = [
-    createRotationPanel(context),
-    createGimbalPanel(context),
-    createComposePanel(context),
-    createScenePanel(context),
-    createPicturePanel(context),
-    createAiryPanel(context),
-  ];
+    createRotationPanel,
+    createGimbalPanel,
+    createComposePanel,
+    createScenePanel,
+    createPicturePanel,
+    createAiryPanel,
+  ].map((factory) => visibleOnly(factory, context));
   return {
     update: () => parts.forEach((p) => p.update()),
     destroy: () => parts.forEach((p) => p.destroy()),
   };
 }
 
+const single =
+  (factory: PanelFactory): PanelFactory =>
+  (context) =>
+    visibleOnly(factory, context);
+
 export const PANELS: Readonly<Record<PanelName, PanelFactory>> = {
   lab,
-  rotation: createRotationPanel,
-  gimbal: createGimbalPanel,
-  compose: createComposePanel,
-  scene: createScenePanel,
-  picture: createPicturePanel,
-  airy: createAiryPanel,
+  rotation: single(createRotationPanel),
+  gimbal: single(createGimbalPanel),
+  compose: single(createComposePanel),
+  scene: single(createScenePanel),
+  picture: single(createPicturePanel),
+  airy: single(createAiryPanel),
 };

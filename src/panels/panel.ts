@@ -52,3 +52,40 @@ export function changeGate(select: () => readonly unknown[]): () => boolean {
     return true;
   };
 }
+
+/**
+ * A panel that draws only while it is on (or near) the screen: an article may hold twenty
+ * panels of one group, and a change made in one should cost what the visible ones need. A
+ * panel off screen remembers that it is behind and catches up as it nears the viewport (or
+ * before the page is printed). Until the first visibility report arrives it counts as visible.
+ */
+export function whileVisible(panel: Panel, root: Element): Panel {
+  if (typeof IntersectionObserver === 'undefined') return panel;
+  let visible = true;
+  let behind = false;
+  const catchUp = (): void => {
+    if (!behind) return;
+    behind = false;
+    panel.update();
+  };
+  const observer = new IntersectionObserver(
+    (entries) => {
+      visible = entries.some((e) => e.isIntersecting);
+      if (visible) catchUp();
+    },
+    { rootMargin: '400px 0px' },
+  );
+  observer.observe(root);
+  window.addEventListener('beforeprint', catchUp);
+  return {
+    update() {
+      if (visible) panel.update();
+      else behind = true;
+    },
+    destroy() {
+      observer.disconnect();
+      window.removeEventListener('beforeprint', catchUp);
+      panel.destroy();
+    },
+  };
+}

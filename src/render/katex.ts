@@ -46,21 +46,30 @@ export function fontFaces(css: string): string[] {
   return css.match(/@font-face\s*{[^}]*}/g) ?? [];
 }
 
-const lastTex = new WeakMap<Element, string>();
+interface Typeset {
+  tex: string;
+  /** When it was last typeset (performance.now()). */
+  at: number;
+}
+
+const typeset = new WeakMap<Element, Typeset>();
+const pending = new Map<HTMLElement, { tex: string; display: boolean }>();
+let flushFrame = 0;
 
 /**
- * Typesets `tex` into `element`, only when it differs from what is already there. Errors show
- * as KaTeX's red source text rather than throwing (throwOnError: false); no \href or \url.
+ * The shortest time between two typesettings of one readout while its value keeps changing
+ * (a drag, an animation): about seven a second, which the eye can still read. The 3-D view
+ * beside it follows every frame.
  */
-export function renderMath(
-  element: HTMLElement,
-  tex: string,
-  options: { display?: boolean } = {},
-): void {
-  if (lastTex.get(element) === tex) return;
-  lastTex.set(element, tex);
+export const MATH_INTERVAL_MS = 150;
+/** Time per animation frame spent on typesetting readouts that are waiting. */
+const FRAME_BUDGET_MS = 4;
+
+function typesetNow(element: HTMLElement, tex: string, display: boolean): void {
+  typeset.set(element, { tex, at: performance.now() });
+  delete element.dataset.pending;
   katex.render(tex, element, {
-    displayMode: options.display ?? false,
+    displayMode: display,
     throwOnError: false,
     trust: false,
     strict: 'ignore',
@@ -68,7 +77,66 @@ export function renderMath(
   });
 }
 
+/** Typesets waiting readouts, oldest first, within a budget per frame (at least one). */
+function flush(): void {
+  flushFrame = 0;
+  const start = performance.now();
+  let done = 0;
+  for (const [element, job] of [...pending]) {
+    if (!element.isConnected) {
+      pending.delete(element);
+      continue;
+    }
+    const last = typeset.get(element)?.at ?? -Infinity;
+    if (start - last < MATH_INTERVAL_MS) continue;
+    if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
+    pending.delete(element);
+    typesetNow(element, job.tex, job.display);
+    done++;
+  }
+  if (pending.size) flushFrame = requestAnimationFrame(flush);
+}
+
+/**
+ * Typesets `tex` into `element`, only when it differs from what is already there. A readout
+ * that changes again within `MATH_INTERVAL_MS` of its last typesetting waits (marked
+ * `data-pending`) and is typeset with its latest value a moment later, within a time budget per
+ * frame, so a drag stays fluid; the first change after a pause is typeset at once. Errors show
+ * as KaTeX's red source text rather than throwing (throwOnError: false); no \href or \url.
+ */
+export function renderMath(
+  element: HTMLElement,
+  tex: string,
+  options: { display?: boolean } = {},
+): void {
+  const display = options.display ?? false;
+  const last = typeset.get(element);
+  if (last?.tex === tex) {
+    if (pending.delete(element)) delete element.dataset.pending;
+    return;
+  }
+  if (!last || performance.now() - last.at >= MATH_INTERVAL_MS) {
+    pending.delete(element);
+    typesetNow(element, tex, display);
+    return;
+  }
+  pending.set(element, { tex, display });
+  element.dataset.pending = '';
+  if (!flushFrame) flushFrame = requestAnimationFrame(flush);
+}
+
+/** Typesets every waiting readout now (for printing, and for tests that read them). */
+export function flushMath(): void {
+  for (const [element, job] of [...pending]) {
+    pending.delete(element);
+    if (element.isConnected) typesetNow(element, job.tex, job.display);
+  }
+}
+
 /** The same, strict: throws on any TeX error (for tests of authored formulas). */
 export function renderMathStrict(tex: string): string {
   return katex.renderToString(tex, { throwOnError: true, strict: 'error', trust: false });
 }
+
+// A printed page shows every readout with its latest value.
+if (typeof window !== 'undefined') window.addEventListener('beforeprint', flushMath);

@@ -3,8 +3,11 @@
  * the t's own axes u, v, w, and a faint unit sphere (Fig 14).
  */
 import {
+  BufferGeometry,
   CylinderGeometry,
   Group,
+  LineBasicMaterial,
+  LineLoop,
   Mesh,
   MeshBasicMaterial,
   Quaternion,
@@ -19,7 +22,7 @@ import type { View3D } from './view3d';
 export interface RotationScene {
   /** The group that turns (the t with its axes u, v, w). */
   readonly body: Group;
-  readonly sphere: Mesh;
+  readonly sphere: Group;
   /** The rotation axis through the origin, with a handle where it meets the unit sphere. */
   readonly axisHandle: Mesh;
   setRotation(q: Quat): void;
@@ -39,17 +42,36 @@ export function createRotationScene(
   disposer.add(t);
   body.add(t.group);
   if (options.bodyAxes ?? true) body.add(axisTriad(['u', 'v', 'w'], 1.25, disposer, 0.024, 0.85));
-  const sphereGeometry = disposer.add(new SphereGeometry(1, 24, 12));
+  // The sphere as a few circles (the equator, three meridians, two parallels) rather than a
+  // wireframe mesh: as readable, and a tenth of the lines — they cost dearly without a GPU.
+  const circle = (n: number): Vector3[] =>
+    Array.from({ length: n + 1 }, (_, i) => {
+      const a = (i / n) * 2 * Math.PI;
+      return new Vector3(Math.cos(a), 0, Math.sin(a));
+    });
   const sphereMaterial = disposer.add(
-    new MeshBasicMaterial({
+    new LineBasicMaterial({
       color: '#7a8fb8',
-      wireframe: true,
       transparent: true,
-      opacity: 0.09,
+      opacity: 0.35,
       depthWrite: false,
     }),
   );
-  const sphere = new Mesh(sphereGeometry, sphereMaterial);
+  const sphere = new Group();
+  const ringGeometry = disposer.add(new BufferGeometry().setFromPoints(circle(48)));
+  const ring = (): LineLoop => {
+    const loop = new LineLoop(ringGeometry, sphereMaterial);
+    sphere.add(loop);
+    return loop;
+  };
+  ring(); // the equator, in the x–z plane
+  for (const turn of [0, Math.PI / 3, (2 * Math.PI) / 3])
+    ring().rotation.set(Math.PI / 2, turn, 0, 'YXZ'); // meridians through ±y
+  for (const y of [-Math.SQRT1_2, Math.SQRT1_2]) {
+    const parallel = ring(); // latitude ±45°
+    parallel.position.y = y;
+    parallel.scale.set(Math.SQRT1_2, 1, Math.SQRT1_2);
+  }
   const axisGroup = new Group();
   const axisLine = new Mesh(
     disposer.add(new CylinderGeometry(0.008, 0.008, 3.2, 8)),

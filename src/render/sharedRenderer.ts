@@ -17,6 +17,9 @@ export interface SharedRenderer {
   readonly renderer: WebGLRenderer;
 }
 
+/** What the last draw sent to WebGL (for benchmarks: a baseline of the same triangle count). */
+export const lastDraw = { triangles: 0, calls: 0 };
+
 let shared: SharedRenderer | null | undefined;
 let failure = '';
 
@@ -77,6 +80,8 @@ export function getSharedRenderer(): SharedRenderer | null {
         renderer.setScissor(0, 0, w, h);
         renderer.setScissorTest(true);
         renderer.render(scene, camera);
+        lastDraw.triangles = renderer.info.render.triangles;
+        lastDraw.calls = renderer.info.render.calls;
         const ctx = target.getContext('2d');
         if (!ctx) return false;
         ctx.clearRect(0, 0, w, h);

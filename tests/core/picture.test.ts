@@ -1,6 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import type { Vec3 } from '../../src/core';
-import { airyRadius, projectAiry, projectLinear, projectPolyline, projector } from '../../src/core';
+import fc from 'fast-check';
+import type { Vec2, Vec3 } from '../../src/core';
+import {
+  airyRadius,
+  clipPolylines,
+  projectAiry,
+  projectLinear,
+  projectPolyline,
+  projector,
+} from '../../src/core';
 
 describe('projectPolyline', () => {
   it('linear: a straight edge stays two points; an edge through the eye’s plane is clipped', () => {
@@ -102,5 +110,116 @@ describe('projectPolyline', () => {
     for (const part of behind)
       for (const q of part) expect(Number.isFinite(q[0]) && Number.isFinite(q[1])).toBe(true);
     expect(airyRadius(3)).toBeGreaterThan(0);
+  });
+});
+
+describe('clipPolylines: what the picture draws stays inside it', () => {
+  const box = { minX: -1, minY: -0.75, maxX: 1, maxY: 0.75 };
+  const coord = fc.double({ min: -5, max: 5, noNaN: true });
+  const line = fc.array(fc.tuple(coord, coord), { minLength: 2, maxLength: 12 });
+  const inBox = (p: readonly number[]): boolean =>
+    p[0]! >= box.minX - 1e-12 &&
+    p[0]! <= box.maxX + 1e-12 &&
+    p[1]! >= box.minY - 1e-12 &&
+    p[1]! <= box.maxY + 1e-12;
+
+  it('keeps a line wholly inside as it is, and drops one wholly outside', () => {
+    const inside: Vec2[] = [
+      [0, 0],
+      [0.5, 0.2],
+      [-0.9, 0.7],
+    ];
+    expect(clipPolylines([inside], box)).toEqual([inside]);
+    expect(
+      clipPolylines(
+        [
+          [
+            [2, 2],
+            [3, -2],
+          ],
+        ],
+        box,
+      ),
+    ).toEqual([]);
+  });
+
+  it('cuts at the exact crossing points, and breaks a line that leaves and comes back', () => {
+    const out = clipPolylines(
+      [
+        [
+          [-3, 0],
+          [0, 0],
+          [0, 3],
+          [0.5, 3],
+          [0.5, 0],
+        ],
+      ],
+      box,
+    );
+    expect(out).toEqual([
+      [
+        [-1, 0],
+        [0, 0],
+        [0, 0.75],
+      ],
+      [
+        [0.5, 0.75],
+        [0.5, 0],
+      ],
+    ]);
+  });
+
+  it('a segment from far away (1e12) is cut to the box; non-finite points break the line', () => {
+    const out = clipPolylines(
+      [
+        [
+          [-1e12, 0.5],
+          [1e12, 0.5],
+          [NaN, 0],
+          [0, 0],
+          [0.2, 0.1],
+        ],
+      ],
+      box,
+    );
+    expect(out).toEqual([
+      [
+        [-1, 0.5],
+        [1, 0.5],
+      ],
+      [
+        [0, 0],
+        [0.2, 0.1],
+      ],
+    ]);
+  });
+
+  it('every point it returns is in the box and on a segment of the input', () => {
+    fc.assert(
+      fc.property(line, (pts) => {
+        const out = clipPolylines([pts as Vec2[]], box);
+        for (const part of out) {
+          expect(part.length).toBeGreaterThan(1);
+          for (const p of part) {
+            expect(inBox(p)).toBe(true);
+            const onSome = pts.slice(1).some((b, i) => {
+              const a = pts[i]!;
+              const cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+              const scale = Math.hypot(b[0] - a[0], b[1] - a[1]) + 1;
+              return Math.abs(cross) <= 1e-9 * scale;
+            });
+            expect(onSome).toBe(true);
+          }
+        }
+        // Every input vertex inside the box survives.
+        for (const p of pts)
+          if (inBox(p) && p[0] > box.minX && p[0] < box.maxX && p[1] > box.minY && p[1] < box.maxY)
+            expect(out.some((part) => part.some((q) => q[0] === p[0] && q[1] === p[1]))).toBe(true);
+      }),
+    );
+  });
+
+  it('rejects an inverted box', () => {
+    expect(() => clipPolylines([], { minX: 1, minY: 0, maxX: 0, maxY: 1 })).toThrow(RangeError);
   });
 });

@@ -12,6 +12,7 @@ import {
   quatNorm,
   quatNormalize,
   quatRotate,
+  quatRotateAll,
   quatSlerp,
   quatToAxisAngle,
   quatToMatrix,
@@ -249,5 +250,105 @@ describe('quatFromMatrix round trip via matrices', () => {
         expectMatClose(quatToMatrix(quatFromMatrix(m)), m, 1e-14);
       }),
     );
+  });
+});
+
+describe('quatRotate: the inline fast path and the checked path agree', () => {
+  const anyQuat = fc
+    .tuple(
+      fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+      fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+      fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+      fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+    )
+    .filter((q) => Math.hypot(...q) > 1e-3);
+  const anyVec = fc.tuple(
+    fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+    fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+    fc.double({ min: -1e3, max: 1e3, noNaN: true }),
+  );
+  it('for any non-zero q (normalised or not) it equals three.js on the normalised quaternion', () => {
+    fc.assert(
+      fc.property(anyQuat, anyVec, (q, v) => {
+        const n = Math.hypot(...q);
+        const t = new Vector3(...v).applyQuaternion(
+          new Quaternion(q[1] / n, q[2] / n, q[3] / n, q[0] / n),
+        );
+        const scale = Math.max(1, Math.hypot(...v));
+        expectClose(quatRotate(q as Quat, v as Vec3), [t.x, t.y, t.z], 1e-12 * scale);
+      }),
+    );
+  });
+  it('extreme norms take the checked path and still give the rotation', () => {
+    const q: Quat = [0.8, 0.2, -0.4, 0.3];
+    const v: Vec3 = [0.3, -1.2, 2];
+    const expected = quatRotate(q, v);
+    for (const k of [1e-160, 1e-300, 1e160, 1e300])
+      expectClose(quatRotate(q.map((x) => x * k) as unknown as Quat, v), expected, 1e-14);
+  });
+  it('bad input through either path is a RangeError naming the argument', () => {
+    const v: Vec3 = [1, 2, 3];
+    const bad: [unknown, unknown, RegExp][] = [
+      [[1, 0, 0, NaN], v, /^q\[3\]/],
+      [[1, 0, 0, Infinity], v, /^q\[3\]/],
+      [[1, 0, '0', 0], v, /^q\[2\]/],
+      [[0, 0, 0, 0], v, /^q must have non-zero length/],
+      [[1, 0, 0], v, /^q must be an array of 4/],
+      [null, v, /^q must be an array of 4/],
+      [[1, 0, 0, 0], [1, 2, -Infinity], /^v\[2\]/],
+      [[1, 0, 0, 0], [1, 2], /^v must be an array of 3/],
+      [[1, 0, 0, 0], undefined, /^v must be an array of 3/],
+      [[1, 0, 0, 0], 'abc', /^v must be an array of 3/],
+    ];
+    for (const [q, w, message] of bad)
+      expect(() => quatRotate(q as Quat, w as Vec3)).toThrow(message);
+  });
+});
+
+describe('quatRotateAll: Eq 21b over packed points', () => {
+  it('equals quatRotate point by point, into a new array or in place', () => {
+    fc.assert(
+      fc.property(
+        unitQuat,
+        fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 3, maxLength: 60 }),
+        (q, raw) => {
+          const coords = raw.slice(0, raw.length - (raw.length % 3));
+          const points = Float64Array.from(coords);
+          const out = quatRotateAll(q, points);
+          for (let i = 0; i < coords.length; i += 3)
+            expectClose(
+              [out[i]!, out[i + 1]!, out[i + 2]!],
+              quatRotate(q, [coords[i]!, coords[i + 1]!, coords[i + 2]!]),
+              1e-13,
+            );
+          expect(Array.from(points)).toEqual(coords); // the input is left alone
+          quatRotateAll(q, points, points);
+          expectClose(Array.from(points), Array.from(out), 0);
+        },
+      ),
+    );
+  });
+  it('normalises q first (a scaled quaternion turns the same way)', () => {
+    const p = Float64Array.of(1, 2, 3, -4, 5, 0.5);
+    const q: Quat = [0.8, 0.2, -0.4, 0.3];
+    expectClose(
+      Array.from(quatRotateAll([8, 2, -4, 3], p)),
+      Array.from(quatRotateAll(quatNormalize(q.map((x) => x * 10) as unknown as Quat), p)),
+      1e-15,
+    );
+  });
+  it('rejects bad input with a RangeError and leaves out untouched', () => {
+    const q: Quat = [1, 0, 0, 0];
+    const out = new Float64Array(6).fill(7);
+    expect(() => quatRotateAll(q, Float64Array.of(1, 2, NaN, 4, 5, 6), out)).toThrow(
+      /^points\[2\] must be a finite number/,
+    );
+    expect(Array.from(out)).toEqual([7, 7, 7, 7, 7, 7]);
+    expect(() => quatRotateAll(q, Float64Array.of(1, 2))).toThrow(/triples/);
+    expect(() => quatRotateAll(q, [1, 2, 3] as unknown as Float64Array)).toThrow(/Float64Array/);
+    expect(() => quatRotateAll(q, Float64Array.of(1, 2, 3), new Float64Array(6))).toThrow(
+      /out must be a Float64Array of length 3/,
+    );
+    expect(() => quatRotateAll([0, 0, 0, 0], Float64Array.of(1, 2, 3))).toThrow(/non-zero/);
   });
 });

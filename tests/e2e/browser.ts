@@ -1,36 +1,17 @@
 /**
- * Headless Debian Chromium through playwright-core, with the flags these machines need
- * (../shared/browser-testing.md). No browser is ever downloaded.
+ * Browser helpers for the end-to-end tests: pages that fail a test on any error, screenshots,
+ * readouts. Chromium itself is launched by scripts/chromium.ts.
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { chromium } from 'playwright-core';
 import { afterAll, beforeAll, inject } from 'vitest';
+import { launch } from '../../scripts/chromium';
 
-export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-export const FLAGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+export { CHROMIUM, FLAGS, launch } from '../../scripts/chromium';
 
 export function baseUrl(): string {
   return inject('baseUrl');
-}
-
-export async function launch(extraArgs: string[] = []): Promise<Browser> {
-  // Playwright gives every launch a fresh, empty profile of its own.
-  return chromium.launch({
-    executablePath: CHROMIUM,
-    headless: true,
-    args: [...FLAGS, ...extraArgs],
-  });
 }
 
 /** A page that fails the test on any uncaught exception or console error. */
@@ -55,8 +36,18 @@ export const SHOTS = 'test-results/screenshots';
 mkdirSync(SHOTS, { recursive: true });
 export const shot = (name: string): string => join(SHOTS, `${name}.png`);
 
-/** The TeX source of a KaTeX readout inside the element's shadow root. */
+/**
+ * The TeX source of a KaTeX readout inside the element's shadow root, once it is up to date
+ * (readouts that change quickly wait a moment, marked data-pending, before they are typeset).
+ */
 export async function readoutTex(page: Page, name: string): Promise<string> {
+  await page.waitForFunction(
+    (n) =>
+      !document
+        .querySelector('perspective-lab')
+        ?.shadowRoot?.querySelector(`[data-readout="${n}"][data-pending]`),
+    name,
+  );
   return page.evaluate((n) => {
     const el = document.querySelector('perspective-lab');
     const node = el?.shadowRoot?.querySelector(`[data-readout="${n}"] annotation`);

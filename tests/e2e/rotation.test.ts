@@ -121,9 +121,10 @@ describe('dragging', () => {
     // Continuity: a drag changes the Euler angles by a modest amount, never a jump to the other solution.
     for (let i = 0; i < 3; i++) expect(Math.abs(s1.angles[i]! - s0.angles[i]!)).toBeLessThan(120);
     expect(differs(before, await pixels(canvas))).toBe(true);
-    expect(new URL(page.url()).searchParams.get('angles')).toBe(
-      s1.angles.map((a) => String(Number(a.toPrecision(10)))).join(','),
-    );
+    // The address follows once the state has been still for a moment (src/app/main.ts).
+    await expect
+      .poll(() => new URL(page.url()).searchParams.get('angles'))
+      .toBe(s1.angles.map((a) => String(Number(a.toPrecision(10)))).join(','));
     expect(errors).toEqual([]);
     await context.close();
   });

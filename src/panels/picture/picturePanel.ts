@@ -15,6 +15,7 @@ import {
   circleImage,
   coneHalfAngle,
   conicImage,
+  clipPolylines,
   projectPolyline,
   projector,
   vanishingPoint,
@@ -26,6 +27,7 @@ import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 't
 import { Disposer } from '../../render/axes';
 import { getSharedRenderer, webglFailure } from '../../render/sharedRenderer';
 import { SolidRenderer } from '../../render/solidView';
+import { timed, timingEnd, timingStart } from '../../render/timing';
 import { createWorldMeshes } from '../../render/worldMeshes';
 import { texNumber, textNumber } from '../../render/tex';
 import { attempt, numberField, segmented, selectField } from '../controls';
@@ -274,22 +276,26 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       const cBal = balanceCoefficient(beta);
       const linearFov = Math.min(s.fov, 170);
       const airyHalf = Math.min(s.fov / 2, 175) * DEG;
-      solid.draw(solidCanvases[0]!, {
-        airy: false,
-        halfWidth: Math.tan((linearFov / 2) * DEG),
-        balanceCoefficient: cBal,
-        rMax: 1e9,
-        viewToWorld,
-        eye: s.eye as [number, number, number],
-      });
-      solid.draw(solidCanvases[1]!, {
-        airy: true,
-        halfWidth: airyRadius(airyHalf, beta),
-        balanceCoefficient: cBal,
-        rMax: airyRadius(airyHalf, beta),
-        viewToWorld,
-        eye: s.eye as [number, number, number],
-      });
+      timed('solid-linear', () =>
+        solid.draw(solidCanvases[0]!, {
+          airy: false,
+          halfWidth: Math.tan((linearFov / 2) * DEG),
+          balanceCoefficient: cBal,
+          rMax: 1e9,
+          viewToWorld,
+          eye: s.eye as [number, number, number],
+        }),
+      );
+      timed('solid-airy', () =>
+        solid.draw(solidCanvases[1]!, {
+          airy: true,
+          halfWidth: airyRadius(airyHalf, beta),
+          balanceCoefficient: cBal,
+          rMax: airyRadius(airyHalf, beta),
+          viewToWorld,
+          eye: s.eye as [number, number, number],
+        }),
+      );
       solidCaptions[0]!.textContent =
         s.fov > 170
           ? `linear, ${linearFov}° — it cannot show ${textNumber(s.fov, 0)}°: at 180° the picture plane would be infinite`
@@ -426,6 +432,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       );
       wheelBox.hidden = s.scene !== 'wheels';
       balanceField.element.hidden = s.projection !== 'airy';
+      const started = timingStart();
       const world = worldOf(s, store.derived.quat);
       const { toView, dirToView } = viewerOf(s);
       const extent = pictureExtent(s);
@@ -434,8 +441,16 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       const Y = (v: number) => H / 2 - k * v;
       const project = projector(s.projection, s.d, s.balance * DEG);
       const tol = 0.35 / k;
+      // Only what is on the pane (and a margin) goes into the SVG: far off, near the eye or
+      // behind it, images reach enormous coordinates that cost the renderer dearly.
+      const box = {
+        minX: -(W / 2 + 20) / k,
+        maxX: (W / 2 + 20) / k,
+        minY: -(H / 2 + 20) / k,
+        maxY: (H / 2 + 20) / k,
+      };
       const pathOf = (parts: Vec2[][]): string =>
-        parts
+        clipPolylines(parts, box)
           .map((poly) =>
             poly
               .map((p, i) => `${i ? 'L' : 'M'}${X(p[0]).toFixed(2)},${Y(p[1]).toFixed(2)}`)
@@ -627,6 +642,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
           }
         }
       }
+      timingEnd('picture-redraw', started);
       renderMath(
         circleOut,
         circleTex.length
