@@ -255,3 +255,112 @@ describe('exact singular cases through the UI', () => {
     await close();
   });
 });
+
+describe('WebGL context lost and restored', () => {
+  /** Keeps every WebGL context the page creates, so a test can lose and restore it. */
+  const KEEP_CONTEXTS = () => {
+    const w = window as unknown as { __gl: WebGLRenderingContext[] };
+    w.__gl = [];
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      type: string,
+      ...rest: unknown[]
+    ) {
+      const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      if (ctx && /webgl/.test(type) && !w.__gl.includes(ctx as WebGLRenderingContext))
+        w.__gl.push(ctx as WebGLRenderingContext);
+      return ctx;
+    } as typeof original;
+  };
+  /** WEBGL_lose_context, taken while the context is alive (a lost context hands out none). */
+  const loseContext = (page: Page, how: 'loseContext' | 'restoreContext') =>
+    page.evaluate((h) => {
+      const w = window as unknown as { __gl: WebGLRenderingContext[]; __lose?: WEBGL_lose_context };
+      w.__lose ??= w.__gl[0]!.getExtension('WEBGL_lose_context')!;
+      w.__lose[h]();
+    }, how);
+
+  it('the views pause with a message, the state is kept and changes still apply, and drawing resumes', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    await page.addInitScript(KEEP_CONTEXTS);
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(new URL('index.html?panel=rotation&preset=eq9', baseUrl()).href);
+    const canvas = page.locator('perspective-lab .rotation-view canvas');
+    const message = page.locator('perspective-lab .rotation-view .view-message');
+    await page.waitForTimeout(600);
+    expect(await page.evaluate(() => (window as unknown as { __gl: unknown[] }).__gl.length)).toBe(
+      1,
+    );
+    const before = await canvas.screenshot();
+
+    await loseContext(page, 'loseContext');
+    await page.waitForTimeout(200);
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
+      ).setState({ angles: '10,20,30' }),
+    );
+    await page.waitForTimeout(200);
+    await expect.poll(() => message.textContent()).toMatch(/paused: the graphics context was lost/);
+    // The last picture stays; the numbers follow the new state.
+    const s = await labState(page);
+    expect(s.angles).toEqual([10, 20, 30]);
+    expect(rotationError(s)).toBeLessThan(1e-9);
+
+    await loseContext(page, 'restoreContext');
+    await expect.poll(() => message.textContent(), { timeout: 5000 }).toBe('');
+    await page.waitForTimeout(300);
+    const after = await canvas.screenshot();
+    expect(after.equals(before)).toBe(false);
+
+    // What it draws after the restore is what a fresh page draws for the same state.
+    await expect.poll(() => new URL(page.url()).searchParams.get('angles')).toBe('10,20,30');
+    const fresh = await context.newPage();
+    await fresh.goto(page.url());
+    await fresh.waitForTimeout(600);
+    const expected = await fresh.locator('perspective-lab .rotation-view canvas').screenshot();
+    expect(after.equals(expected)).toBe(true);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the solid pictures capture their cube map again after a restore', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    await page.addInitScript(KEEP_CONTEXTS);
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const address = new URL('index.html?panel=picture&preset=table1&fov=150', baseUrl()).href;
+    const shoot = async (p: Page): Promise<Buffer> => {
+      const solid = p.locator('perspective-lab canvas[data-solid="airy"]');
+      await solid.scrollIntoViewIfNeeded();
+      await p.waitForTimeout(600);
+      return solid.screenshot();
+    };
+    // What a fresh page draws, turned 5° to the left.
+    const reference = await context.newPage();
+    await reference.goto(`${address}&yaw=5`);
+    const expected = await shoot(reference);
+
+    await page.goto(address);
+    const before = await shoot(page);
+    await loseContext(page, 'loseContext');
+    await page.waitForTimeout(200);
+    await loseContext(page, 'restoreContext');
+    await page.waitForTimeout(300);
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
+      ).setState({ yaw: 5 }),
+    );
+    // Drawn again after the restore, from a cube map captured again: the fresh page's picture.
+    const after = await shoot(page);
+    expect(after.equals(before)).toBe(false);
+    expect(after.equals(expected)).toBe(true);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});

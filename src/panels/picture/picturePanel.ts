@@ -244,6 +244,11 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   let worldKey = '';
   let captured = '';
   let solidFrame = 0;
+  // A lost WebGL context takes the cube map with it: capture again once it is back.
+  const stopRestore = getSharedRenderer()?.onRestore(() => {
+    captured = '';
+    drawSolid();
+  });
   if (!solid)
     solidNote.textContent = `The solid pictures need WebGL, which could not start here (${webglFailure() || 'no WebGL'}). The vector picture above and every number still work.`;
 
@@ -658,6 +663,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     },
     destroy() {
       stopHover();
+      stopRestore?.();
       cancelAnimationFrame(solidFrame);
       resize.disconnect();
       worldDisposer.dispose();
