@@ -504,6 +504,7 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
         'README.md',
         `${readme.slice(0, a + start.length)}\n\n${text}\n\n${readme.slice(b)}`,
       );
+      run('node_modules/.bin/prettier', ['--write', '--log-level', 'warn', 'README.md']);
       console.log('README.md updated.');
     }
   } finally {
