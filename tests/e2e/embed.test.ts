@@ -7,35 +7,17 @@ import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { baseUrl, shot, useBrowser } from './browser';
+import { keepWebglContexts, webglContexts } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
-
-/** Counts the WebGL contexts the page creates, before any of its scripts run. */
-const COUNT_CONTEXTS = () => {
-  const w = window as unknown as { __webgl: number };
-  w.__webgl = 0;
-  const original = HTMLCanvasElement.prototype.getContext;
-  HTMLCanvasElement.prototype.getContext = function (
-    this: HTMLCanvasElement,
-    type: string,
-    ...rest: unknown[]
-  ) {
-    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
-    if (ctx && /webgl/.test(type) && !(this as unknown as { __counted?: boolean }).__counted) {
-      (this as unknown as { __counted?: boolean }).__counted = true;
-      w.__webgl++;
-    }
-    return ctx;
-  } as typeof original;
-};
 
 async function demo(
   viewport = { width: 1100, height: 900 },
 ): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
   const context = await browser.newContext({ viewport });
   const page = await context.newPage();
-  await page.addInitScript(COUNT_CONTEXTS);
+  await page.addInitScript(keepWebglContexts);
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('console', (m) => {
@@ -87,7 +69,7 @@ describe('the embed demo page', () => {
       expect(p.height, p.id).toBeGreaterThan(200);
     }
     await scrollThrough(page);
-    expect(await page.evaluate(() => (window as unknown as { __webgl: number }).__webgl)).toBe(1);
+    expect(await webglContexts(page)).toBe(1);
     expect((await debug(page)).contexts).toBe(1);
     // KaTeX typeset inside shadow roots, with its fonts registered at document level.
     const fonts = await page.evaluate(async () => {
@@ -206,7 +188,7 @@ describe('the embed demo page', () => {
     });
     const end = await debug(page);
     expect(end).toEqual(start);
-    expect(await page.evaluate(() => (window as unknown as { __webgl: number }).__webgl)).toBe(1);
+    expect(await webglContexts(page)).toBe(1);
     expect(errors).toEqual([]);
     await close();
   });

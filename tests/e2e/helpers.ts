@@ -59,3 +59,28 @@ export async function pixels(locator: Locator): Promise<Buffer> {
 export function differs(a: Buffer, b: Buffer): boolean {
   return a.length !== b.length || !a.equals(b);
 }
+
+/**
+ * An init script (page.addInitScript) that keeps every WebGL context the page creates in
+ * `window.__gl`, before any of the page's scripts run: to count them, or to lose and restore one.
+ */
+export const keepWebglContexts = (): void => {
+  const w = window as unknown as { __gl: WebGLRenderingContext[] };
+  w.__gl = [];
+  const original = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (
+    this: HTMLCanvasElement,
+    type: string,
+    ...rest: unknown[]
+  ) {
+    const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && /webgl/.test(type) && !w.__gl.includes(ctx as WebGLRenderingContext))
+      w.__gl.push(ctx as WebGLRenderingContext);
+    return ctx;
+  } as typeof original;
+};
+
+/** How many WebGL contexts the page has created (with `keepWebglContexts`). */
+export async function webglContexts(page: Page): Promise<number> {
+  return page.evaluate(() => (window as unknown as { __gl: unknown[] }).__gl.length);
+}

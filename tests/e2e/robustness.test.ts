@@ -10,7 +10,7 @@ import { STATE_KEYS } from '../../src/state';
 import type { LabState } from '../../src/state';
 import { rotationError } from '../state/support';
 import { baseUrl, openPage, useBrowser } from './browser';
-import { labState } from './helpers';
+import { keepWebglContexts, labState, webglContexts } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -257,22 +257,6 @@ describe('exact singular cases through the UI', () => {
 });
 
 describe('WebGL context lost and restored', () => {
-  /** Keeps every WebGL context the page creates, so a test can lose and restore it. */
-  const KEEP_CONTEXTS = () => {
-    const w = window as unknown as { __gl: WebGLRenderingContext[] };
-    w.__gl = [];
-    const original = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (
-      this: HTMLCanvasElement,
-      type: string,
-      ...rest: unknown[]
-    ) {
-      const ctx = (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
-      if (ctx && /webgl/.test(type) && !w.__gl.includes(ctx as WebGLRenderingContext))
-        w.__gl.push(ctx as WebGLRenderingContext);
-      return ctx;
-    } as typeof original;
-  };
   /** WEBGL_lose_context, taken while the context is alive (a lost context hands out none). */
   const loseContext = (page: Page, how: 'loseContext' | 'restoreContext') =>
     page.evaluate((h) => {
@@ -284,16 +268,14 @@ describe('WebGL context lost and restored', () => {
   it('the views pause with a message, the state is kept and changes still apply, and drawing resumes', async () => {
     const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
     const page = await context.newPage();
-    await page.addInitScript(KEEP_CONTEXTS);
+    await page.addInitScript(keepWebglContexts);
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(new URL('index.html?panel=rotation&preset=eq9', baseUrl()).href);
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     const message = page.locator('perspective-lab .rotation-view .view-message');
     await page.waitForTimeout(600);
-    expect(await page.evaluate(() => (window as unknown as { __gl: unknown[] }).__gl.length)).toBe(
-      1,
-    );
+    expect(await webglContexts(page)).toBe(1);
     const before = await canvas.screenshot();
 
     await loseContext(page, 'loseContext');
@@ -330,7 +312,7 @@ describe('WebGL context lost and restored', () => {
   it('the solid pictures capture their cube map again after a restore', async () => {
     const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
     const page = await context.newPage();
-    await page.addInitScript(KEEP_CONTEXTS);
+    await page.addInitScript(keepWebglContexts);
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     const address = new URL('index.html?panel=picture&preset=table1&fov=150', baseUrl()).href;
