@@ -159,14 +159,15 @@ export function quatRotateAll(
   }
   const [l, x, y, z] = qNormalize(q);
   const cosPsi = l * l - (x * x + y * y + z * z);
+  const l2 = 2 * l;
   for (let i = 0; i < points.length; i += 3) {
     const a = points[i]!;
     const b = points[i + 1]!;
     const c = points[i + 2]!;
     const vDotA = 2 * (x * a + y * b + z * c);
-    out[i] = cosPsi * a + vDotA * x + 2 * l * (y * c - z * b);
-    out[i + 1] = cosPsi * b + vDotA * y + 2 * l * (z * a - x * c);
-    out[i + 2] = cosPsi * c + vDotA * z + 2 * l * (x * b - y * a);
+    out[i] = cosPsi * a + vDotA * x + l2 * (y * c - z * b);
+    out[i + 1] = cosPsi * b + vDotA * y + l2 * (z * a - x * c);
+    out[i + 2] = cosPsi * c + vDotA * z + l2 * (x * b - y * a);
   }
   return out;
 }

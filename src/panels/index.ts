@@ -14,13 +14,15 @@ import { createScenePanel } from './scene/scenePanel';
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
 
-/** Creates a panel that updates only while near the screen (see `whileVisible`). */
-function visibleOnly(factory: PanelFactory, context: PanelContext): Panel {
-  const before = context.container.lastElementChild;
-  const panel = factory(context);
-  const root = context.container.lastElementChild;
-  return root && root !== before ? whileVisible(panel, root) : panel;
-}
+/** The panel of `factory`, updating only while near the screen (see `whileVisible`). */
+const visibleOnly =
+  (factory: PanelFactory): PanelFactory =>
+  (context) => {
+    const before = context.container.lastElementChild;
+    const panel = factory(context);
+    const root = context.container.lastElementChild;
+    return root && root !== before ? whileVisible(panel, root) : panel;
+  };
 
 function lab(context: PanelContext): Panel {
   // §3 (rotations), then §2 (the scene and its picture), then §4 (Airy's analysis).
@@ -31,24 +33,19 @@ function lab(context: PanelContext): Panel {
     createScenePanel,
     createPicturePanel,
     createAiryPanel,
-  ].map((factory) => visibleOnly(factory, context));
+  ].map((factory) => visibleOnly(factory)(context));
   return {
     update: () => parts.forEach((p) => p.update()),
     destroy: () => parts.forEach((p) => p.destroy()),
   };
 }
 
-const single =
-  (factory: PanelFactory): PanelFactory =>
-  (context) =>
-    visibleOnly(factory, context);
-
 export const PANELS: Readonly<Record<PanelName, PanelFactory>> = {
   lab,
-  rotation: single(createRotationPanel),
-  gimbal: single(createGimbalPanel),
-  compose: single(createComposePanel),
-  scene: single(createScenePanel),
-  picture: single(createPicturePanel),
-  airy: single(createAiryPanel),
+  rotation: visibleOnly(createRotationPanel),
+  gimbal: visibleOnly(createGimbalPanel),
+  compose: visibleOnly(createComposePanel),
+  scene: visibleOnly(createScenePanel),
+  picture: visibleOnly(createPicturePanel),
+  airy: visibleOnly(createAiryPanel),
 };

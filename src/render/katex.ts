@@ -61,7 +61,7 @@ let flushFrame = 0;
  * (a drag, an animation): about seven a second, which the eye can still read. The 3-D view
  * beside it follows every frame.
  */
-export const MATH_INTERVAL_MS = 150;
+const MATH_INTERVAL_MS = 150;
 /** Time per animation frame spent on typesetting readouts that are waiting. */
 const FRAME_BUDGET_MS = 4;
 
