@@ -1,22 +1,35 @@
 import { defineConfig } from 'vite';
-import { katexWoff2Only } from './vite.shared.ts';
+import { katexWoff2Only, libraryChunks, CHUNK_WARNING_KB, CSS_TARGET } from './vite.shared.ts';
 
 /**
- * dist/perspective-lab.js: one self-contained ES module that defines <perspective-lab>, with
- * KaTeX's fonts inlined, for article pages (one script tag, any number of elements).
+ * dist/perspective-lab.js: a small ES module that defines <perspective-lab> and, on first use,
+ * imports each panel's code from dist/perspective-lab/ beside it (resolved against
+ * import.meta.url, so both can live in any folder or on a CDN path). three.js loads only for
+ * panels with a 3-D view, d3 only for the airy panel's plots, and KaTeX's woff2 fonts only for
+ * the glyphs a page draws.
  */
 export default defineConfig({
+  base: './',
   plugins: [katexWoff2Only()],
   build: {
     target: 'es2022',
+    cssTarget: CSS_TARGET,
+    chunkSizeWarningLimit: CHUNK_WARNING_KB,
     outDir: 'dist',
     emptyOutDir: false,
     copyPublicDir: false,
-    assetsInlineLimit: Number.MAX_SAFE_INTEGER,
-    lib: {
-      entry: 'src/embed/index.ts',
-      formats: ['es'],
-      fileName: () => 'perspective-lab.js',
+    // No <link rel=modulepreload> added to the host's document: the chunks import each other.
+    modulePreload: false,
+    assetsInlineLimit: 0,
+    rolldownOptions: {
+      input: { 'perspective-lab': 'src/embed/index.ts' },
+      preserveEntrySignatures: 'strict',
+      output: {
+        entryFileNames: '[name].js',
+        chunkFileNames: 'perspective-lab/[name]-[hash].js',
+        assetFileNames: 'perspective-lab/[name]-[hash][extname]',
+        codeSplitting: libraryChunks,
+      },
     },
   },
 });

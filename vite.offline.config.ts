@@ -1,7 +1,7 @@
-import { renameSync, rmSync } from 'node:fs';
+import { readFileSync, renameSync, rmSync } from 'node:fs';
 import { defineConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import { katexWoff2Only } from './vite.shared.ts';
+import { katexWoff2Only, CSS_TARGET } from './vite.shared.ts';
 
 /**
  * dist/perspective-lab-offline.html: the whole app in one file — scripts, styles and KaTeX's
@@ -13,6 +13,18 @@ export default defineConfig({
     katexWoff2Only(),
     viteSingleFile(),
     {
+      // One file that asks for nothing else: the icon goes inline too.
+      name: 'perspective-lab-offline-icon',
+      transformIndexHtml: {
+        order: 'post',
+        handler(html) {
+          const svg = readFileSync('public/favicon.svg', 'utf8');
+          const uri = `data:image/svg+xml,${encodeURIComponent(svg)}`;
+          return html.replace(/href="(?:\.?\/)?favicon\.svg"/, `href="${uri}"`);
+        },
+      },
+    },
+    {
       name: 'perspective-lab-offline-name',
       closeBundle() {
         renameSync('dist/offline-tmp/index.html', 'dist/perspective-lab-offline.html');
@@ -22,6 +34,7 @@ export default defineConfig({
   ],
   build: {
     target: 'es2022',
+    cssTarget: CSS_TARGET,
     outDir: 'dist/offline-tmp',
     emptyOutDir: true,
     copyPublicDir: false,

@@ -1,23 +1,82 @@
 /**
- * The `<perspective-lab>` custom element (../shared/embed-api.md). It renders into an open
- * shadow root, shares a store with the elements of its `group`, and never throws into the
- * host page: bad attribute values are reported in the panel and the last valid state stays.
+ * The `<perspective-lab>` custom element (docs/embed-api.md). It renders into an open shadow
+ * root, shares a store with the elements of its `group`, loads its panel's code on first use,
+ * and never throws into the host page: bad attribute values are reported in the panel and the
+ * last valid state stays.
  */
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
 import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
-import { View3D } from '../render/view3d';
-import { contextsCreated, lastDraw } from '../render/sharedRenderer';
+import { counters } from '../render/counters';
 import { setTimings, timings } from '../render/timing';
 import type { Derived } from '../state';
-import type { Panel } from '../panels';
-import { PANELS, panelCss } from '../panels';
+import type { LoadingPanel } from '../panels';
+import { mountPanel, panelCss } from '../panels';
 import { h } from '../panels/panel';
-import { constructSheet, katexCss, registerKatexFonts } from '../render/katex';
+import { constructSheet, katexRules, registerKatexFonts } from '../render/katexStyles';
 
 let sharedSheet: CSSStyleSheet | null | undefined;
 
 const STATE_ATTRIBUTES: readonly string[] = [...STATE_KEYS, 'preset'];
 
+/** The element's colour scheme: `auto` follows the reader's `prefers-color-scheme`. */
+export type Theme = 'auto' | 'light' | 'dark';
+const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
+
+/**
+ * An interactive figure of the article: one panel (or the whole lab) with its controls, views
+ * and live readouts.
+ *
+ * @tag perspective-lab
+ * @summary A live figure of "Perspective Drawing of Simple Shapes with Notes on Calculating Rotations".
+ *
+ * @attr {lab|rotation|gimbal|compose|scene|picture|airy} panel - Which panel to show (default `lab`, every panel, linked).
+ * @attr {string} group - Elements with the same group on a page share one state.
+ * @attr {string} aspect - Width-to-height ratio of the panel's 3-D views, such as `16/9` or `1.5`.
+ * @attr {auto|light|dark} theme - The colour scheme; `auto` (the default) follows `prefers-color-scheme`.
+ * @attr {boolean} present - Presentation mode: large type and thick lines for a projector.
+ * @attr {string} preset - One of the article's worked examples (`eq9`, `table1`, `fig7`, …); applied first.
+ * @attr {euler|axis|quat} mode - The representation being edited.
+ * @attr {string} order - Euler sequence, one of the 12 orders (`ZYX`, `XYX`, …), letters in the order applied.
+ * @attr {extrinsic|intrinsic} frame - Global or body axes.
+ * @attr {string} angles - Euler angles in degrees, `a1,a2,a3`.
+ * @attr {string} axis - Rotation axis `x,y,z`.
+ * @attr {string} angle - Rotation angle about `axis`, in degrees.
+ * @attr {string} quat - Quaternion `w,x,y,z`.
+ * @attr {boxes|arches|t|wheels} scene - What stands in the 3-D world.
+ * @attr {string} eye - Viewer position `x,y,z` (x right, y up, z forward).
+ * @attr {string} yaw - Viewer's turn to the right, in degrees.
+ * @attr {string} pitch - Viewer's look up, in degrees.
+ * @attr {string} d - Distance of the picture plane (> 0).
+ * @attr {linear|airy} projection - The picture's projection.
+ * @attr {string} balance - Airy's balance radius in degrees, in [0, 180).
+ * @attr {string} fov - Field of view of the picture, in degrees, in (0, 360).
+ * @attr {string} thetaMax - Edge of the Airy map, in degrees, in (0, 180).
+ * @attr {string} perturb - Perturbation `a,n` of Airy's r(θ): a·sin(nπθ/θmax).
+ * @attr {sine|bump} perturbShape - The family of the perturbation.
+ * @attr {string} p - The compose panel's first turn: polar angle, azimuth, angle (degrees).
+ * @attr {string} q - The compose panel's second turn: polar angle, azimuth, angle (degrees).
+ * @attr {string} wheel - The wheels scene's wheel: x, y, z, axle yaw, axle tilt.
+ *
+ * @fires {CustomEvent<LabState>} statechange - After every change from any source; `detail` is the new state. Bubbles and is composed.
+ *
+ * @cssprop [--pl-accent=#1f5fbf (dark #8ab4ff)] - Accent: selected buttons, focus rings, the edited representation.
+ * @cssprop [--pl-ink=#1d1d1f (dark #e8e6e1)] - Text colour.
+ * @cssprop [--pl-muted=#53565e (dark #b4b7bf)] - Secondary text: labels, captions, hints.
+ * @cssprop [--pl-paper=#fbfaf7 (dark #17191e)] - Panel background.
+ * @cssprop [--pl-field=#ffffff (dark #23262d)] - Background of fields, plots and pictures.
+ * @cssprop [--pl-line=#d8d6cf (dark #3d414a)] - Borders and rules.
+ * @cssprop [--pl-font=system-ui, sans-serif] - Font family of the panel's text (formulas keep KaTeX's fonts).
+ * @cssprop [--pl-font-size=15px] - Base font size.
+ * @cssprop [--pl-radius=10px] - Corner radius of the panel.
+ *
+ * @csspart panel - Each panel's box (the lab has several).
+ * @csspart controls - A panel's controls.
+ * @csspart view - A 3-D view.
+ * @csspart picture - The picture panel's SVG picture.
+ * @csspart readouts - A panel's live formulas.
+ * @csspart plot - A plot of the airy panel.
+ * @csspart status - The line that reports bad attribute values.
+ */
 export class PerspectiveLabElement extends HTMLElement {
   static #mounted = 0;
 
@@ -30,11 +89,11 @@ export class PerspectiveLabElement extends HTMLElement {
     lastDraw: { triangles: number; calls: number };
   } {
     return {
-      views: View3D.live,
+      views: counters.views,
       panels: PerspectiveLabElement.#mounted,
       groups: groupCount(),
-      contexts: contextsCreated(),
-      lastDraw: { ...lastDraw },
+      contexts: counters.contexts,
+      lastDraw: { ...counters.lastDraw },
     };
   }
 
@@ -50,12 +109,12 @@ export class PerspectiveLabElement extends HTMLElement {
   }
 
   static get observedAttributes(): string[] {
-    return ['panel', 'group', 'aspect', ...STATE_ATTRIBUTES];
+    return ['panel', 'group', 'aspect', 'theme', ...STATE_ATTRIBUTES];
   }
 
   #store: LabStore | null = null;
   #group: string | null = null;
-  #panel: Panel | null = null;
+  #panel: LoadingPanel | null = null;
   #unsubscribe: (() => void) | null = null;
   #status: HTMLElement | null = null;
   #body: HTMLElement | null = null;
@@ -69,6 +128,15 @@ export class PerspectiveLabElement extends HTMLElement {
   /** What the panels display (embed-api.md). */
   get derived(): Derived {
     return this.#ensureStore().derived;
+  }
+
+  /**
+   * Settles once the panel's code has loaded and it has drawn (for the lab: every part, which
+   * this starts loading). Never rejects: a part that fails to load says so in the panel.
+   */
+  whenLoaded(): Promise<void> {
+    const panel = this.#panel;
+    return panel ? panel.loadAll().then(() => panel.loaded) : Promise.resolve();
   }
 
   /** Validates and applies; on bad input throws a RangeError naming the key and changes nothing. */
@@ -112,18 +180,25 @@ export class PerspectiveLabElement extends HTMLElement {
       if (!this.shadowRoot) {
         const root = this.attachShadow({ mode: 'open' });
         // One constructed stylesheet shared by every element (strict-CSP safe), else a <style>.
-        sharedSheet ??= constructSheet(`${katexCss}\n${panelCss}`);
+        sharedSheet ??= constructSheet(`${katexRules}\n${panelCss}`);
         if (sharedSheet) root.adoptedStyleSheets = [sharedSheet];
         else {
           const style = h('style', {});
-          style.textContent = `${katexCss}\n${panelCss}`;
+          style.textContent = `${katexRules}\n${panelCss}`;
           root.append(style);
         }
-        this.#status = h('p', { class: 'status', role: 'status', 'aria-live': 'polite' });
+        this.#status = h('p', {
+          class: 'status',
+          role: 'status',
+          'aria-live': 'polite',
+          part: 'status',
+        });
         this.#body = h('div', { class: 'body' });
-        root.append(this.#status, this.#body);
+        // The shell resets every inherited property at the shadow boundary (styles.css).
+        root.append(h('div', { class: 'shell' }, this.#status, this.#body));
       }
       this.#applyAspect();
+      this.#applyTheme();
       this.#connectStore();
       this.#mount();
     } catch (e) {
@@ -142,6 +217,8 @@ export class PerspectiveLabElement extends HTMLElement {
     try {
       if (name === 'aspect') {
         this.#applyAspect();
+      } else if (name === 'theme') {
+        this.#applyTheme();
       } else if (name === 'panel') {
         this.#unmount();
         this.#mount();
@@ -177,6 +254,28 @@ export class PerspectiveLabElement extends HTMLElement {
     this.style.setProperty('--pl-aspect', String(ratio));
   }
 
+  /**
+   * `theme` = auto · light · dark (styles.css reads the attribute itself); anything else is
+   * reported and reads as `auto`.
+   */
+  #applyTheme(): void {
+    const text = this.getAttribute('theme');
+    const ok = text === null || (THEMES as readonly string[]).includes(text.trim().toLowerCase());
+    if (ok) this.#attributeErrors.delete('theme');
+    else
+      this.#attributeErrors.set(
+        'theme',
+        `theme: expected one of ${THEMES.join(', ')}, got "${text.slice(0, 32)}"`,
+      );
+    this.#reportAttributes();
+  }
+
+  #reportAttributes(): void {
+    this.#report(
+      this.#attributeErrors.size ? [...this.#attributeErrors.values()].join(' · ') : null,
+    );
+  }
+
   #ensureStore(): LabStore {
     if (!this.#store) this.#connectStore();
     return this.#store!;
@@ -206,9 +305,7 @@ export class PerspectiveLabElement extends HTMLElement {
     const errors = this.#store!.applyLenient(input);
     for (const message of errors)
       this.#attributeErrors.set(message.split(':')[0] ?? message, message);
-    this.#report(
-      this.#attributeErrors.size ? [...this.#attributeErrors.values()].join(' · ') : null,
-    );
+    this.#reportAttributes();
   }
 
   #disconnectStore(): void {
@@ -221,16 +318,18 @@ export class PerspectiveLabElement extends HTMLElement {
   #mount(): void {
     if (!this.#body || !this.#store) return;
     const name = (this.getAttribute('panel') ?? 'lab').trim() as PanelName;
-    const factory = (PANEL_NAMES as readonly string[]).includes(name) ? PANELS[name] : null;
-    if (!factory) {
+    if (!(PANEL_NAMES as readonly string[]).includes(name)) {
       this.#report(`panel: expected one of ${PANEL_NAMES.join(', ')}, got "${name.slice(0, 32)}"`);
       return;
     }
     const container = h('div', { class: 'panel-root', 'data-panel': name });
     this.#body.append(container);
-    this.#panel = factory({ store: this.#store, container, report: (m) => this.#report(m) });
+    this.#panel = mountPanel(name, {
+      store: this.#store,
+      container,
+      report: (m) => this.#report(m),
+    });
     PerspectiveLabElement.#mounted++;
-    this.#panel.update();
   }
 
   #unmount(): void {
@@ -243,6 +342,12 @@ export class PerspectiveLabElement extends HTMLElement {
   #report(message: string | null): void {
     if (this.#status) this.#status.textContent = message ?? '';
     else if (message) console.error(`<perspective-lab>: ${message}`);
+  }
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'perspective-lab': PerspectiveLabElement;
   }
 }
 

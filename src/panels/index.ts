@@ -1,18 +1,21 @@
 /**
- * The panels by name (embed-api.md). `lab` is every panel, linked.
+ * The panels by name (embed-api.md), each loaded on first use: an article that embeds one airy
+ * panel downloads neither three.js nor the other panels' code. `lab` is every panel, linked; its
+ * parts load as they near the screen (or all at once, through `loadAll`, for a tour or a print).
  */
 import type { PanelName } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
-import { whileVisible } from './panel';
-import { createRotationPanel } from './rotation/rotationPanel';
-import { createGimbalPanel } from './gimbal/gimbalPanel';
-import { createComposePanel } from './compose/composePanel';
-import { createAiryPanel } from './airy/airyPanel';
-import { createPicturePanel } from './picture/picturePanel';
-import { createScenePanel } from './scene/scenePanel';
+import { h, whileVisible } from './panel';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
+
+/** A panel that may still be loading: `loaded` settles once every part of it has mounted. */
+export interface LoadingPanel extends Panel {
+  readonly loaded: Promise<void>;
+  /** Loads whatever is still waiting to be near the screen. */
+  loadAll(): Promise<void>;
+}
 
 /** The panel of `factory`, updating only while near the screen (see `whileVisible`). */
 const visibleOnly =
@@ -24,28 +27,113 @@ const visibleOnly =
     return root && root !== before ? whileVisible(panel, root) : panel;
   };
 
-function lab(context: PanelContext): Panel {
-  // §3 (rotations), then §2 (the scene and its picture), then §4 (Airy's analysis).
-  const parts = [
-    createRotationPanel,
-    createGimbalPanel,
-    createComposePanel,
-    createScenePanel,
-    createPicturePanel,
-    createAiryPanel,
-  ].map((factory) => visibleOnly(factory)(context));
+type Loader = () => Promise<PanelFactory>;
+
+const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
+  rotation: () => import('./rotation/rotationPanel').then((m) => m.createRotationPanel),
+  gimbal: () => import('./gimbal/gimbalPanel').then((m) => m.createGimbalPanel),
+  compose: () => import('./compose/composePanel').then((m) => m.createComposePanel),
+  scene: () => import('./scene/scenePanel').then((m) => m.createScenePanel),
+  picture: () => import('./picture/picturePanel').then((m) => m.createPicturePanel),
+  airy: () => import('./airy/airyPanel').then((m) => m.createAiryPanel),
+};
+
+/** §3 (rotations), then §2 (the scene and its picture), then §4 (Airy's analysis). */
+const LAB_PARTS = ['rotation', 'gimbal', 'compose', 'scene', 'picture', 'airy'] as const;
+
+/** How far below the screen a part of the lab starts loading. */
+const LAB_MARGIN = '600px 0px';
+
+/**
+ * One part of a panel: a placeholder that loads its code when asked, then mounts the panel in
+ * its place. Failures to load are reported, never thrown.
+ */
+function part(
+  name: Exclude<PanelName, 'lab'>,
+  context: PanelContext,
+): LoadingPanel & {
+  readonly slot: HTMLElement;
+  start(): Promise<void>;
+} {
+  const slot = h(
+    'div',
+    { class: 'part', 'data-part': name, 'aria-busy': 'true' },
+    h('p', { class: 'placeholder' }, 'Loading…'),
+  );
+  context.container.append(slot);
+  let panel: Panel | null = null;
+  let destroyed = false;
+  let started: Promise<void> | null = null;
+  let done!: () => void;
+  const loaded = new Promise<void>((r) => (done = r));
+  const start = (): Promise<void> =>
+    (started ??= LOADERS[name]()
+      .then((factory) => {
+        if (destroyed) return;
+        slot.textContent = '';
+        panel = visibleOnly(factory)({ ...context, container: slot });
+        slot.removeAttribute('aria-busy');
+        panel.update();
+      })
+      .catch((e: unknown) => {
+        slot.removeAttribute('aria-busy');
+        slot.textContent = '';
+        slot.append(
+          h(
+            'p',
+            { class: 'placeholder' },
+            `This part could not load (${e instanceof Error ? e.message : String(e)}). Reload the page to try again.`,
+          ),
+        );
+      })
+      .finally(done));
   return {
-    update: () => parts.forEach((p) => p.update()),
-    destroy: () => parts.forEach((p) => p.destroy()),
+    slot,
+    loaded,
+    start,
+    loadAll: start,
+    update: () => panel?.update(),
+    destroy() {
+      destroyed = true;
+      panel?.destroy();
+      slot.remove();
+    },
   };
 }
 
-export const PANELS: Readonly<Record<PanelName, PanelFactory>> = {
-  lab,
-  rotation: visibleOnly(createRotationPanel),
-  gimbal: visibleOnly(createGimbalPanel),
-  compose: visibleOnly(createComposePanel),
-  scene: visibleOnly(createScenePanel),
-  picture: visibleOnly(createPicturePanel),
-  airy: visibleOnly(createAiryPanel),
-};
+/** Mounts one panel by name; the lab's parts load as they near the screen. */
+export function mountPanel(name: PanelName, context: PanelContext): LoadingPanel {
+  if (name !== 'lab') {
+    const p = part(name, context);
+    void p.start();
+    return p;
+  }
+  const parts = LAB_PARTS.map((n) => part(n, context));
+  const observer =
+    typeof IntersectionObserver === 'undefined'
+      ? null
+      : new IntersectionObserver(
+          (entries) => {
+            for (const e of entries) {
+              if (!e.isIntersecting) continue;
+              observer?.unobserve(e.target);
+              void parts.find((p) => p.slot === e.target)?.start();
+            }
+          },
+          { rootMargin: LAB_MARGIN },
+        );
+  if (observer) for (const p of parts) observer.observe(p.slot);
+  else for (const p of parts) void p.start();
+  const loadAll = (): Promise<void> => Promise.all(parts.map((p) => p.start())).then(() => {});
+  window.addEventListener('beforeprint', loadAll);
+  return {
+    loaded: Promise.all(parts.map((p) => p.loaded)).then(() => {}),
+    loadAll,
+    update: () => parts.forEach((p) => p.update()),
+    destroy() {
+      observer?.disconnect();
+      window.removeEventListener('beforeprint', loadAll);
+      parts.forEach((p) => p.destroy());
+    },
+  };
+}

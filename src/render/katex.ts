@@ -1,59 +1,31 @@
 /**
- * KaTeX for panels inside shadow roots. Browsers ignore @font-face rules declared inside a
- * shadow root, so the font faces are registered once at document level; the rest of KaTeX's
- * stylesheet is adopted by each shadow root.
+ * Typesetting readouts with KaTeX (its stylesheet and fonts: ./katexStyles.ts). Readouts that
+ * keep changing are typeset on a throttle, within a time budget per frame.
  */
 import katex from 'katex';
-import katexCss from 'katex/dist/katex.min.css?inline';
-
-export { katexCss };
-
-let fontsRegistered = false;
-
-/** Registers KaTeX's font faces in the host document (once per page). */
-export function registerKatexFonts(doc: Document = document): void {
-  if (fontsRegistered) return;
-  fontsRegistered = true;
-  const css = fontFaces(katexCss).join('\n');
-  // A constructed stylesheet: allowed under a strict Content-Security-Policy (no 'unsafe-inline').
-  const sheet = constructSheet(css);
-  if (sheet) doc.adoptedStyleSheets = [...doc.adoptedStyleSheets, sheet];
-  else {
-    const style = doc.createElement('style');
-    style.dataset.perspectiveLab = 'katex-fonts';
-    style.textContent = css;
-    doc.head.append(style);
-  }
-}
-
-/** A constructed stylesheet of `css`, or null where the browser cannot make one. */
-export function constructSheet(css: string): CSSStyleSheet | null {
-  try {
-    const sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-    return sheet;
-  } catch {
-    return null;
-  }
-}
 
 /**
- * The @font-face rules of a stylesheet. (A function of its argument on purpose: Vite 8's
- * bundler inlines the imported CSS — a concatenation of strings and asset URLs — into a
- * method call on it without parentheses, so `katexCss.match(…)` would bind to the last piece.)
+ * A formula, or the same formula in forms from the widest to the narrowest (a product of
+ * matrices in a row, then stacked; equations side by side, then one under another). The first
+ * form that fits its box's width is shown; if none does, the last scrolls sideways in a box the
+ * keyboard can reach, with a visible cue.
  */
-export function fontFaces(css: string): string[] {
-  return css.match(/@font-face\s*{[^}]*}/g) ?? [];
-}
+export type Tex = string | readonly string[];
 
 interface Typeset {
-  tex: string;
+  /** The forms, joined: what is shown when nothing changed. */
+  key: string;
+  forms: readonly string[];
+  display: boolean;
+  /** The form shown, and the box's width when it was chosen. */
+  form: number;
+  width: number;
   /** When it was last typeset (performance.now()). */
   at: number;
 }
 
 const typeset = new WeakMap<Element, Typeset>();
-const pending = new Map<HTMLElement, { tex: string; display: boolean }>();
+const pending = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
 let flushFrame = 0;
 
 /**
@@ -65,16 +37,97 @@ const MATH_INTERVAL_MS = 150;
 /** Time per animation frame spent on typesetting readouts that are waiting. */
 const FRAME_BUDGET_MS = 4;
 
-function typesetNow(element: HTMLElement, tex: string, display: boolean): void {
-  typeset.set(element, { tex, at: performance.now() });
+/** Chooses again when a box's width changes (a column narrowed, a phone turned). */
+const resizes =
+  typeof ResizeObserver === 'undefined'
+    ? null
+    : new ResizeObserver((entries) => {
+        for (const entry of entries) {
+          const element = entry.target as HTMLElement;
+          const last = typeset.get(element);
+          if (!last || last.forms.length < 2 || !element.isConnected) continue;
+          if (Math.abs(element.clientWidth - last.width) < 1) continue;
+          typesetNow(element, last.forms, last.display, 0);
+        }
+      });
+
+/**
+ * Elements whose form was chosen by measuring. KaTeX's fonts arrive after the first typesetting,
+ * and glyphs change width when they do: every such element chooses again then.
+ */
+const measured = new Set<HTMLElement>();
+let fontsWatched = false;
+function refitAll(): void {
+  for (const element of [...measured]) {
+    const last = typeset.get(element);
+    if (!element.isConnected || !last) {
+      measured.delete(element);
+      continue;
+    }
+    typesetNow(element, last.forms, last.display, 0);
+  }
+}
+function watchFonts(): void {
+  if (fontsWatched || typeof document === 'undefined' || !document.fonts) return;
+  fontsWatched = true;
+  document.fonts.addEventListener('loadingdone', refitAll);
+}
+
+const overflows = (element: HTMLElement): boolean => element.scrollWidth > element.clientWidth + 1;
+
+/**
+ * Typesets the first of `forms`, from `from` on, that fits the element's width (measured after
+ * each); marks the element as a keyboard scroller when even the last does not fit.
+ */
+function typesetNow(
+  element: HTMLElement,
+  forms: readonly string[],
+  display: boolean,
+  from: number,
+): void {
   delete element.dataset.pending;
-  katex.render(tex, element, {
-    displayMode: display,
-    throwOnError: false,
-    trust: false,
-    strict: 'ignore',
-    output: 'htmlAndMathml',
+  let form = Math.min(from, forms.length - 1);
+  for (;;) {
+    katex.render(forms[form]!, element, {
+      displayMode: display,
+      throwOnError: false,
+      trust: false,
+      strict: 'ignore',
+      output: 'htmlAndMathml',
+    });
+    if (form === forms.length - 1 || !element.isConnected || !overflows(element)) break;
+    form++;
+  }
+  const width = element.clientWidth;
+  typeset.set(element, {
+    key: forms.join('\u0000'),
+    forms,
+    display,
+    form,
+    width,
+    at: performance.now(),
   });
+  if (forms.length > 1) {
+    resizes?.observe(element);
+    measured.add(element);
+    watchFonts();
+  }
+  markScroller(element, element.isConnected && width > 0 && overflows(element));
+}
+
+/** A formula wider than its box scrolls, inside a region the keyboard can reach. */
+function markScroller(element: HTMLElement, scrolls: boolean): void {
+  if (scrolls === element.classList.contains('scrolls')) return;
+  element.classList.toggle('scrolls', scrolls);
+  if (scrolls) {
+    element.tabIndex = 0;
+    element.setAttribute('role', 'region');
+    element.setAttribute('aria-label', 'Formula (scrolls sideways)');
+  } else {
+    element.removeAttribute('tabindex');
+    element.removeAttribute('role');
+    element.removeAttribute('aria-label');
+  }
 }
 
 /** Typesets waiting readouts, oldest first, within a budget per frame (at least one). */
@@ -91,7 +144,7 @@ function flush(): void {
     if (start - last < MATH_INTERVAL_MS) continue;
     if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
     pending.delete(element);
-    typesetNow(element, job.tex, job.display);
+    typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
     done++;
   }
   if (pending.size) flushFrame = requestAnimationFrame(flush);
@@ -103,24 +156,28 @@ function flush(): void {
  * `data-pending`) and is typeset with its latest value a moment later, within a time budget per
  * frame, so a drag stays fluid; the first change after a pause is typeset at once. Errors show
  * as KaTeX's red source text rather than throwing (throwOnError: false); no \href or \url.
+ * Given several forms (`Tex`), it shows the widest that fits.
  */
 export function renderMath(
   element: HTMLElement,
-  tex: string,
+  tex: Tex,
   options: { display?: boolean } = {},
 ): void {
   const display = options.display ?? false;
+  const forms = typeof tex === 'string' ? [tex] : tex;
   const last = typeset.get(element);
-  if (last?.tex === tex) {
+  if (last?.key === forms.join('\u0000')) {
     if (pending.delete(element)) delete element.dataset.pending;
     return;
   }
+  // While a value changes, keep the form chosen last (a narrower one only if it must).
+  const from = last && last.forms.length === forms.length ? last.form : 0;
   if (!last || performance.now() - last.at >= MATH_INTERVAL_MS) {
     pending.delete(element);
-    typesetNow(element, tex, display);
+    typesetNow(element, forms, display, from);
     return;
   }
-  pending.set(element, { tex, display });
+  pending.set(element, { forms, display });
   element.dataset.pending = '';
   if (!flushFrame) flushFrame = requestAnimationFrame(flush);
 }
@@ -129,7 +186,8 @@ export function renderMath(
 export function flushMath(): void {
   for (const [element, job] of [...pending]) {
     pending.delete(element);
-    if (element.isConnected) typesetNow(element, job.tex, job.display);
+    if (element.isConnected)
+      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
   }
 }
 

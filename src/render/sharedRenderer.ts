@@ -6,6 +6,7 @@
  */
 import { Vector2, WebGLRenderer } from 'three';
 import type { Camera, Scene } from 'three';
+import { counters } from './counters';
 
 export interface SharedRenderer {
   /** Draws `scene` through `camera` into `target` (sized to its CSS box × devicePixelRatio). */
@@ -17,16 +18,8 @@ export interface SharedRenderer {
   readonly renderer: WebGLRenderer;
 }
 
-/** What the last draw sent to WebGL (for benchmarks: a baseline of the same triangle count). */
-export const lastDraw = { triangles: 0, calls: 0 };
-
 let shared: SharedRenderer | null | undefined;
 let failure = '';
-
-/** How many WebGL contexts this module has created (always 0 or 1; for tests). */
-export function contextsCreated(): number {
-  return shared ? 1 : 0;
-}
 
 /** Why WebGL is unavailable, after `getSharedRenderer` returned null. */
 export function webglFailure(): string {
@@ -45,6 +38,7 @@ export function getSharedRenderer(): SharedRenderer | null {
       preserveDrawingBuffer: false,
     });
     renderer.setPixelRatio(1); // sizes below are already in device pixels
+    counters.contexts++;
     let lost = false;
     const restoreListeners = new Set<() => void>();
     canvas.addEventListener('webglcontextlost', (e) => {
@@ -80,8 +74,8 @@ export function getSharedRenderer(): SharedRenderer | null {
         renderer.setScissor(0, 0, w, h);
         renderer.setScissorTest(true);
         renderer.render(scene, camera);
-        lastDraw.triangles = renderer.info.render.triangles;
-        lastDraw.calls = renderer.info.render.calls;
+        counters.lastDraw.triangles = renderer.info.render.triangles;
+        counters.lastDraw.calls = renderer.info.render.calls;
         const ctx = target.getContext('2d');
         if (!ctx) return false;
         ctx.clearRect(0, 0, w, h);

@@ -6,6 +6,7 @@
 import { AmbientLight, Color, DirectionalLight, PerspectiveCamera, Scene, Vector3 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { getSharedRenderer, webglFailure } from './sharedRenderer';
+import { counters } from './counters';
 
 export interface View3DOptions {
   readonly label: string;
@@ -15,8 +16,6 @@ export interface View3DOptions {
 }
 
 export class View3D {
-  /** How many views exist (for leak tests). */
-  static live = 0;
   readonly element: HTMLDivElement;
   readonly canvas: HTMLCanvasElement;
   readonly scene = new Scene();
@@ -36,7 +35,7 @@ export class View3D {
   draws = 0;
 
   constructor(options: View3DOptions) {
-    View3D.live++;
+    counters.views++;
     this.element = document.createElement('div');
     this.element.className = 'view3d';
     this.canvas = document.createElement('canvas');
@@ -205,7 +204,7 @@ export class View3D {
   }
 
   destroy(): void {
-    View3D.live--;
+    counters.views--;
     cancelAnimationFrame(this.#frame);
     this.#resize.disconnect();
     this.#visibility?.disconnect();

@@ -266,9 +266,16 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     ),
   );
   container.append(root);
+  // Eq 26, and Airy's general form of 1861 (named in the readout's heading).
+  const eq26Tex = String.raw`r(\theta) = \tan\tfrac{\theta}{2} - \frac{2\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}}`;
+  const airy1861 = String.raw`r_\beta(\theta) = -2\left[\frac{\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} + \tan\tfrac{\theta}{2}\,\frac{\ln\cos\frac{\beta}{2}}{\tan^2\frac{\beta}{2}}\right]`;
   renderMath(
     root.querySelector('[data-readout="eq26"]') as HTMLElement,
-    String.raw`r(\theta) = \tan\tfrac{\theta}{2} - \frac{2\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} \quad\text{(Eq 26)},\qquad r_\beta(\theta) = -2\left[\frac{\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} + \tan\tfrac{\theta}{2}\,\frac{\ln\cos\frac{\beta}{2}}{\tan^2\frac{\beta}{2}}\right] \quad\text{(Airy 1861)}`,
+    [
+      `${eq26Tex},\\qquad ${airy1861}`,
+      `\\begin{gathered} ${eq26Tex} \\\\[6pt] ${airy1861} \\end{gathered}`,
+      String.raw`\begin{aligned} r(\theta) &= \tan\tfrac{\theta}{2} - \frac{2\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}} \\[6pt] r_\beta(\theta) &= -2\left[\frac{\ln\cos\frac{\theta}{2}}{\tan\frac{\theta}{2}}\right. \\ &\qquad \left. + \tan\tfrac{\theta}{2}\,\frac{\ln\cos\frac{\beta}{2}}{\tan^2\frac{\beta}{2}}\right] \end{aligned}`,
+    ],
     { display: true },
   );
 
@@ -386,9 +393,16 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       const value = store.derived.misrepresentation;
       const base = misrepresentationOf({ ...s, perturb: [0, s.perturb[1]] });
       const eq26 = misrepresentationOf({ ...s, balance: 0, perturb: [0, 1] });
+      const integralTex = String.raw`\int_0^{${textNumber(s.thetaMax, 2)}^\circ} Q(\theta)\sin\theta\,d\theta = ${value.toPrecision(6)}`;
+      const baseTex = String.raw`h = 0\!: ${base.toPrecision(6)}`;
+      const diffTex = String.raw`\Delta = ${value === base ? '0' : (value - base >= 0 ? '+' : '') + (value - base).toExponential(3)}`;
       renderMath(
         integral,
-        String.raw`\int_0^{${textNumber(s.thetaMax, 2)}^\circ} Q(\theta)\sin\theta\,d\theta = ${value.toPrecision(6)}\quad\text{with } h = 0\!: ${base.toPrecision(6)}\quad(\text{difference } ${value === base ? '0' : (value - base >= 0 ? '+' : '') + (value - base).toExponential(3)})`,
+        [
+          `${integralTex},\\quad ${baseTex},\\quad ${diffTex}`,
+          `\\begin{gathered} ${integralTex} \\\\ ${baseTex},\\quad ${diffTex} \\end{gathered}`,
+          `\\begin{gathered} ${integralTex} \\\\ ${baseTex} \\\\ ${diffTex} \\end{gathered}`,
+        ],
         { display: true },
       );
       const hf = perturbation(s);
@@ -427,9 +441,15 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       });
       free.textContent = `For θmax = ${textNumber(s.thetaMax, 2)}°: Eq 26 gives ${eq26.toPrecision(4)}; Airy's general formula balanced over the whole map (β = θmax) gives ${balanced.toPrecision(4)} — ${(eq26 / balanced).toFixed(1)} times less misrepresentation. The article conjectures that Eq 26 is best for every θmax; that holds only if the map's edge is held fixed. Table 2's perturbations all vanish at θmax, so they test exactly that fixed-edge stationarity, which Eq 26 passes. A map's edge is free: let h(θmax) ≠ 0 and Eq 26 can be beaten, by Airy's own 1861 formula with β = θmax (note 7; at 1, π/2, 3π/4 the factors are 2.8, 3.4, 6.9).`;
 
+      const series = String.raw`r(\theta) = \theta + \tfrac{\theta^3}{48} + \tfrac{\theta^5}{320} + \cdots \Rightarrow r'(0) = 1`;
+      const values = [`r(1) = ${airyRadius(1).toFixed(4)}`, `r(${airyInverse(1).toFixed(4)}) = 1`];
       renderMath(
         scale,
-        String.raw`r(\theta) = \theta + \tfrac{\theta^3}{48} + \tfrac{\theta^5}{320} + \cdots \Rightarrow r'(0) = 1;\quad r(1) = ${airyRadius(1).toFixed(4)},\ r = 1 \text{ at } \theta = ${airyInverse(1).toFixed(4)}`,
+        [
+          `${series};\\quad ${values.join(',\\quad ')}`,
+          `\\begin{gathered} ${series} \\\\ ${values.join(',\\quad ')} \\end{gathered}`,
+          `\\begin{gathered} ${series.replace('\\Rightarrow', '\\\\ \\Rightarrow')} \\\\ ${values.join(' \\\\ ')} \\end{gathered}`,
+        ],
         { display: true },
       );
 

@@ -165,30 +165,64 @@ export function createComposePanel({ store, container, report }: PanelContext): 
       view.requestDraw();
       const n = (x: number) => texNumber(x, digits);
       const v = (x: Vec3) => texTuple(x, digits);
+      const lines = (parts: readonly string[], sep = ',\\quad '): string[] => [
+        parts.join(sep),
+        `\\begin{gathered} ${parts.join(' \\\\ ')} \\end{gathered}`,
+      ];
       renderMath(
         vectors,
-        `\\mathbf{p} = ${v(c.p)},\\ \\mathbf{q} = ${v(c.q)},\\ \\mathbf{p}\\times\\mathbf{q} = ${v(cross(c.p, c.q))},\\ \\mathbf{p}\\cdot\\mathbf{q} = ${n(dot(c.p, c.q))}`,
+        lines([
+          `\\mathbf{p} = ${v(c.p)}`,
+          `\\mathbf{q} = ${v(c.q)}`,
+          `\\mathbf{p}\\times\\mathbf{q} = ${v(cross(c.p, c.q))}`,
+          `\\mathbf{p}\\cdot\\mathbf{q} = ${n(dot(c.p, c.q))}`,
+        ]),
         { display: true },
       );
+      const cosLhs = `\\cos\\tfrac{\\gamma}{2}`;
+      const cosRhs = `\\cos\\tfrac{\\alpha}{2}\\cos\\tfrac{\\beta}{2} - \\sin\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{p}\\cdot\\mathbf{q}`;
+      const gammaTex = `\\gamma = ${texDegrees(c.gamma / DEG, 2)}`;
       renderMath(
         cosine,
-        `\\cos\\tfrac{\\gamma}{2} = \\cos\\tfrac{\\alpha}{2}\\cos\\tfrac{\\beta}{2} - \\sin\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{p}\\cdot\\mathbf{q} = ${n(Math.cos(c.gamma / 2))} \\Rightarrow \\gamma = ${texDegrees(c.gamma / DEG, 2)}`,
+        [
+          `${cosLhs} = ${cosRhs} = ${n(Math.cos(c.gamma / 2))} \\Rightarrow ${gammaTex}`,
+          `\\begin{aligned} ${cosLhs} &= ${cosRhs} \\\\ &= ${n(Math.cos(c.gamma / 2))} \\\\ \\Rightarrow ${gammaTex.replace('=', '&=')} \\end{aligned}`,
+          `\\begin{aligned} ${cosLhs} &= \\cos\\tfrac{\\alpha}{2}\\cos\\tfrac{\\beta}{2} \\\\ &\\quad - \\sin\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{p}\\cdot\\mathbf{q} \\\\ &= ${n(Math.cos(c.gamma / 2))} \\\\ \\Rightarrow ${gammaTex.replace('=', '&=')} \\end{aligned}`,
+        ],
         { display: true },
       );
+      const terms = [
+        `\\cos\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,\\mathbf{p}`,
+        `\\cos\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{q}`,
+        `\\sin\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,(\\mathbf{q}\\times\\mathbf{p})`,
+      ];
+      const sinLhs = `\\sin\\tfrac{\\gamma}{2}\\,\\mathbf{r}`;
       renderMath(
         rodrigues,
-        `\\sin\\tfrac{\\gamma}{2}\\,\\mathbf{r} = \\cos\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,\\mathbf{p} + \\cos\\tfrac{\\alpha}{2}\\sin\\tfrac{\\beta}{2}\\,\\mathbf{q} + \\sin\\tfrac{\\beta}{2}\\sin\\tfrac{\\alpha}{2}\\,(\\mathbf{q}\\times\\mathbf{p}) \\Rightarrow \\mathbf{r} = ${v(c.r)}`,
+        [
+          `${sinLhs} = ${terms.join(' + ')} \\Rightarrow \\mathbf{r} = ${v(c.r)}`,
+          `\\begin{aligned} ${sinLhs} &= ${terms.join(' + ')} \\\\ \\Rightarrow \\mathbf{r} &= ${v(c.r)} \\end{aligned}`,
+          `\\begin{aligned} ${sinLhs} &= ${terms.join(' \\\\ &\\quad + ')} \\\\ \\Rightarrow \\mathbf{r} &= ${v(c.r)} \\end{aligned}`,
+        ],
         { display: true },
       );
       const agree = Math.abs(Math.cos(c.viaQuat.angle / 2) - Math.cos(c.gamma / 2)) < 1e-12;
+      const mark = agree ? '\\checkmark' : '\\times';
       renderMath(
         check,
-        `q_Q\\,q_P \\text{ gives } \\mathbf{u} = ${v(c.viaQuat.axis)},\\ \\psi = ${texDegrees(c.viaQuat.angle / DEG, 2)}\\quad ${agree ? '\\checkmark' : '\\times'}`,
+        [
+          `q_Q\\,q_P \\Rightarrow \\mathbf{u} = ${v(c.viaQuat.axis)},\\ \\psi = ${texDegrees(c.viaQuat.angle / DEG, 2)}\\quad ${mark}`,
+          `\\begin{gathered} q_Q\\,q_P \\Rightarrow \\mathbf{u} = ${v(c.viaQuat.axis)} \\\\ \\psi = ${texDegrees(c.viaQuat.angle / DEG, 2)}\\quad ${mark} \\end{gathered}`,
+        ],
         { display: true },
       );
       renderMath(
         triangle,
-        `\\text{at P: } \\tfrac{\\alpha}{2} = ${texDegrees(c.alpha / 2 / DEG, 2)},\\quad \\text{at Q: } \\tfrac{\\beta}{2} = ${texDegrees(c.beta / 2 / DEG, 2)},\\quad \\text{at R: } \\pi - \\tfrac{\\gamma}{2} = ${texDegrees(180 - c.gamma / 2 / DEG, 1)}`,
+        lines([
+          `P\\!: \\tfrac{\\alpha}{2} = ${texDegrees(c.alpha / 2 / DEG, 2)}`,
+          `Q\\!: \\tfrac{\\beta}{2} = ${texDegrees(c.beta / 2 / DEG, 2)}`,
+          `R\\!: \\pi - \\tfrac{\\gamma}{2} = ${texDegrees(180 - c.gamma / 2 / DEG, 1)}`,
+        ]),
         { display: true },
       );
     },

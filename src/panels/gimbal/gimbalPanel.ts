@@ -376,9 +376,16 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       meterValue.textContent = `${measure.toFixed(3)} (${s.order[0] === s.order[2] ? '|sin β|' : '|cos β|'} of the middle angle)`;
       // The measure in the article's terms: the three ring axes as the columns of a determinant.
       const proper = s.order[0] === s.order[2];
+      const fn = proper ? '|\\sin' : '|\\cos';
+      const det = `\\left|\\det\\begin{pmatrix}\\mathbf{g}_1 & \\mathbf{g}_2 & \\mathbf{g}_3\\end{pmatrix}\\right|`;
+      const value = `${fn}\\,${texNumber(s.angles[1], 2)}^\\circ| = ${texNumber(measure, 4)}`;
       renderMath(
         lockMath,
-        `\\left|\\det\\begin{pmatrix}\\mathbf{g}_1 & \\mathbf{g}_2 & \\mathbf{g}_3\\end{pmatrix}\\right| = ${proper ? '|\\sin' : '|\\cos'}\\,\\beta| = ${proper ? '|\\sin' : '|\\cos'}\\,${texNumber(s.angles[1], 2)}^\\circ| = ${texNumber(measure, 4)}`,
+        [
+          `${det} = ${fn}\\,\\beta| = ${value}`,
+          `\\begin{aligned} ${det} &= ${fn}\\,\\beta| \\\\ &= ${value} \\end{aligned}`,
+          `\\begin{aligned} ${det} &= ${fn}\\,\\beta| \\\\ &= ${value.replace('| =', '| \\\\ &=')} \\end{aligned}`,
+        ],
         { display: true },
       );
       if (measure < 0.03) {

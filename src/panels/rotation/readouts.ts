@@ -27,11 +27,23 @@ export interface Readouts {
   update(state: LabState, derived: Derived, digits: number): void;
 }
 
-function block(name: string, title: string, note?: string): { el: HTMLElement; math: HTMLElement } {
+/** A titled readout: a formula, a line of plain text that wraps (said only when there is something to say), and an erratum. */
+function block(
+  name: string,
+  title: string,
+  note?: string,
+): { el: HTMLElement; math: HTMLElement; say: (text: string) => void } {
   const math = h('div', { class: 'math', 'data-readout': name, 'aria-live': 'polite' });
-  const el = h('section', { class: 'readout' }, h('h3', {}, title), math);
+  const words = h('p', { class: 'readout-text', 'data-readout-text': name });
+  const el = h('section', { class: 'readout' }, h('h3', {}, title), math, words);
   if (note) el.append(h('p', { class: 'erratum' }, note));
-  return { el, math };
+  return {
+    el,
+    math,
+    say: (text) => {
+      if (words.textContent !== text) words.textContent = text;
+    },
+  };
 }
 
 export function createReadouts(): Readouts {
@@ -65,44 +77,66 @@ export function createReadouts(): Readouts {
       // Extrinsic M = R3·R2·R1; intrinsic M = R1·R2·R3 (§3.2.2: same matrices, reverse order).
       const seq = state.frame === 'extrinsic' ? [2, 1, 0] : [0, 1, 2];
       const m: Mat3 = derived.matrix;
+      const product = seq.map((i) => texMatrix(factors[i]!, digits));
       renderMath(
         matrix.math,
-        `\\begin{aligned} \\mathbf{M} &= ${seq.map((i) => names[i]).join('\\,')} \\\\ &= ${seq
-          .map((i) => texMatrix(factors[i]!, digits))
-          .join('')} \\\\ &= ${texMatrix(m, digits)} \\end{aligned}`,
+        [
+          `\\begin{aligned} \\mathbf{M} &= ${seq.map((i) => names[i]).join('\\,')} \\\\ &= ${product.join('')} \\\\ &= ${texMatrix(m, digits)} \\end{aligned}`,
+          // Narrow: the product stacked, one factor a row.
+          `\\begin{aligned} \\mathbf{M} &= ${seq.map((i) => names[i]).join('\\,')} \\\\ &= ${product.join(' \\\\ &\\quad\\cdot ')} \\\\ &= ${texMatrix(m, digits)} \\end{aligned}`,
+        ],
         { display: true },
       );
       const sols = derived.euler.solutions;
       const letter = (i: number) =>
         state.frame === 'extrinsic' ? AXIS_TEX[order[i]!] : BODY_TEX[order[i]!];
-      const eulerTex = sols
-        .map(
-          (s, k) =>
-            `\\text{${k + 1}:}\\ ${[0, 1, 2].map((i) => `${letter(i)}\\!:\\,${texDegrees(s[i]!, digits)}`).join(',\\ ')}`,
-        )
-        .join(' \\\\ ');
+      const angle = (sol: readonly number[], i: number) =>
+        `${letter(i)}\\!:\\,${texDegrees(sol[i]!, digits)}`;
+      const line = (sol: readonly number[], k: number, sep: string) =>
+        `${k + 1}\\!:\\ ${[0, 1, 2].map((i) => angle(sol, i)).join(sep)}`;
       renderMath(
         euler.math,
-        `\\begin{array}{l} ${eulerTex}${derived.euler.gimbalLock ? ' \\\\ \\text{gimbal lock: a one-parameter family;} \\\\ \\text{the third angle is set to }0^\\circ' : ''} \\end{array}`,
+        [
+          `\\begin{array}{l} ${sols.map((sol, k) => line(sol, k, ',\\ ')).join(' \\\\ ')} \\end{array}`,
+          // Narrow: each solution's angles one under another.
+          `\\begin{array}{l} ${sols.map((sol, k) => line(sol, k, ' \\\\ \\phantom{1\\!:\\ }')).join(' \\\\[4pt] ')} \\end{array}`,
+        ],
         { display: true },
+      );
+      euler.say(
+        derived.euler.gimbalLock
+          ? 'Gimbal lock: the solutions form a one-parameter family; the third angle is set to 0°.'
+          : '',
       );
       const u = derived.axisAngle.axis;
       const n = Math.hypot(...u);
       const unit = u.map((x) => x / n);
       const trace = m[0][0] + m[1][1] + m[2][2];
+      const axisTex =
+        derived.axisAngle.angle === 0 && trace > 3 - 1e-12
+          ? '\\text{any axis (no turn)}'
+          : texTuple(unit, digits);
+      const traceTex = `\\operatorname{tr}\\mathbf{M} = ${texNumber(trace, digits + 2)} = 1 + 2\\cos\\theta`;
+      const thetaTex = `\\theta = ${texDegrees(Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) / DEG, digits)}`;
       renderMath(
         axis.math,
-        `\\begin{gathered} \\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${derived.axisAngle.angle === 0 && trace > 3 - 1e-12 ? '\\text{any axis (no turn)}' : texTuple(unit, digits)} \\\\ \\operatorname{tr}\\mathbf{M} = ${texNumber(
-          trace,
-          digits + 2,
-        )} = 1 + 2\\cos\\theta \\Rightarrow \\theta = ${texDegrees(Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) / DEG, digits)} \\end{gathered}`,
+        [
+          `\\begin{gathered} \\mathbf{M}\\mathbf{u} = \\mathbf{u},\\ \\mathbf{u} = ${axisTex} \\\\ ${traceTex} \\Rightarrow ${thetaTex} \\end{gathered}`,
+          `\\begin{gathered} \\mathbf{M}\\mathbf{u} = \\mathbf{u} \\\\ \\mathbf{u} = ${axisTex} \\\\ ${traceTex} \\\\ \\Rightarrow ${thetaTex} \\end{gathered}`,
+        ],
         { display: true },
       );
       const q = derived.quat;
       const face = quatRotate(q, [0, 0, 1]);
+      const def = `q = \\left(\\cos\\tfrac{\\psi}{2},\\ \\sin\\tfrac{\\psi}{2}\\,\\mathbf{u}\\right)`;
+      const turned = `\\left(0,\\ ${face.map((x) => texNumber(x, digits)).join(',\\ ')}\\right)`;
       renderMath(
         quat.math,
-        `\\begin{gathered} q = \\left(\\cos\\tfrac{\\psi}{2},\\ \\sin\\tfrac{\\psi}{2}\\,\\mathbf{u}\\right) = ${texTuple(q, digits)} \\\\ q\\,(0, 0, 0, 1)\\,q^{*} = \\left(0,\\ ${face.map((x) => texNumber(x, digits)).join(',\\ ')}\\right) \\end{gathered}`,
+        [
+          `\\begin{gathered} ${def} = ${texTuple(q, digits)} \\\\ q\\,(0, 0, 0, 1)\\,q^{*} = ${turned} \\end{gathered}`,
+          `\\begin{aligned} ${def.replace('q =', 'q &=')} \\\\ &= ${texTuple(q, digits)} \\\\ q\\,(0, 0, 0, 1)\\,q^{*} &= ${turned} \\end{aligned}`,
+          `\\begin{aligned} ${def.replace('q =', 'q &=')} \\\\ &= ${texTuple(q, digits)} \\\\ q\\,(0, 0, 0, 1)\\,q^{*} \\\\ &= ${turned} \\end{aligned}`,
+        ],
         { display: true },
       );
     },

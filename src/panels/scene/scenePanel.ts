@@ -19,7 +19,7 @@ import type { Panel, PanelContext } from '../panel';
 import { changeGate, h } from '../panel';
 import { renderMath } from '../../render/katex';
 import { texNumber } from '../../render/tex';
-import { pictureExtent } from '../picture/picturePanel';
+import { pictureExtent } from '../picture/svg';
 
 const DEG = Math.PI / 180;
 
@@ -206,6 +206,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       'Drag empty space to orbit. Drag the black eye to move the viewer (Shift: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
     ),
     readout,
+    h('h3', {}, 'From the scene to the picture: into the viewer’s frame, then Eq 1'),
     viewerMath,
   );
   container.append(root);
@@ -229,9 +230,15 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       const s = st();
       readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.`;
       // §2, Eq 1 and 5: a point P is first taken into the viewer's frame, then projected.
+      const moved = `P' = R_{\\text{up}}(${texNumber(s.pitch, 1)}^\\circ)\\,R_{\\text{turn}}(${texNumber(s.yaw, 1)}^\\circ)\\,\\bigl(P - (${s.eye.map((x) => texNumber(x, 2)).join(',\\,')})\\bigr)`;
+      const eq1 = `(u, v) = \\tfrac{${texNumber(s.d, 2)}}{z'}\\,(x', y')`;
       renderMath(
         viewerMath,
-        `P' = R_{\\text{up}}(${texNumber(s.pitch, 1)}^\\circ)\\,R_{\\text{turn}}(${texNumber(s.yaw, 1)}^\\circ)\\,\\bigl(P - (${s.eye.map((x) => texNumber(x, 2)).join(',\\,')})\\bigr),\\qquad (u, v) = \\tfrac{${texNumber(s.d, 2)}}{z'}\\,(x', y')\\ \\text{(Eq 1)}`,
+        [
+          `${moved},\\qquad ${eq1}`,
+          `\\begin{gathered} ${moved} \\\\ ${eq1} \\end{gathered}`,
+          `\\begin{aligned} P' &= R_{\\text{up}}(${texNumber(s.pitch, 1)}^\\circ)\\,R_{\\text{turn}}(${texNumber(s.yaw, 1)}^\\circ) \\\\ &\\quad\\bigl(P - (${s.eye.map((x) => texNumber(x, 2)).join(',\\,')})\\bigr) \\\\ (u, v) &= \\tfrac{${texNumber(s.d, 2)}}{z'}\\,(x', y') \\end{aligned}`,
+        ],
         { display: true },
       );
       view.requestDraw();

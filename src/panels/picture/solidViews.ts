@@ -1,0 +1,147 @@
+/**
+ * The picture panel's solid views (§4, Fig 23): the scene rendered into a cube map at the eye,
+ * then remapped per pixel through linear perspective (Eq 1) and through Airy's projection at
+ * the same field of view, so the two can be compared side by side up to 350°.
+ */
+import { airyRadius, balanceCoefficient, directionFromViewer } from '../../core';
+import type { LabState, LabStore } from '../../state';
+import { worldOf } from '../../state';
+import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 'three';
+import { Disposer } from '../../render/axes';
+import { getSharedRenderer, webglFailure } from '../../render/sharedRenderer';
+import { SolidRenderer } from '../../render/solidView';
+import { timed } from '../../render/timing';
+import { createWorldMeshes } from '../../render/worldMeshes';
+import { textNumber } from '../../render/tex';
+import { h } from '../panel';
+
+const DEG = Math.PI / 180;
+
+export interface SolidViews {
+  readonly element: HTMLElement;
+  /** Draws both views on the next frame (captures the cube map again if the eye moved). */
+  draw(): void;
+  destroy(): void;
+}
+
+export function createSolidViews(store: LabStore): SolidViews {
+  const st = (): LabState => store.state;
+  // Solid, shaded pictures (WebGL), linear and Airy at the same field of view.
+  const solidCanvases = [0, 1].map((i) => {
+    const c = h('canvas', {
+      class: 'solid',
+      role: 'img',
+      'aria-label':
+        i === 0 ? 'Solid picture, linear perspective' : 'Solid picture, Airy’s projection',
+      'data-solid': i === 0 ? 'linear' : 'airy',
+    });
+    return c;
+  });
+  const solidCaptions = [h('figcaption', {}), h('figcaption', {})];
+  const solidNote = h('p', { class: 'hint', 'data-readout': 'solid-note' });
+  const solidSection = h(
+    'section',
+    { class: 'readout' },
+    h('h3', {}, 'Solid pictures at the same field of view: linear (left) and Airy (right)'),
+    h(
+      'div',
+      { class: 'solid-views' },
+      ...solidCanvases.map((c, i) => h('figure', {}, c, solidCaptions[i]!)),
+    ),
+    solidNote,
+  );
+  const solid = getSharedRenderer() ? new SolidRenderer() : null;
+  const worldScene = new Scene();
+  worldScene.background = new Color('#dfe9f5');
+  worldScene.add(new AmbientLight('#ffffff', 1.6));
+  worldScene.add(new HemisphereLight('#ffffff', '#b9ad95', 1.4));
+  const sun = new DirectionalLight('#ffffff', 2.4);
+  sun.position.set(6, 12, 4);
+  worldScene.add(sun);
+  let worldDisposer = new Disposer();
+  let worldKey = '';
+  let captured = '';
+  let solidFrame = 0;
+  // A lost WebGL context takes the cube map with it: capture again once it is back.
+  const stopRestore = getSharedRenderer()?.onRestore(() => {
+    captured = '';
+    drawSolid();
+  });
+  if (!solid)
+    solidNote.textContent = `The solid pictures need WebGL, which could not start here (${webglFailure() || 'no WebGL'}). The vector picture above and every number still work.`;
+
+  const drawSolid = (): void => {
+    if (!solid) return;
+    cancelAnimationFrame(solidFrame);
+    solidFrame = requestAnimationFrame(() => {
+      const s = st();
+      const key = `${s.scene}/${s.wheel.join(',')}/${s.scene === 't' ? store.derived.quat.join(',') : ''}`;
+      if (key !== worldKey) {
+        worldKey = key;
+        worldScene.children.filter((c) => c.userData.world).forEach((c) => worldScene.remove(c));
+        worldDisposer.dispose();
+        worldDisposer = new Disposer();
+        const g = createWorldMeshes(worldOf(s, store.derived.quat), s.scene, worldDisposer);
+        g.userData.world = true;
+        worldScene.add(g);
+        captured = '';
+      }
+      const eyeKey = `${key}|${s.eye.join(',')}`;
+      if (eyeKey !== captured && solid.capture(worldScene, s.eye as [number, number, number]))
+        captured = eyeKey;
+      const cols = [
+        directionFromViewer([1, 0, 0], s.yaw * DEG, s.pitch * DEG),
+        directionFromViewer([0, 1, 0], s.yaw * DEG, s.pitch * DEG),
+        directionFromViewer([0, 0, 1], s.yaw * DEG, s.pitch * DEG),
+      ];
+      const viewToWorld = cols.flat();
+      const beta = s.balance * DEG;
+      const cBal = balanceCoefficient(beta);
+      const linearFov = Math.min(s.fov, 170);
+      const airyHalf = Math.min(s.fov / 2, 175) * DEG;
+      timed('solid-linear', () =>
+        solid.draw(solidCanvases[0]!, {
+          airy: false,
+          halfWidth: Math.tan((linearFov / 2) * DEG),
+          balanceCoefficient: cBal,
+          rMax: 1e9,
+          viewToWorld,
+          eye: s.eye as [number, number, number],
+        }),
+      );
+      timed('solid-airy', () =>
+        solid.draw(solidCanvases[1]!, {
+          airy: true,
+          halfWidth: airyRadius(airyHalf, beta),
+          balanceCoefficient: cBal,
+          rMax: airyRadius(airyHalf, beta),
+          viewToWorld,
+          eye: s.eye as [number, number, number],
+        }),
+      );
+      solidCaptions[0]!.textContent =
+        s.fov > 170
+          ? `linear, ${linearFov}° — it cannot show ${textNumber(s.fov, 0)}°: at 180° the picture plane would be infinite`
+          : `linear, ${textNumber(s.fov, 0)}°`;
+      solidCaptions[1]!.textContent = `Airy${s.balance ? `, β = ${textNumber(s.balance, 1)}°` : ' (Eq 26)'}, ${textNumber(Math.min(s.fov, 350), 0)}°`;
+      solidNote.textContent =
+        s.fov < 120
+          ? 'Widen the field of view: linear perspective stretches things towards its edge, Airy’s projection bends straight lines instead.'
+          : '';
+    });
+  };
+
+  const resize = new ResizeObserver(() => drawSolid());
+  solidCanvases.forEach((c) => resize.observe(c));
+  return {
+    element: solidSection,
+    draw: drawSolid,
+    destroy() {
+      stopRestore?.();
+      cancelAnimationFrame(solidFrame);
+      resize.disconnect();
+      worldDisposer.dispose();
+      solid?.dispose();
+    },
+  };
+}

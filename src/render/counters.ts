@@ -1,0 +1,13 @@
+/**
+ * Counts for leak tests, benchmarks and diagnostics (`PerspectiveLabElement.debug()`): live 3-D
+ * views, WebGL contexts, what the last draw sent. A module of its own, free of three.js, so the
+ * element can report them without loading the 3-D code.
+ */
+export const counters = {
+  /** 3-D views that exist. */
+  views: 0,
+  /** WebGL contexts created by the page's renderers and not yet released. */
+  contexts: 0,
+  /** What the last draw sent to WebGL (a benchmark baseline of the same triangle count). */
+  lastDraw: { triangles: 0, calls: 0 },
+};
