@@ -23,15 +23,20 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
         Object.entries(step.state).map(([k, v]) => [k, Array.isArray(v) ? v.join(',') : String(v)]),
       ),
     );
-    if (step.before) {
-      const root = el.shadowRoot!;
-      const details = root.querySelector<HTMLDetailsElement>('.rotation-panel details.figures');
-      if (details) details.open = true;
-      root
-        .querySelector<HTMLButtonElement>(`.rotation-panel [data-figure="${step.before}"]`)
-        ?.click();
-    }
-    requestAnimationFrame(() => el.spotlight(step.target));
+    // The lab's parts load as they near the screen; a step may point at one further down.
+    const at = index;
+    void el.whenLoaded().then(() => {
+      if (index !== at) return;
+      if (step.before) {
+        const root = el.shadowRoot!;
+        const details = root.querySelector<HTMLDetailsElement>('.rotation-panel details.figures');
+        if (details) details.open = true;
+        root
+          .querySelector<HTMLButtonElement>(`.rotation-panel [data-figure="${step.before}"]`)
+          ?.click();
+      }
+      requestAnimationFrame(() => el.spotlight(step.target));
+    });
     title.textContent = `${step.id}: ${step.title}`;
     text.textContent = step.text;
     counter.textContent = `${index + 1} / ${TOUR.length}`;

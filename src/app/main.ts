@@ -67,12 +67,23 @@ document.addEventListener('visibilitychange', writeNow);
 writeUrl(el.state);
 
 if (inFrame) {
+  // The height of the content itself, so the frame shrinks as well as grows: the document's
+  // scrollHeight never falls below the frame's own height.
   let last = -1;
-  new ResizeObserver(() => {
-    const height = Math.ceil(document.documentElement.scrollHeight);
+  const post = (): void => {
+    const body = document.body;
+    const cs = getComputedStyle(body);
+    const height = Math.ceil(
+      body.getBoundingClientRect().height + parseFloat(cs.marginTop) + parseFloat(cs.marginBottom),
+    );
     if (height !== last) {
       last = height;
       window.parent.postMessage({ type: 'perspective-lab:height', height }, '*');
     }
-  }).observe(document.body);
+  };
+  // Once the panel's code has loaded: a height while it loads would be the placeholder's.
+  void el.whenLoaded().then(() => {
+    new ResizeObserver(post).observe(document.body);
+    post();
+  });
 }

@@ -37,21 +37,33 @@ mkdirSync(SHOTS, { recursive: true });
 export const shot = (name: string): string => join(SHOTS, `${name}.png`);
 
 /**
- * The TeX source of a KaTeX readout inside the element's shadow root, once it is up to date
- * (readouts that change quickly wait a moment, marked data-pending, before they are typeset).
+ * The TeX source of a KaTeX readout inside the element's shadow root, once it is there and up to
+ * date (readouts that change quickly wait a moment, marked data-pending, before they are
+ * typeset). A list of labelled formulas reads as one line a row: `label: tex`.
  */
 export async function readoutTex(page: Page, name: string): Promise<string> {
-  await page.waitForFunction(
-    (n) =>
-      !document
-        .querySelector('perspective-lab')
-        ?.shadowRoot?.querySelector(`[data-readout="${n}"][data-pending]`),
-    name,
-  );
+  await page.waitForFunction((n) => {
+    const root = document.querySelector('perspective-lab')?.shadowRoot;
+    const readout = root?.querySelector(`[data-readout="${n}"]`);
+    return (
+      !!readout &&
+      !readout.matches('[data-pending]') &&
+      !readout.querySelector('[data-pending]') &&
+      (!!readout.querySelector('annotation') || !!readout.closest('section')?.textContent)
+    );
+  }, name);
   return page.evaluate((n) => {
-    const el = document.querySelector('perspective-lab');
-    const node = el?.shadowRoot?.querySelector(`[data-readout="${n}"] annotation`);
-    return node?.textContent ?? '';
+    const readout = document
+      .querySelector('perspective-lab')!
+      .shadowRoot!.querySelector(`[data-readout="${n}"]`)!;
+    const rows = [...readout.querySelectorAll(':scope > li')];
+    if (!rows.length) return readout.querySelector('annotation')?.textContent ?? '';
+    return rows
+      .map(
+        (li) =>
+          `${li.querySelector('.formula-label')?.textContent ?? ''}: ${li.querySelector('annotation')?.textContent ?? ''}`,
+      )
+      .join('\n');
   }, name);
 }
 

@@ -77,8 +77,18 @@ describe('presentation mode', () => {
     await page.waitForFunction(
       () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
     );
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as { whenLoaded(): Promise<void> }
+      ).whenLoaded(),
+    );
     const size = () =>
-      page.evaluate(() => getComputedStyle(document.querySelector('perspective-lab')!).fontSize);
+      page.evaluate(
+        () =>
+          getComputedStyle(
+            document.querySelector('perspective-lab')!.shadowRoot!.querySelector('.shell')!,
+          ).fontSize,
+      );
     const stroke = () =>
       page.evaluate(
         () =>

@@ -5,8 +5,9 @@
  * is narrow) and nothing may stick out of its box or be clipped inside it.
  */
 import { describe, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { baseUrl, shot, useBrowser } from './browser';
+import type { Browser } from 'playwright-core';
+import { article } from './article';
+import { shot, useBrowser } from './browser';
 import { findOverflow } from './overflow';
 
 let browser: Browser;
@@ -24,56 +25,6 @@ const PANELS: readonly (readonly [string, string])[] = [
   ['airy', 'preset="table2"'],
 ];
 
-/** An article page of the built embed, served at the app's origin (so its CSP-free). */
-async function column(
-  width: number,
-  body: string,
-  options: { scheme?: 'light' | 'dark'; head?: string; viewport?: number } = {},
-): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const context = await browser.newContext({
-    viewport: { width: options.viewport ?? 1280, height: 900 },
-    colorScheme: options.scheme ?? 'light',
-  });
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  const url = new URL(`layout-${width}.html`, baseUrl()).href;
-  await page.route(url, (route) =>
-    route.fulfill({
-      contentType: 'text/html',
-      body: `<!doctype html><html lang="en"><head><meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-${options.head ?? ''}
-<script type="module" src="perspective-lab.js"></script>
-<style>body{margin:0;padding:20px} .col{width:${width}px;margin:0 auto}
-perspective-lab{margin:16px 0}</style></head>
-<body><div class="col">${body}</div></body></html>`,
-    }),
-  );
-  await page.goto(url);
-  await settle(page);
-  return { page, errors, close: () => context.close() };
-}
-
-/** Every panel loaded, typeset and laid out (all scrolled past once, so all have drawn). */
-async function settle(page: Page): Promise<void> {
-  await page.waitForFunction(() =>
-    [...document.querySelectorAll('perspective-lab')].every(
-      (el) => el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
-    ),
-  );
-  const height = await page.evaluate(() => document.documentElement.scrollHeight);
-  for (let y = 0; y <= height; y += 700) {
-    await page.evaluate((top) => window.scrollTo(0, top), y);
-    await page.waitForTimeout(30);
-  }
-  await page.evaluate(async () => {
-    await document.fonts.ready;
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  });
-  await page.waitForTimeout(200);
-}
-
 const elements = (attrs = ''): string =>
   PANELS.map(
     ([panel, a]) => `<perspective-lab panel="${panel}" ${a} ${attrs}></perspective-lab>`,
@@ -82,10 +33,22 @@ const elements = (attrs = ''): string =>
 describe('panels in an article column', () => {
   for (const width of [320, 374, 720, 1100]) {
     it(`nothing sticks out of or is clipped inside any panel in a ${width} px column`, async () => {
-      const { page, errors, close } = await column(width, elements());
+      const { page, errors, close } = await article(browser, {
+        head: `<style>body{margin:0;padding:20px} .col{width:${width}px;margin:0 auto} perspective-lab{margin:16px 0}</style>`,
+        body: `<div class="col">${elements()}</div>`,
+      });
       const found = await page.evaluate(findOverflow, 'perspective-lab');
+      expect(
+        await page.evaluate(() =>
+          [...document.querySelectorAll('perspective-lab')].reduce(
+            (n, el) => n + el.shadowRoot!.querySelectorAll('.katex-error').length,
+            0,
+          ),
+        ),
+        'no formula, in any of its forms, is a KaTeX error',
+      ).toBe(0);
       await page.screenshot({ path: shot(`column-${width}`), fullPage: true });
-      expect(found, JSON.stringify(found, null, 1)).toEqual([]);
+      expect(found, found.map((f) => `${f.host} ${f.what} by ${f.by}px`).join('\n')).toEqual([]);
       // The panels fill their column exactly: a host's width is the panel's whole width.
       const widths = await page.evaluate(() =>
         [...document.querySelectorAll('perspective-lab')].map(

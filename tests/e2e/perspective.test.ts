@@ -52,10 +52,10 @@ describe('presets show the article’s figures (§2)', () => {
       '0.500 −1.000 4.866 0.103 −0.206',
     ]);
     const vp = await readoutTex(page, 'vanishing');
-    expect(vp).toContain('blue right-hand edges: }(1.732,\\ 0.000)');
-    expect(vp).toContain('blue left-hand edges: }(-0.577,\\ 0.000)');
-    expect(vp).toContain('green left-hand edges: }(0.000,\\ 0.000)');
-    expect(vp).toMatch(/u_g = -0\.5774,\\ -d\^2\/u_b = -0\.5774/);
+    expect(vp).toContain('blue right-hand edges: (1.732,\\ 0.000)');
+    expect(vp).toContain('blue left-hand edges: (-0.577,\\ 0.000)');
+    expect(vp).toContain('green left-hand edges: (0.000,\\ 0.000)');
+    expect(vp).toMatch(/u_g = -0\.5774,\\quad -d\^2\/u_b = -0\.5774/);
     await page.screenshot({ path: shot('picture-table1'), fullPage: true });
     expect(errors).toEqual([]);
     await context.close();
@@ -65,7 +65,7 @@ describe('presets show the article’s figures (§2)', () => {
     const { page, context } = await open('index.html?panel=picture&preset=fig7');
     const rows = await table1(page);
     expect(rows[1]!.slice(4)).toEqual(['0.381', '−0.106']);
-    expect(await readoutTex(page, 'vanishing')).toContain('blue verticals: }(0.000,\\ 1.732)');
+    expect(await readoutTex(page, 'vanishing')).toContain('blue verticals: (0.000,\\ 1.732)');
     await context.close();
   });
 });

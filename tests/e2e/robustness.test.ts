@@ -274,8 +274,9 @@ describe('WebGL context lost and restored', () => {
     await page.goto(new URL('index.html?panel=rotation&preset=eq9', baseUrl()).href);
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     const message = page.locator('perspective-lab .rotation-view .view-message');
-    await page.waitForTimeout(600);
-    expect(await webglContexts(page)).toBe(1);
+    // The panel's code loads, then the view starts WebGL as it draws.
+    await expect.poll(() => webglContexts(page), { timeout: 15_000 }).toBe(1);
+    await page.waitForTimeout(300);
     const before = await canvas.screenshot();
 
     await loseContext(page, 'loseContext');
