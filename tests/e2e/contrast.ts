@@ -57,7 +57,8 @@ export function findLowContrast(args: { selector: string; minimum: number }): Lo
       if (cs.visibility === 'hidden' || cs.display === 'none') continue;
       const fg = parse(cs.color);
       const bg = backdrop(el);
-      if (!fg || !bg) continue;
+      // Invisible on purpose (KaTeX phantoms) is not text to read.
+      if (!fg || !bg || fg[3] === 0) continue;
       // Blend a translucent text colour onto its background.
       const a = fg[3];
       const ink = [0, 1, 2].map((i) => fg[i]! * a + bg[i]! * (1 - a));

@@ -8,14 +8,17 @@ import { resolve } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { baseUrl, shot, useBrowser } from './browser';
 import { keepWebglContexts, webglContexts } from './helpers';
+import { findOverflow } from './overflow';
+import { findLowContrast } from './contrast';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
 
 async function demo(
   viewport = { width: 1100, height: 900 },
+  colorScheme: 'light' | 'dark' = 'light',
 ): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const context = await browser.newContext({ viewport });
+  const context = await browser.newContext({ viewport, colorScheme });
   const page = await context.newPage();
   await page.addInitScript(keepWebglContexts);
   const errors: string[] = [];
@@ -192,6 +195,36 @@ describe('the embed demo page', () => {
     expect(errors).toEqual([]);
     await close();
   });
+});
+
+describe('the layouts authors use', () => {
+  for (const [name, viewport, scheme] of [
+    ['a wide window, light', { width: 1100, height: 900 }, 'light'],
+    ['a wide window, dark', { width: 1100, height: 900 }, 'dark'],
+    ['a phone', { width: 390, height: 844 }, 'light'],
+  ] as const) {
+    it(`720 px column, sidebar, grid and dark section: nothing cut off (${name})`, async () => {
+      const { page, errors, close } = await demo(viewport, scheme);
+      await scrollThrough(page);
+      await page.evaluate(() => document.fonts.ready.then(() => undefined));
+      await page.waitForTimeout(300);
+      const column = await page.evaluate(
+        () => document.querySelector('article')!.getBoundingClientRect().width,
+      );
+      if (viewport.width > 800) expect(column).toBe(720 + 32);
+      const found = await page.evaluate(findOverflow, 'perspective-lab');
+      expect(found, found.map((f) => `${f.host} ${f.what} by ${f.by}px`).join('\n')).toEqual([]);
+      const low = await page.evaluate(findLowContrast, {
+        selector: 'perspective-lab',
+        minimum: 4.5,
+      });
+      expect(low, JSON.stringify(low.slice(0, 5))).toEqual([]);
+      if (scheme === 'dark')
+        await page.screenshot({ path: shot('embed-demo-dark'), fullPage: false });
+      expect(errors).toEqual([]);
+      await close();
+    });
+  }
 });
 
 describe('sizes and touch', () => {
