@@ -15,7 +15,11 @@ export default defineConfig({
     outDir: '../../dist/bench',
     emptyOutDir: false,
     rollupOptions: {
-      input: { cube: 'bench/pages/cube.html', minimal: 'bench/pages/minimal.html' },
+      input: {
+        cube: 'bench/pages/cube.html',
+        minimal: 'bench/pages/minimal.html',
+        libraries: 'bench/pages/libraries.html',
+      },
     },
   },
 });

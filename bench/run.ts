@@ -74,6 +74,7 @@ ${panels.map((p, i) => `<perspective-lab panel="${p}" group="g"${i === 0 ? ' pre
 `;
   mkdirSync('dist/bench', { recursive: true });
   writeFileSync('dist/bench/one-panel.html', page('One embedded panel', ['rotation']));
+  writeFileSync('dist/bench/embed-airy.html', page('One embedded airy panel', ['airy']));
   writeFileSync('dist/bench/panels-1.html', page('1 panel', ['rotation']));
   writeFileSync(
     'dist/bench/panels-20.html',
@@ -324,15 +325,20 @@ async function pictureBench(browser: Browser, base: string): Promise<Metric[]> {
   ];
 }
 
-/** Gzipped bytes of everything a page loads before it has painted its first screen. */
+/**
+ * Gzipped bytes of everything a page loads before it has painted its first screen (without
+ * fonts, where `fonts` is false: they are counted apart).
+ */
 async function loadedBytes(
   browser: Browser,
   url: string,
+  { fonts = true }: { fonts?: boolean } = {},
 ): Promise<{ bytes: number; files: number }> {
   const context = await browser.newContext({ viewport: VIEWPORT });
   const page = await context.newPage();
   const sizes: Promise<number>[] = [];
   page.on('response', (response) => {
+    if (!fonts && /\.(woff2?|ttf)$/.test(new URL(response.url()).pathname)) return;
     if (response.status() >= 200 && response.status() < 300)
       sizes.push(
         response
@@ -352,8 +358,10 @@ async function loadedBytes(
 
 async function bundle(browser: Browser, base: string): Promise<Metric[]> {
   const app = await loadedBytes(browser, `${base}index.html`);
-  const one = await loadedBytes(browser, `${base}bench/one-panel.html`);
   const minimal = await loadedBytes(browser, `${base}bench/minimal.html`);
+  const libraries = await loadedBytes(browser, `${base}bench/libraries.html`, { fonts: false });
+  const rotation = await loadedBytes(browser, `${base}bench/one-panel.html`, { fonts: false });
+  const airy = await loadedBytes(browser, `${base}bench/embed-airy.html`, { fonts: false });
   const kb = (x: number) => x / 1024;
   return [
     metric(
@@ -362,15 +370,23 @@ async function bundle(browser: Browser, base: string): Promise<Metric[]> {
       'KiB gzip',
       kb(minimal.bytes),
       1.3,
-      `the whole app (index.html, ${app.files} files) against a minimal three.js + KaTeX page (${minimal.files} files), both as loaded until the first screen is drawn`,
+      `the app's first screen (index.html, ${app.files} files: the lab loads its parts as they near the screen) against a minimal three.js + KaTeX page (${minimal.files} files), both as loaded until the first screen is drawn`,
     ),
     metric(
-      'bundle-embed',
-      kb(one.bytes),
+      'bundle-embed-rotation',
+      kb(rotation.bytes),
       'KiB gzip',
-      kb(minimal.bytes),
-      Infinity,
-      `one embedded panel (dist/perspective-lab.js, fonts inlined, ${one.files} files); reported, no goal`,
+      kb(libraries.bytes),
+      1.3,
+      `one embedded rotation panel (dist/perspective-lab.js and the chunks it imports, ${rotation.files} files) against a page with all of three.js and KaTeX (${libraries.files} files), fonts apart in both`,
+    ),
+    metric(
+      'bundle-embed-airy',
+      kb(airy.bytes),
+      'KiB gzip',
+      kb(rotation.bytes),
+      0.5,
+      `one embedded airy panel (no three.js; d3 for its plots; ${airy.files} files) against one embedded rotation panel, fonts apart in both; goal: less than half`,
     ),
   ];
 }
