@@ -6,7 +6,11 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/core/**/*.test.ts', 'tests/state/**/*.test.ts'],
+          include: [
+            'tests/core/**/*.test.ts',
+            'tests/state/**/*.test.ts',
+            'tests/scripts/**/*.test.ts',
+          ],
           environment: 'node',
         },
       },

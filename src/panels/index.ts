@@ -29,6 +29,24 @@ const visibleOnly =
 
 type Loader = () => Promise<PanelFactory>;
 
+/**
+ * The `::part` names of the styling API (docs/element-reference.md), given to a panel's main
+ * parts once it has mounted.
+ */
+const PARTS: readonly (readonly [string, string])[] = [
+  ['.panel', 'panel'],
+  ['.controls', 'controls'],
+  ['.view3d', 'view'],
+  ['.picture-svg', 'picture'],
+  ['.readouts, .readout', 'readouts'],
+  ['figure.plot', 'plot'],
+];
+
+function nameParts(root: Element): void {
+  for (const [selector, name] of PARTS)
+    for (const el of root.querySelectorAll(selector)) el.setAttribute('part', name);
+}
+
 const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
   rotation: () => import('./rotation/rotationPanel').then((m) => m.createRotationPanel),
   gimbal: () => import('./gimbal/gimbalPanel').then((m) => m.createGimbalPanel),
@@ -72,6 +90,7 @@ function part(
         if (destroyed) return;
         slot.textContent = '';
         panel = visibleOnly(factory)({ ...context, container: slot });
+        nameParts(slot);
         slot.removeAttribute('aria-busy');
         panel.update();
       })

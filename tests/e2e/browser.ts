@@ -29,7 +29,23 @@ export async function openPage(
       errors.push(`console: ${m.text()}`);
   });
   await page.goto(new URL(path, baseUrl()).href);
+  await whenLoaded(page);
   return { page, context, errors };
+}
+
+/**
+ * Waits until the page's panels have loaded their code and drawn; in the lab, whose parts load
+ * as they near the screen, every part (the tests read all of them).
+ */
+export async function whenLoaded(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    await customElements.whenDefined('perspective-lab');
+    await Promise.all(
+      [...document.querySelectorAll('perspective-lab')].map((el) =>
+        (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
+      ),
+    );
+  });
 }
 
 export const SHOTS = 'test-results/screenshots';

@@ -9,7 +9,7 @@ import type { Browser, Page } from 'playwright-core';
 import { STATE_KEYS } from '../../src/state';
 import type { LabState } from '../../src/state';
 import { rotationError } from '../state/support';
-import { baseUrl, openPage, useBrowser } from './browser';
+import { baseUrl, whenLoaded, openPage, useBrowser } from './browser';
 import { keepWebglContexts, labState, webglContexts } from './helpers';
 
 let browser: Browser;
@@ -191,9 +191,7 @@ describe('WebGL unavailable', () => {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(new URL('index.html?preset=table1', baseUrl()).href);
-    await page.waitForFunction(
-      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.katex'),
-    );
+    await whenLoaded(page);
     const lab = page.locator('perspective-lab');
     await lab.locator('.rotation-view canvas').scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);

@@ -1,0 +1,172 @@
+/**
+ * The npm package (issue 11): `npm pack` of the built project installs into a scratch project
+ * with nothing else; there `import 'perspective-lab'` registers the element with its types,
+ * Vite builds a page that uses it, and `perspective-lab/core` runs in Node, without a DOM.
+ */
+import { describe, expect, it } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { extname, join, resolve } from 'node:path';
+import type { Browser } from 'playwright-core';
+import { eulerToMatrix } from '../../src/core';
+import { baseUrl, useBrowser } from './browser';
+
+let browser: Browser;
+useBrowser((b) => (browser = b));
+
+const bin = (name: string) => resolve('node_modules/.bin', name);
+const run = (cmd: string, args: string[], cwd: string): string =>
+  execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+const MAIN = `import 'perspective-lab';
+import type { LabState, PerspectiveLabAttributes } from 'perspective-lab';
+import { eulerToMatrix } from 'perspective-lab/core';
+
+// HTMLElementTagNameMap knows the element: its state, setState and derived are typed.
+const el = document.querySelector('perspective-lab')!;
+el.setState({ angles: [45, 30, 18] });
+const state: LabState = el.state;
+const angle: number = el.derived.axisAngle.angle;
+const attributes: PerspectiveLabAttributes = { panel: 'rotation', theme: 'dark', order: 'ZYX' };
+// @ts-expect-error: no such panel
+const wrong: PerspectiveLabAttributes = { panel: 'nonsense' };
+const m = eulerToMatrix([Math.PI / 4, Math.PI / 6, Math.PI / 10], 'ZYX', 'extrinsic');
+el.addEventListener('statechange', () => {
+  document.body.dataset.checked = [m[0][0].toFixed(3), state.order, attributes.panel, angle > 0, !!wrong].join(' ');
+});
+el.setState({ angles: [45, 30, 18.5] });
+`;
+
+const CORE = `import { eulerToMatrix, quatFromAxisAngle } from 'perspective-lab/core';
+console.log(JSON.stringify({
+  m: eulerToMatrix([Math.PI / 4, Math.PI / 6, Math.PI / 10], 'ZYX', 'extrinsic'),
+  q: quatFromAxisAngle([0, 0, 1], Math.PI / 2),
+  dom: typeof document,
+}));
+`;
+
+describe('the npm package', () => {
+  it('packs, installs alone, type-checks, builds a page with Vite and runs the core in Node', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'perspective-lab-pack-'));
+    try {
+      const packed = JSON.parse(run('npm', ['pack', '--json', '--pack-destination', dir], '.')) as {
+        filename: string;
+        files: { path: string }[];
+      }[];
+      const files = packed[0]!.files.map((f) => f.path);
+      expect(files).toContain('dist/perspective-lab.js');
+      expect(files).toContain('dist/custom-elements.json');
+      expect(files).toContain('dist/types/embed/index.d.ts');
+      expect(files.some((f) => /^dist\/perspective-lab\/three-.*\.js$/.test(f))).toBe(true);
+      // Nothing of the app, the tests or the sources.
+      expect(files.some((f) => /^(src|tests|bench)\//.test(f) || f === 'dist/index.html')).toBe(
+        false,
+      );
+
+      const site = join(dir, 'site');
+      mkdirSync(site);
+      writeFileSync(
+        join(site, 'package.json'),
+        JSON.stringify({ name: 'scratch', private: true, type: 'module' }),
+      );
+      // No dependencies to fetch: the package bundles what it uses.
+      run(
+        'npm',
+        [
+          'install',
+          '--offline',
+          '--no-audit',
+          '--no-fund',
+          '--ignore-scripts',
+          join(dir, packed[0]!.filename),
+        ],
+        site,
+      );
+
+      // The core in Node: the same numbers as the source, and no DOM anywhere.
+      writeFileSync(join(site, 'core.mjs'), CORE);
+      const core = JSON.parse(run('node', ['core.mjs'], site)) as {
+        m: number[][];
+        q: number[];
+        dom: string;
+      };
+      expect(core.m).toEqual(
+        eulerToMatrix([Math.PI / 4, Math.PI / 6, Math.PI / 10], 'ZYX', 'extrinsic'),
+      );
+      expect(core.q[0]).toBeCloseTo(Math.SQRT1_2, 15);
+      expect(core.dom).toBe('undefined');
+
+      // The declarations: a strict TypeScript project type-checks against them.
+      writeFileSync(join(site, 'main.ts'), MAIN);
+      writeFileSync(
+        join(site, 'tsconfig.json'),
+        JSON.stringify({
+          compilerOptions: {
+            target: 'ES2022',
+            module: 'ESNext',
+            moduleResolution: 'Bundler',
+            lib: ['ES2022', 'DOM'],
+            strict: true,
+            noEmit: true,
+            types: [],
+          },
+          files: ['main.ts'],
+        }),
+      );
+      run(bin('tsc'), ['-p', 'tsconfig.json'], site);
+
+      // Vite builds a page that uses the element.
+      writeFileSync(
+        join(site, 'index.html'),
+        `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Scratch</title>
+<script type="module" src="./main.ts"></script></head>
+<body><perspective-lab panel="rotation" preset="eq9"></perspective-lab></body></html>`,
+      );
+      run(bin('vite'), ['build', '--base', './', '--logLevel', 'error'], site);
+      const out = join(site, 'dist');
+      const built = readdirSync(join(out, 'assets'));
+      expect(built.some((f) => f.endsWith('.woff2'))).toBe(true);
+
+      // …and that page works in the browser.
+      const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+      const page = await context.newPage();
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      const root = new URL('scratch-site/', baseUrl()).href;
+      const types: Record<string, string> = {
+        '.html': 'text/html',
+        '.js': 'text/javascript',
+        '.css': 'text/css',
+        '.woff2': 'font/woff2',
+      };
+      await page.route(`${root}**`, (route) => {
+        const path = new URL(route.request().url()).pathname.replace(/^\/scratch-site\//, '');
+        try {
+          const body = readFileSync(join(out, path || 'index.html'));
+          return route.fulfill({
+            body,
+            contentType: types[extname(path)] ?? 'application/octet-stream',
+          });
+        } catch {
+          return route.fulfill({ status: 404, body: '' });
+        }
+      });
+      await page.goto(`${root}index.html`);
+      await page.waitForFunction(() => document.body.dataset.checked);
+      expect(await page.evaluate(() => document.body.dataset.checked)).toBe(
+        '0.612 ZYX rotation true true',
+      );
+      await page.waitForFunction(
+        () =>
+          !!document
+            .querySelector('perspective-lab')
+            ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
+      );
+      expect(errors).toEqual([]);
+      await context.close();
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+});
