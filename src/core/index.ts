@@ -84,3 +84,23 @@ export {
   PERTURBATION_AT_ZERO_TOLERANCE,
   ROTATION_MATRIX_TOLERANCE,
 } from './tolerance';
+export type { Complex, Complex2x2, Permutation, Q8ArticleName, Q8Element } from './q8';
+export {
+  PERMUTATION_A,
+  PERMUTATION_B,
+  Q8_ELEMENTS,
+  complexMatrixMultiply,
+  composePermutations,
+  cycleNotation,
+  q8ArticleName,
+  q8FromQuat,
+  q8Inverse,
+  q8Matrix,
+  q8Multiply,
+  q8Order,
+  q8Parse,
+  q8Permutation,
+  q8Quat,
+  q8Rotation,
+  quatToComplexMatrix,
+} from './q8';

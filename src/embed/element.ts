@@ -29,7 +29,7 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @tag perspective-lab
  * @summary A live figure of "Perspective Drawing of Simple Shapes with Notes on Calculating Rotations".
  *
- * @attr {lab|rotation|gimbal|compose|scene|picture|airy} panel - Which panel to show (default `lab`, every panel, linked).
+ * @attr {lab|rotation|gimbal|compose|q8|scene|picture|airy} panel - Which panel to show (default `lab`, every panel, linked).
  * @attr {string} group - Elements with the same group on a page share one state.
  * @attr {string} aspect - Width-to-height ratio of the panel's 3-D views, such as `16/9` or `1.5`.
  * @attr {auto|light|dark} theme - The colour scheme; `auto` (the default) follows `prefers-color-scheme`.
@@ -56,6 +56,10 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @attr {string} p - The compose panel's first turn: polar angle, azimuth, angle (degrees).
  * @attr {string} q - The compose panel's second turn: polar angle, azimuth, angle (degrees).
  * @attr {string} wheel - The wheels scene's wheel: x, y, z, axle yaw, axle tilt.
+ * @attr {string} element - The q8 panel's selected element of the quaternion group: `1`, `-1`, `i`, `-i`, `j`, `-j`, `k`, `-k`, or the article's `I`, `A`, `A2`, `A3`, `B`, `AB`, `A2B`, `A3B`.
+ * @attr {string} times - The q8 panel's right-hand factor of the product shown, named as for `element`.
+ * @attr {off|parallel|cross|anaglyph} stereo - Two eyes (§1): one eye, a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph.
+ * @attr {string} separation - The distance between the eyes in metres, in (0, 1] (default 0.065).
  *
  * @fires {CustomEvent<LabState>} statechange - After every change from any source; `detail` is the new state. Bubbles and is composed.
  *

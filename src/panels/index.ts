@@ -51,13 +51,14 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
   rotation: () => import('./rotation/rotationPanel').then((m) => m.createRotationPanel),
   gimbal: () => import('./gimbal/gimbalPanel').then((m) => m.createGimbalPanel),
   compose: () => import('./compose/composePanel').then((m) => m.createComposePanel),
+  q8: () => import('./q8/q8Panel').then((m) => m.createQ8Panel),
   scene: () => import('./scene/scenePanel').then((m) => m.createScenePanel),
   picture: () => import('./picture/picturePanel').then((m) => m.createPicturePanel),
   airy: () => import('./airy/airyPanel').then((m) => m.createAiryPanel),
 };
 
-/** §3 (rotations), then §2 (the scene and its picture), then §4 (Airy's analysis). */
-const LAB_PARTS = ['rotation', 'gimbal', 'compose', 'scene', 'picture', 'airy'] as const;
+/** §3 (rotations, Appendix 3's group), then §2 (the scene and its picture), then §4 (Airy). */
+const LAB_PARTS = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'airy'] as const;
 
 /** How far below the screen a part of the lab starts loading. */
 const LAB_MARGIN = '600px 0px';

@@ -9,8 +9,16 @@ import type { Camera, Scene } from 'three';
 import { counters } from './counters';
 
 export interface SharedRenderer {
-  /** Draws `scene` through `camera` into `target` (sized to its CSS box × devicePixelRatio). */
-  draw(scene: Scene, camera: Camera, target: HTMLCanvasElement): boolean;
+  /**
+   * Draws `scene` through `camera` into `target`, sized to its CSS box × devicePixelRatio, or to
+   * `size` in device pixels (for a canvas off the page, such as one eye of a stereo pair).
+   */
+  draw(
+    scene: Scene,
+    camera: Camera,
+    target: HTMLCanvasElement,
+    size?: { readonly width: number; readonly height: number },
+  ): boolean;
   /** True while the WebGL context is lost (views then keep their last picture). */
   readonly lost: boolean;
   /** Calls `fn` when a lost context comes back, so views can draw again. */
@@ -58,18 +66,18 @@ export function getSharedRenderer(): SharedRenderer | null {
         restoreListeners.add(fn);
         return () => restoreListeners.delete(fn);
       },
-      draw(scene, camera, target) {
+      draw(scene, camera, target, size) {
         if (lost) return false;
         const dpr = Math.min(window.devicePixelRatio || 1, 2);
-        const w = Math.max(1, Math.round(target.clientWidth * dpr));
-        const h = Math.max(1, Math.round(target.clientHeight * dpr));
+        const w = Math.max(1, Math.round(size?.width ?? target.clientWidth * dpr));
+        const h = Math.max(1, Math.round(size?.height ?? target.clientHeight * dpr));
         if (target.width !== w || target.height !== h) {
           target.width = w;
           target.height = h;
         }
-        const size = renderer.getSize(tmp);
-        if (size.x < w || size.y < h)
-          renderer.setSize(Math.max(w, size.x), Math.max(h, size.y), false);
+        const have = renderer.getSize(tmp);
+        if (have.x < w || have.y < h)
+          renderer.setSize(Math.max(w, have.x), Math.max(h, have.y), false);
         renderer.setViewport(0, 0, w, h);
         renderer.setScissor(0, 0, w, h);
         renderer.setScissorTest(true);

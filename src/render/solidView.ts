@@ -118,18 +118,27 @@ export class SolidRenderer {
     return true;
   }
 
-  /** Draws the picture for these settings into a canvas. */
-  draw(canvas: HTMLCanvasElement, s: SolidViewSettings): boolean {
+  /**
+   * Draws the picture for these settings into a canvas: sized to its box, or to `size` in device
+   * pixels for a canvas off the page.
+   */
+  draw(
+    canvas: HTMLCanvasElement,
+    s: SolidViewSettings,
+    size?: { readonly width: number; readonly height: number },
+  ): boolean {
     const shared = getSharedRenderer();
     if (!shared) return false;
     const u = this.material.uniforms;
     u.airy!.value = s.airy ? 1 : 0;
     u.halfWidth!.value = s.halfWidth;
-    u.aspect!.value = canvas.clientWidth / Math.max(1, canvas.clientHeight);
+    u.aspect!.value = size
+      ? size.width / Math.max(1, size.height)
+      : canvas.clientWidth / Math.max(1, canvas.clientHeight);
     u.c!.value = s.balanceCoefficient;
     u.rMax!.value = s.rMax;
     (u.viewToWorld!.value as Matrix3).fromArray(s.viewToWorld as number[]);
-    return shared.draw(this.quadScene, this.camera, canvas);
+    return shared.draw(this.quadScene, this.camera, canvas, size);
   }
 
   dispose(): void {

@@ -2,8 +2,22 @@
  * What the panels display, computed from the state by the core (embed-api.md, `derived`).
  * Angles in degrees; matrices as three rows.
  */
-import type { Mat3, Quat, Vec3 } from '../core';
-import { airyMisrepresentation, gimbalLockMeasure, matrixToEuler, quatToMatrix } from '../core';
+import type { Complex2x2, Mat3, Q8ArticleName, Q8Element, Quat, Vec3 } from '../core';
+import {
+  airyMisrepresentation,
+  cycleNotation,
+  directionFromViewer,
+  gimbalLockMeasure,
+  matrixToEuler,
+  q8ArticleName,
+  q8Inverse,
+  q8Matrix,
+  q8Multiply,
+  q8Order,
+  q8Permutation,
+  q8Rotation,
+  quatToMatrix,
+} from '../core';
 import type { LabState, ProjectionName, Triple } from './keys';
 import { rotationOf } from './rotation';
 
@@ -25,6 +39,53 @@ export interface Derived {
   readonly balance: number;
   /** Table 2's integral for the current balance, thetaMax and perturbation (computed on first read). */
   readonly misrepresentation: number;
+  /** The q8 panel (embed-api.md "More panels"): the selected element of the quaternion group. */
+  readonly q8: Q8Derived;
+  /** The two eyes (§1): `eye ∓ (separation/2)·r`, r the viewer's right-hand direction. */
+  readonly stereo: { readonly left: Triple; readonly right: Triple };
+}
+
+export interface Q8Derived {
+  readonly element: Q8Element;
+  readonly article: Q8ArticleName;
+  readonly order: 1 | 2 | 4;
+  readonly inverse: Q8Element;
+  /** element·times */
+  readonly product: Q8Element;
+  /** Rows of [re, im] pairs. */
+  readonly matrix: Complex2x2;
+  /** Cycle notation, as Appendix 3 prints it: `(1546)(2873)`; the identity is `()`. */
+  readonly permutation: string;
+  /** The turn of the unit quaternion, in degrees (±1: 0 or 360). */
+  readonly rotation: { readonly axis: Triple; readonly angle: number };
+}
+
+/** The q8 panel's derived values for a state. */
+export function q8Of(state: LabState): Q8Derived {
+  const x = state.element;
+  const r = q8Rotation(x);
+  return Object.freeze({
+    element: x,
+    article: q8ArticleName(x),
+    order: q8Order(x),
+    inverse: q8Inverse(x),
+    product: q8Multiply(x, state.times),
+    matrix: q8Matrix(x),
+    permutation: cycleNotation(q8Permutation(x)),
+    rotation: Object.freeze({
+      axis: Object.freeze([...r.axis]) as unknown as Triple,
+      angle: r.angle / DEG,
+    }),
+  });
+}
+
+/** The two eyes (§1), `separation` apart across the viewer's line of sight. */
+export function eyesOf(state: LabState): { readonly left: Triple; readonly right: Triple } {
+  const right = directionFromViewer([1, 0, 0], state.yaw * DEG, state.pitch * DEG);
+  const h = state.separation / 2;
+  const at = (s: number) =>
+    Object.freeze(state.eye.map((e, i) => e + s * h * right[i]!)) as unknown as Triple;
+  return Object.freeze({ left: at(-1), right: at(1) });
 }
 
 /**
@@ -79,6 +140,8 @@ export function derive(state: LabState): Derived {
     viewer: Object.freeze({ eye: state.eye, yaw: state.yaw, pitch: state.pitch, d: state.d }),
     projection: state.projection,
     balance: state.balance,
+    q8: q8Of(state),
+    stereo: eyesOf(state),
   };
   Object.defineProperty(out, 'misrepresentation', {
     enumerable: true,

@@ -4,8 +4,8 @@
  * and a validator (for typed values); both throw a RangeError that names the key.
  * Angles are in degrees here, as in the contract.
  */
-import type { EulerFrame, EulerOrder } from '../core';
-import { EULER_ORDERS } from '../core';
+import type { EulerFrame, EulerOrder, Q8Element } from '../core';
+import { EULER_ORDERS, Q8_ELEMENTS, q8Parse } from '../core';
 
 export type Mode = 'euler' | 'axis' | 'quat';
 export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';
@@ -13,6 +13,8 @@ export type ProjectionName = 'linear' | 'airy';
 /** The family of Airy perturbations: a·sin(nπθ/θmax), or a bump a·16(θ/θmax)²(1 − θ/θmax)². */
 export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
+/** Two eyes (§1): one (the article's), a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph. */
+export type StereoMode = 'off' | 'parallel' | 'cross' | 'anaglyph';
 
 /** The state of a panel group. Angles in degrees. */
 export interface LabState {
@@ -41,6 +43,14 @@ export interface LabState {
   readonly p: Triple;
   /** Compose panel: the second turn, as for `p`. */
   readonly q: Triple;
+  /** The q8 panel (Appendix 3): the selected element of the quaternion group. */
+  readonly element: Q8Element;
+  /** The q8 panel: the right-hand factor of the product shown. */
+  readonly times: Q8Element;
+  /** Two eyes (§1), for the picture and scene panels. */
+  readonly stereo: StereoMode;
+  /** The distance between the eyes, in metres (of the scene's units), in (0, 1]. */
+  readonly separation: number;
 }
 
 export type StateKey = keyof LabState;
@@ -73,6 +83,10 @@ const DEFAULTS: LabState = {
   wheel: [0, -1, 4, 35, 0],
   p: [30, 60, 140],
   q: [70, 80, 70],
+  element: 'i',
+  times: 'j',
+  stereo: 'off',
+  separation: 0.065,
 };
 export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
 
@@ -153,6 +167,21 @@ function nonZero(key: string, v: number[]): number[] {
   return v;
 }
 
+/** An element of Q8, in either of its names (`-k` or the article's `A3B`); stored as `-k`. */
+function q8Element(key: string, value: unknown): Q8Element {
+  if (typeof value !== 'string')
+    fail(key, `expected one of ${Q8_ELEMENTS.join(', ')} or I, A, A2, A3, B, AB, A2B, A3B`, value);
+  try {
+    return q8Parse(value, key);
+  } catch {
+    return fail(
+      key,
+      `expected one of ${Q8_ELEMENTS.join(', ')} or I, A, A2, A3, B, AB, A2B, A3B`,
+      value,
+    );
+  }
+}
+
 /** Validators: each takes a typed value or its text and returns the value or throws. */
 function turn(key: string, value: unknown): Triple {
   const [theta, phi, angle] = numbers(key, value, 3) as [number, number, number];
@@ -209,6 +238,14 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
   },
   p: (v) => turn('p', v),
   q: (v) => turn('q', v),
+  element: (v) => q8Element('element', v),
+  times: (v) => q8Element('times', v),
+  stereo: (v) => choice('stereo', v, ['off', 'parallel', 'cross', 'anaglyph'] as const),
+  separation: (v) => {
+    const b = one('separation', v, 0, 1);
+    if (!(b > 0)) fail('separation', 'expected a distance in (0, 1] metres', v);
+    return b;
+  },
 };
 
 /** True if `key` is one of the state keys. */

@@ -9,6 +9,7 @@ export const PANEL_NAMES = [
   'rotation',
   'gimbal',
   'compose',
+  'q8',
   'scene',
   'picture',
   'airy',

@@ -1,7 +1,7 @@
 /**
  * Panels at home in someone else's page (issue 11): laid out from their own width, themed,
  * isolated from the host's text styles. Each panel is embedded, as an article would, in columns
- * of 320, 374, 720 and 1100 px on a wide window (so only a container query can tell the column
+ * of 320, 374, 720, 1100 and 1400 px on a wide window (so only a container query can tell the column
  * is narrow) and nothing may stick out of its box or be clipped inside it.
  */
 import { describe, expect, it } from 'vitest';
@@ -31,7 +31,7 @@ const elements = (attrs = ''): string =>
   ).join('\n');
 
 describe('panels in an article column', () => {
-  for (const width of [320, 374, 720, 1100]) {
+  for (const width of [320, 374, 720, 1100, 1400]) {
     it(`nothing sticks out of or is clipped inside any panel in a ${width} px column`, async () => {
       const { page, errors, close } = await article(browser, {
         head: `<style>body{margin:0;padding:20px} .col{width:${width}px;margin:0 auto} perspective-lab{margin:16px 0}</style>`,

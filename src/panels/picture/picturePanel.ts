@@ -5,10 +5,8 @@
  * vanishing points (Eq 3, 4), Table 1, the circle → ellipse of §2.2 and Fig 8's construction,
  * Wootton's wheels (§2.3), and solid views. Each of those is a file of its own beside this one.
  */
-import type { Vec2, Vec3 } from '../../core';
-import { clipPolylines, projectPolyline, projector } from '../../core';
-import type { LabState, ProjectionName, SceneName } from '../../state';
-import { viewerOf, worldOf } from '../../state';
+import type { LabState, ProjectionName, SceneName, StereoMode, World } from '../../state';
+import { worldOf } from '../../state';
 import { timingEnd, timingStart } from '../../render/timing';
 import { attempt, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
@@ -16,12 +14,10 @@ import { changeGate, h } from '../panel';
 import { createCircles } from './circles';
 import { createHoverReadout } from './hoverReadout';
 import { createSolidViews } from './solidViews';
-import type { PictureFrame } from './svg';
-import { H, W, pictureExtent, svgEl } from './svg';
+import { createStereoPair } from './stereoPair';
+import { H, W, pictureFrame, scenePaths, svgEl } from './svg';
 import { createTable1 } from './table1';
 import { createVanishingPoints } from './vanishingPoints';
-
-const DEG = Math.PI / 180;
 
 export function createPicturePanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
@@ -66,6 +62,26 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     get: () => st().scene,
     set: (scene) => set({ scene }),
     report,
+  });
+  const stereoControl = segmented<StereoMode>({
+    label: 'Eyes (§1)',
+    name: 'stereo',
+    options: [
+      ['off', 'One eye'],
+      ['parallel', 'Parallel pair'],
+      ['cross', 'Crossed pair'],
+      ['anaglyph', 'Red–cyan'],
+    ],
+    get: () => st().stereo,
+    set: (stereo) => set({ stereo }),
+    report,
+  });
+  const separationField = numberField({
+    label: 'eyes apart (m)',
+    name: 'separation',
+    get: () => st().separation,
+    set: (x) => set({ separation: x }),
+    slider: { min: 0.01, max: 1, step: 0.005 },
   });
   const fovField = numberField({
     label: 'field of view',
@@ -169,6 +185,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   const circles = createCircles([wheelBox]);
   const solid = createSolidViews(store);
   const hover = createHoverReadout(svg, store);
+  const stereo = createStereoPair(store);
+  let lastWorld: World | null = null;
   const errata = h(
     'p',
     { class: 'erratum' },
@@ -193,6 +211,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       h('div', {}, fovField.element, dField.element),
       h('div', {}, balanceField.element, h('div', { class: 'buttons' }, stepButton)),
     ),
+    h('div', { class: 'stereo-controls' }, stereoControl.element, separationField.element),
+    stereo.element,
     hover.element,
     vanishing.element,
     table1.element,
@@ -201,7 +221,10 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     errata,
   );
   container.append(root);
-  const stopHover = store.onHover(() => highlight());
+  const stopHover = store.onHover(() => {
+    highlight();
+    if (lastWorld && st().stereo !== 'off') stereo.update(st(), lastWorld);
+  });
 
   function highlight(): void {
     const id = store.hover;
@@ -225,43 +248,32 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       s.wheel,
       s.scene === 't' ? store.derived.quat : 0,
       fig8Step,
+      s.stereo,
+      s.separation,
     ];
   });
   const panel: Panel = {
     update() {
       if (!mine()) return;
       const s = st();
-      [projectionControl, sceneControl, fovField, balanceField, dField, ...wheelFields].forEach(
-        (c) => c.update(),
-      );
+      [
+        projectionControl,
+        sceneControl,
+        stereoControl,
+        separationField,
+        fovField,
+        balanceField,
+        dField,
+        ...wheelFields,
+      ].forEach((c) => c.update());
       wheelBox.hidden = s.scene !== 'wheels';
       balanceField.element.hidden = s.projection !== 'airy';
+      separationField.element.hidden = s.stereo === 'off';
       const started = timingStart();
       const world = worldOf(s, store.derived.quat);
-      const { toView, dirToView } = viewerOf(s);
-      const extent = pictureExtent(s);
-      const k = (W / 2 - 20) / extent;
-      const X = (u: number) => W / 2 + k * u;
-      const Y = (v: number) => H / 2 - k * v;
-      const project = projector(s.projection, s.d, s.balance * DEG);
-      const tol = 0.35 / k;
-      // Only what is on the pane (and a margin) goes into the SVG: far off, near the eye or
-      // behind it, images reach enormous coordinates that cost the renderer dearly.
-      const box = {
-        minX: -(W / 2 + 20) / k,
-        maxX: (W / 2 + 20) / k,
-        minY: -(H / 2 + 20) / k,
-        maxY: (H / 2 + 20) / k,
-      };
-      const pathOf = (parts: Vec2[][]): string =>
-        clipPolylines(parts, box)
-          .map((poly) =>
-            poly
-              .map((p, i) => `${i ? 'L' : 'M'}${X(p[0]).toFixed(2)},${Y(p[1]).toFixed(2)}`)
-              .join(''),
-          )
-          .join('');
-
+      lastWorld = world;
+      const frame = pictureFrame(s, world);
+      const { k, extent } = frame;
       for (const g of Object.values(layers)) g.replaceChildren();
       // The pane, and for Airy the edge of the map.
       layers.frame.append(
@@ -273,48 +285,24 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
         svgEl('path', { d: `M${W / 2 - 8},${H / 2}h16M${W / 2},${H / 2 - 8}v16`, class: 'sight' }),
       );
 
-      // The horizon: the image of every horizontal direction.
-      const dirs: Vec3[] = [];
-      for (let i = 0; i <= 720; i++) {
-        const a = -Math.PI + (2 * Math.PI * i) / 720;
-        dirs.push(dirToView([Math.sin(a), 0, Math.cos(a)]));
-      }
+      const paths = scenePaths(frame);
       layers.horizon.append(
-        svgEl('path', {
-          d: pathOf(projectPolyline(dirs, s.projection, project, tol)),
-          class: 'horizon',
-          'data-layer': 'horizon',
-        }),
+        svgEl('path', { d: paths.horizon, class: 'horizon', 'data-layer': 'horizon' }),
       );
-
-      for (const line of world.lines) {
-        const d = pathOf(projectPolyline(line.points.map(toView), s.projection, project, tol));
-        if (d)
-          layers.lines.append(
-            svgEl('path', {
-              d,
-              stroke: line.color,
-              'stroke-width': line.width ?? 1.2,
-              fill: 'none',
-              ...(line.id ? { 'data-line': line.id } : {}),
-            }),
-          );
-      }
-
-      const frame: PictureFrame = {
-        state: s,
-        world,
-        k,
-        X,
-        Y,
-        extent,
-        project,
-        toView,
-        dirToView,
-      };
+      for (const line of paths.lines)
+        layers.lines.append(
+          svgEl('path', {
+            d: line.d,
+            stroke: line.color,
+            'stroke-width': line.width,
+            fill: 'none',
+            ...(line.id ? { 'data-line': line.id } : {}),
+          }),
+        );
       vanishing.update(frame, layers.points);
       table1.update(frame, layers.points);
       circles.update(frame, layers.extra, fig8Step);
+      stereo.update(s, world);
       timingEnd('picture-redraw', started);
       stepButton.hidden = !(s.scene === 'arches' && s.projection === 'linear');
       stepButton.textContent = `Fig 8: step ${fig8Step} of 5 — next`;

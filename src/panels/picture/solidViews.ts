@@ -9,7 +9,9 @@ import { worldOf } from '../../state';
 import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 'three';
 import { Disposer } from '../../render/axes';
 import { getSharedRenderer, webglFailure } from '../../render/sharedRenderer';
+import type { SolidViewSettings } from '../../render/solidView';
 import { SolidRenderer } from '../../render/solidView';
+import { composeStereo, eyeSize } from '../../render/stereo';
 import { timed } from '../../render/timing';
 import { createWorldMeshes } from '../../render/worldMeshes';
 import { textNumber } from '../../render/tex';
@@ -62,9 +64,15 @@ export function createSolidViews(store: LabStore): SolidViews {
   let worldKey = '';
   let captured = '';
   let solidFrame = 0;
+  let leftSolid: SolidRenderer | null = null;
+  let rightSolid: SolidRenderer | null = null;
+  let capturedStereo = '';
+  const leftCanvas = document.createElement('canvas');
+  const rightCanvas = document.createElement('canvas');
   // A lost WebGL context takes the cube map with it: capture again once it is back.
   const stopRestore = getSharedRenderer()?.onRestore(() => {
     captured = '';
+    capturedStereo = '';
     drawSolid();
   });
   if (!solid)
@@ -89,6 +97,33 @@ export function createSolidViews(store: LabStore): SolidViews {
       const eyeKey = `${key}|${s.eye.join(',')}`;
       if (eyeKey !== captured && solid.capture(worldScene, s.eye as [number, number, number]))
         captured = eyeKey;
+      // Two eyes (§1): each eye's own cube map, captured where that eye is.
+      const eyes = s.stereo === 'off' ? null : store.derived.stereo;
+      if (eyes) {
+        leftSolid ??= new SolidRenderer();
+        rightSolid ??= new SolidRenderer();
+        const stereoKey = `${key}|${eyes.left.join(',')}|${eyes.right.join(',')}`;
+        if (
+          stereoKey !== capturedStereo &&
+          leftSolid.capture(worldScene, eyes.left as [number, number, number]) &&
+          rightSolid.capture(worldScene, eyes.right as [number, number, number])
+        )
+          capturedStereo = stereoKey;
+      }
+      /** One view: as the one eye sees it, or the two eyes' pictures made into one. */
+      const view = (canvas: HTMLCanvasElement, settings: SolidViewSettings): void => {
+        if (!eyes || !leftSolid || !rightSolid || s.stereo === 'off') {
+          solid.draw(canvas, settings);
+          return;
+        }
+        const dpr = Math.min(window.devicePixelRatio || 1, 2);
+        const width = Math.max(2, Math.round(canvas.clientWidth * dpr));
+        const height = Math.max(1, Math.round(canvas.clientHeight * dpr));
+        const size = eyeSize(s.stereo, width, height);
+        leftSolid.draw(leftCanvas, { ...settings, eye: eyes.left }, size);
+        rightSolid.draw(rightCanvas, { ...settings, eye: eyes.right }, size);
+        composeStereo(canvas, leftCanvas, rightCanvas, s.stereo, width, height);
+      };
       const cols = [
         directionFromViewer([1, 0, 0], s.yaw * DEG, s.pitch * DEG),
         directionFromViewer([0, 1, 0], s.yaw * DEG, s.pitch * DEG),
@@ -100,7 +135,7 @@ export function createSolidViews(store: LabStore): SolidViews {
       const linearFov = Math.min(s.fov, 170);
       const airyHalf = Math.min(s.fov / 2, 175) * DEG;
       timed('solid-linear', () =>
-        solid.draw(solidCanvases[0]!, {
+        view(solidCanvases[0]!, {
           airy: false,
           halfWidth: Math.tan((linearFov / 2) * DEG),
           balanceCoefficient: cBal,
@@ -110,7 +145,7 @@ export function createSolidViews(store: LabStore): SolidViews {
         }),
       );
       timed('solid-airy', () =>
-        solid.draw(solidCanvases[1]!, {
+        view(solidCanvases[1]!, {
           airy: true,
           halfWidth: airyRadius(airyHalf, beta),
           balanceCoefficient: cBal,
@@ -142,6 +177,8 @@ export function createSolidViews(store: LabStore): SolidViews {
       resize.disconnect();
       worldDisposer.dispose();
       solid?.dispose();
+      leftSolid?.dispose();
+      rightSolid?.dispose();
     },
   };
 }

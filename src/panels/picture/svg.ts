@@ -3,9 +3,10 @@
  * Eq 1, v up) are scaled so that the field of view fills the pane.
  */
 import type { Vec2, Vec3 } from '../../core';
-import { airyRadius } from '../../core';
+import { airyRadius, clipPolylines, projectPolyline, projector } from '../../core';
 import type { Projector } from '../../core';
 import type { LabState, World } from '../../state';
+import { viewerOf } from '../../state';
 
 const DEG = Math.PI / 180;
 export const W = 800;
@@ -50,4 +51,80 @@ export function pictureAt(svg: SVGSVGElement, state: LabState, e: PointerEvent):
   const x = ((e.clientX - r.left) / r.width) * W;
   const y = ((e.clientY - r.top) / r.height) * H;
   return [(x - W / 2) / k, (H / 2 - y) / k];
+}
+
+/** The frame of one drawing of `world` as `state`'s viewer sees it. */
+export function pictureFrame(state: LabState, world: World): PictureFrame {
+  const { toView, dirToView } = viewerOf(state);
+  const extent = pictureExtent(state);
+  const k = (W / 2 - 20) / extent;
+  return {
+    state,
+    world,
+    k,
+    X: (u) => W / 2 + k * u,
+    Y: (v) => H / 2 - k * v,
+    extent,
+    project: projector(state.projection, state.d, state.balance * DEG),
+    toView,
+    dirToView,
+  };
+}
+
+export interface ScenePaths {
+  /** The horizon: the image of every horizontal direction. */
+  readonly horizon: string;
+  readonly lines: readonly {
+    readonly d: string;
+    readonly color: string;
+    readonly width: number;
+    readonly id?: string;
+  }[];
+}
+
+/**
+ * The SVG paths of the horizon and of every line of the world, cut to the pane (and a margin):
+ * far off, near the eye or behind it, images reach enormous coordinates that cost the renderer
+ * dearly.
+ */
+export function scenePaths({
+  state: s,
+  world,
+  k,
+  X,
+  Y,
+  project,
+  toView,
+  dirToView,
+}: PictureFrame): ScenePaths {
+  const tol = 0.35 / k;
+  const box = {
+    minX: -(W / 2 + 20) / k,
+    maxX: (W / 2 + 20) / k,
+    minY: -(H / 2 + 20) / k,
+    maxY: (H / 2 + 20) / k,
+  };
+  const pathOf = (parts: Vec2[][]): string =>
+    clipPolylines(parts, box)
+      .map((poly) =>
+        poly.map((p, i) => `${i ? 'L' : 'M'}${X(p[0]).toFixed(2)},${Y(p[1]).toFixed(2)}`).join(''),
+      )
+      .join('');
+  const dirs: Vec3[] = [];
+  for (let i = 0; i <= 720; i++) {
+    const a = -Math.PI + (2 * Math.PI * i) / 720;
+    dirs.push(dirToView([Math.sin(a), 0, Math.cos(a)]));
+  }
+  const lines = [];
+  for (const line of world.lines) {
+    const d = pathOf(projectPolyline(line.points.map(toView), s.projection, project, tol));
+    if (d)
+      lines.push({
+        d,
+        color: line.color,
+        width: line.width ?? 1.2,
+        ...(line.id ? { id: line.id } : {}),
+      });
+  }
+  return { horizon: pathOf(projectPolyline(dirs, s.projection, project, tol)), lines };
 }
