@@ -29,6 +29,8 @@ export interface ViewerRigState {
   readonly d: number;
   readonly halfWidth: number; // of the pane, in scene units
   readonly strings: readonly Vec3[];
+  /** Two eyes (§1): each with its own strings, red to the left eye and cyan to the right. */
+  readonly eyes?: { readonly left: Vec3; readonly right: Vec3 } | null;
 }
 
 export interface ViewerRig {
@@ -88,7 +90,23 @@ export function createViewerRig(): ViewerRig {
   const hits = new Group();
   const hitGeo = d.add(new SphereGeometry(0.05, 10, 8));
   const hitMat = d.add(new MeshBasicMaterial({ color: '#d1432f' }));
-  group.add(eyeHandle, aimHandle, paneHandle, pane, horizon, lines, strings, hits);
+  // Two eyes: a small ball for each and a string from every point to each eye.
+  const eyeBall = (color: string) =>
+    new Mesh(d.add(new SphereGeometry(0.06, 16, 12)), d.add(new MeshBasicMaterial({ color })));
+  const leftEye = eyeBall('#e0201b');
+  const rightEye = eyeBall('#00a8b5');
+  const leftGeo = d.add(new BufferGeometry());
+  const rightGeo = d.add(new BufferGeometry());
+  const leftStrings = new LineSegments(leftGeo, d.add(new LineBasicMaterial({ color: '#e0201b' })));
+  const rightStrings = new LineSegments(
+    rightGeo,
+    d.add(new LineBasicMaterial({ color: '#00a8b5' })),
+  );
+  leftEye.name = 'left eye';
+  rightEye.name = 'right eye';
+  const twoEyes = new Group();
+  twoEyes.add(leftEye, rightEye, leftStrings, rightStrings);
+  group.add(eyeHandle, aimHandle, paneHandle, pane, horizon, lines, strings, hits, twoEyes);
 
   return {
     group,
@@ -148,6 +166,21 @@ export function createViewerRig(): ViewerRig {
         }
       }
       stringGeo.setAttribute('position', new Float32BufferAttribute(str, 3));
+      // Two eyes: their strings replace the one eye's.
+      twoEyes.visible = !!s.eyes;
+      strings.visible = !s.eyes;
+      if (s.eyes) {
+        leftEye.position.copy(toThree(s.eyes.left));
+        rightEye.position.copy(toThree(s.eyes.right));
+        const to = (eye: Vec3): number[] =>
+          s.strings.flatMap((p) => {
+            const q = toThree(p);
+            const e = toThree(eye);
+            return [q.x, q.y, q.z, e.x, e.y, e.z];
+          });
+        leftGeo.setAttribute('position', new Float32BufferAttribute(to(s.eyes.left), 3));
+        rightGeo.setAttribute('position', new Float32BufferAttribute(to(s.eyes.right), 3));
+      }
     },
     dispose: () => d.dispose(),
   };

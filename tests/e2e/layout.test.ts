@@ -18,10 +18,13 @@ const PANELS: readonly (readonly [string, string])[] = [
   ['rotation', 'mode="axis" angle="180" axis="1,1,0"'],
   ['gimbal', 'angles="45,90,18"'],
   ['compose', 'preset="app2"'],
+  ['q8', 'element="A3B" times="B" quat="1,2,3,4"'],
   ['scene', 'preset="table1"'],
   ['picture', 'preset="table1"'],
   ['picture', 'preset="fig23" fov="200"'],
   ['picture', 'scene="wheels"'],
+  ['picture', 'preset="table1" stereo="parallel"'],
+  ['scene', 'preset="fig7" stereo="anaglyph"'],
   ['airy', 'preset="table2"'],
 ];
 

@@ -46,8 +46,10 @@ export function texComplexMatrix(m: Complex2x2, digits = 0): string {
 export function productTex(x: Q8Element, y: Q8Element): Tex {
   const xy = q8Multiply(x, y);
   const yx = q8Multiply(y, x);
+  // A negative factor in brackets: (−k)(j), not −k j, which reads as a difference.
+  const factor = (u: Q8Element) => (u.startsWith('-') ? `(${texUnit(u)})` : texUnit(u));
   const one = (a: Q8Element, b: Q8Element, ab: Q8Element) =>
-    `${texUnit(a)}\\,${texUnit(b)} = ${texUnit(ab)}`;
+    `${factor(a)}\\,${factor(b)} = ${texUnit(ab)}`;
   const names = (a: Q8Element, b: Q8Element, ab: Q8Element) =>
     `${texArticle(a)}\\cdot ${texArticle(b)} = ${texArticle(ab)}`;
   const matrices = (a: Q8Element, b: Q8Element, ab: Q8Element) =>

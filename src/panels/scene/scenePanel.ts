@@ -69,6 +69,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       d: s.d,
       halfWidth: half,
       strings: world.corners.map((c) => c.p),
+      eyes: s.stereo === 'off' ? null : (store.derived.stereo as { left: Vec3; right: Vec3 }),
     });
     const hot = world.corners.find((c) => c.id === store.hover);
     hotMarker.visible = !!hot;
@@ -222,13 +223,20 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       s.fov,
       s.wheel,
       s.scene === 't' ? store.derived.quat : 0,
+      s.stereo,
+      s.separation,
     ];
   });
   return {
     update() {
       if (!mine()) return;
       const s = st();
-      readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.`;
+      const eyes = store.derived.stereo;
+      readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.${
+        s.stereo === 'off'
+          ? ''
+          : ` Two eyes (§1), ${(s.separation * 100).toFixed(1)} cm apart: the left at (${eyes.left.map((x) => x.toFixed(3)).join(', ')}) with red strings, the right at (${eyes.right.map((x) => x.toFixed(3)).join(', ')}) with cyan ones.`
+      }`;
       // §2, Eq 1 and 5: a point P is first taken into the viewer's frame, then projected.
       const moved = `P' = R_{\\text{up}}(${texNumber(s.pitch, 1)}^\\circ)\\,R_{\\text{turn}}(${texNumber(s.yaw, 1)}^\\circ)\\,\\bigl(P - (${s.eye.map((x) => texNumber(x, 2)).join(',\\,')})\\bigr)`;
       const eq1 = `(u, v) = \\tfrac{${texNumber(s.d, 2)}}{z'}\\,(x', y')`;
