@@ -4,8 +4,9 @@
  * turn of the t — in a group with a rotation panel, that panel turns too.
  */
 import { describe, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
-import { Q8_ELEMENTS, q8Multiply } from '../../src/core';
+import type { Browser, Page } from 'playwright-core';
+import type { Q8Element } from '../../src/core';
+import { q8Multiply } from '../../src/core';
 import { article } from './article';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { labState } from './helpers';
@@ -121,7 +122,7 @@ const PRINTED: Record<string, { cycles: string; matrix: number[][][] }> = {
   },
 };
 
-const q8 = (page: import('playwright-core').Page) =>
+const q8 = (page: Page) =>
   page.evaluate(
     () =>
       (
@@ -174,10 +175,7 @@ describe('the q8 panel', () => {
       .evaluateAll((bs) => bs.map((b) => [(b as HTMLElement).dataset.cell, b.textContent]));
     expect(cells).toHaveLength(64);
     for (const [cell, text] of cells) {
-      const [x, y] = cell!.split(',') as [
-        (typeof Q8_ELEMENTS)[number],
-        (typeof Q8_ELEMENTS)[number],
-      ];
+      const [x, y] = cell!.split(',') as [Q8Element, Q8Element];
       expect(text, cell).toBe(q8Multiply(x, y).replace('-', '−'));
     }
     const relations = await readoutTex(page, 'q8-relations');

@@ -240,6 +240,28 @@ describe('gimbal lock', () => {
     await context.close();
   });
 
+  it('the buttons in order, animated: Go to gimbal lock, then Turn the t 5° about the lost axis', async () => {
+    // Animated (no reduced motion): a frame's timestamp may precede the click; no RangeError.
+    const { page, context, errors } = await open('index.html?panel=gimbal&angles=45,60,18');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-action="lock-pose"]').click();
+    expect((await labState(page)).angles).toEqual([45, 90, 18]);
+    await lab.locator('[data-action="lost-turn"]').click();
+    await expect
+      .poll(() => lab.locator('[data-readout="jump"]').textContent(), { timeout: 10_000 })
+      .toMatch(/turned by 5°/);
+    const after = (await labState(page)).angles;
+    expect(after).not.toEqual([45, 90, 18]);
+    expect(rotationError(await labState(page))).toBeLessThan(1e-9);
+    // And the race's Play runs to its end the same way.
+    await lab.locator('[data-action="interp-play"]').click();
+    await expect
+      .poll(() => lab.locator('[data-field="interp-t"]').inputValue(), { timeout: 10_000 })
+      .toBe('1');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('Euler interpolation and slerp start and end together and part in between', async () => {
     const { page, context } = await open('index.html?panel=gimbal');
     const lab = page.locator('perspective-lab');

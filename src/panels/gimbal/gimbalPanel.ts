@@ -6,18 +6,11 @@
  */
 import { Plane, Raycaster, Vector2, Vector3 } from 'three';
 import type { Vec3 } from '../../core';
-import {
-  gimbalLostAxis,
-  quatFromAxisAngle,
-  quatFromEuler,
-  quatMultiply,
-  quatSlerp,
-} from '../../core';
+import { gimbalLostAxis, quatFromAxisAngle, quatMultiply, quatSlerp } from '../../core';
 import type { LabState } from '../../state';
-import { nearestEuler, unwrapNear } from '../../state';
+import { nearestEuler } from '../../state';
 import type { GimbalScene } from '../../render/gimbalScene';
 import { createGimbalScene } from '../../render/gimbalScene';
-import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
 import { texNumber, textNumber } from '../../render/tex';
 import { renderMath } from '../../render/katex';
@@ -25,6 +18,7 @@ import { attempt, numberField, orderAndFrame } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h } from '../panel';
 import { eulerLabel } from '../rotation/rotationPanel';
+import { createInterpolationRace } from './interpolationRace';
 
 const DEG = Math.PI / 180;
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
@@ -223,7 +217,8 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     const start = performance.now();
     const duration = reducedMotion() ? 0 : 1200;
     const step = (now: number): void => {
-      const t = duration ? Math.min(1, (now - start) / duration) : 1;
+      // A frame's timestamp can precede the click that started it: clamp to [0, 1].
+      const t = duration ? Math.max(0, Math.min(1, (now - start) / duration)) : 1;
       const q = quatSlerp(q0, q1, t);
       attempt(() => store.setState({ angles: nearestEuler(st(), q), mode: 'euler' }), report);
       if (t < 1) animation = requestAnimationFrame(step);
@@ -247,73 +242,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     attempt(() => store.setState({ angles: [a[0], proper ? 0 : 90, a[2]], mode: 'euler' }), report);
   });
 
-  // Interpolation: Euler angles linearly versus slerp, side by side.
-  const racers = [0, 1].map((k) => {
-    const v = new View3D({
-      label:
-        k === 0 ? 'The t moved by interpolating Euler angles linearly' : 'The t moved by slerp',
-      cameraPosition: [2.9, 2.1, 4.3],
-    });
-    const scene = createRotationScene(v, { bodyAxes: false });
-    return { view: v, scene };
-  });
-  let ends: [Vec3, Vec3] = [
-    [0, 80, 0],
-    [170, 80, 170],
-  ];
-  const scrub = h('input', {
-    type: 'range',
-    min: '0',
-    max: '1',
-    step: '0.005',
-    value: '0',
-    'aria-label': 'Interpolation parameter t',
-    'data-field': 'interp-t',
-  });
-  const interpText = h('p', { class: 'hint', 'data-readout': 'interp' });
-  const drawRace = (): void => {
-    const t = Number(scrub.value);
-    const s = st();
-    const [a, b] = ends;
-    const linear = a.map((x, i) => x + t * (unwrapNear(b[i]!, x) - x));
-    const qEuler = quatFromEuler(rad(linear), s.order, s.frame);
-    const qa = quatFromEuler(rad(a), s.order, s.frame);
-    const qb = quatFromEuler(rad(b), s.order, s.frame);
-    const qSlerp = quatSlerp(qa, qb, t);
-    racers[0]!.scene.setRotation(qEuler);
-    racers[1]!.scene.setRotation(qSlerp);
-    racers.forEach((r) => r.view.requestDraw());
-    const apart =
-      (2 *
-        Math.acos(Math.min(1, Math.abs(qEuler.reduce((acc, x, i) => acc + x * qSlerp[i]!, 0))))) /
-      DEG;
-    interpText.textContent = `t = ${t.toFixed(2)}: the two t's differ by ${textNumber(apart, 1)}°. From A = (${a.map((x) => textNumber(x, 0)).join(', ')})° to B = (${b
-      .map((x) => textNumber(x, 0))
-      .join(', ')})° in ${s.order} ${s.frame}.`;
-  };
-  scrub.addEventListener('input', drawRace);
-  const play = h('button', { type: 'button', 'data-action': 'interp-play' }, 'Play');
-  play.addEventListener('click', () => {
-    cancelAnimationFrame(animation);
-    const start = performance.now();
-    const step = (now: number): void => {
-      const t = reducedMotion() ? 1 : Math.min(1, (now - start) / 3000);
-      scrub.value = String(t);
-      drawRace();
-      if (t < 1) animation = requestAnimationFrame(step);
-    };
-    animation = requestAnimationFrame(step);
-  });
-  const setA = h('button', { type: 'button', 'data-action': 'interp-set-a' }, 'A = now');
-  const setB = h('button', { type: 'button', 'data-action': 'interp-set-b' }, 'B = now');
-  setA.addEventListener('click', () => {
-    ends = [[...st().angles] as unknown as Vec3, ends[1]];
-    drawRace();
-  });
-  setB.addEventListener('click', () => {
-    ends = [ends[0], [...st().angles] as unknown as Vec3];
-    drawRace();
-  });
+  const race = createInterpolationRace(store);
 
   const root = h(
     'div',
@@ -349,14 +278,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         jumpText,
       ),
     ),
-    h(
-      'section',
-      { class: 'race' },
-      h('h3', {}, 'Interpolating: Euler angles linearly (left) against slerp (right)'),
-      h('div', { class: 'race-views' }, ...racers.map((r) => r.view.element)),
-      h('div', { class: 'buttons' }, play, scrub, setA, setB),
-      interpText,
-    ),
+    race.element,
   );
   container.append(root);
 
@@ -399,17 +321,14 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         lockText.classList.remove('locked');
       }
       view.requestDraw();
-      drawRace();
+      race.draw();
     },
     destroy() {
       cancelAnimationFrame(animation);
       stopDrag();
       gimbal?.dispose();
       view.destroy();
-      racers.forEach((r) => {
-        r.scene.dispose();
-        r.view.destroy();
-      });
+      race.destroy();
       root.remove();
     },
   };
