@@ -104,3 +104,10 @@ export {
   q8Rotation,
   quatToComplexMatrix,
 } from './q8';
+export type { RecoveredViewer } from './viewerRecovery';
+export {
+  PARALLEL_CONDITION,
+  directionToRolledViewer,
+  vanishingPointOfLines,
+  viewerFromVanishingPoints,
+} from './viewerRecovery';
