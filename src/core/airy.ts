@@ -71,12 +71,19 @@ export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
   if (r === 0) return 0;
   const f = (t: number): number => airyRadiusUnchecked(t, c) - r;
   const top = Math.PI - 2 * Number.EPSILON; // just below π
-  // Scan for the first sign change (finds the smallest root when the map folds).
+  // Where the map folds (balance radius above ~166.47°), r rises to a local maximum and falls
+  // back: the smallest root lies below that maximum when r does not exceed it, and a scan for a
+  // sign change of r − r(θ) could step over a root within a hair of the maximum. So the
+  // maximum is found first (where r′ = 0), and the root bracketed from it.
+  const peak = firstMaximum(c, top);
+  if (peak !== null && f(peak) >= 0) return bisect(f, 0, peak);
+  const from = peak ?? 0;
+  // r increases from `from` on (or the map shows no such r): the first sign change is the root.
   const steps = 256;
-  let lo = 0;
+  let lo = from;
   let hi = top;
   for (let k = 1; k <= steps; k++) {
-    const t = (top * k) / steps;
+    const t = from + ((top - from) * k) / steps;
     if (f(t) >= 0) {
       hi = t;
       break;
@@ -84,6 +91,11 @@ export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
     lo = t;
   }
   if (f(hi) < 0) return top;
+  return bisect(f, lo, hi);
+}
+
+/** The root of f in [lo, hi] (f(lo) < 0 ≤ f(hi)) by bisection to the last bit. */
+function bisect(f: (t: number) => number, lo: number, hi: number): number {
   for (let n = 0; n < 200; n++) {
     const mid = (lo + hi) / 2;
     if (mid <= lo || mid >= hi) break;
@@ -91,6 +103,39 @@ export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
     else lo = mid;
   }
   return Math.abs(f(lo)) < Math.abs(f(hi)) ? lo : hi;
+}
+
+/**
+ * The first local maximum of r(θ) on (0, top) for balance coefficient c, or null where r keeps
+ * rising (no fold). r′ is sampled finely; a sampled minimum of r′ that stays positive is
+ * refined by golden-section search, so that a narrow dip below zero is not missed.
+ */
+function firstMaximum(c: number, top: number): number | null {
+  const dr = (t: number): number => airyDerivativeUnchecked(t, c);
+  const n = 2048;
+  let prev = dr(top / n);
+  for (let k = 2; k <= n; k++) {
+    const t = (top * k) / n;
+    const now = dr(t);
+    if (now <= 0) return bisect((x) => -dr(x), (top * (k - 1)) / n, t);
+    const next = k < n ? dr((top * (k + 1)) / n) : Infinity;
+    if (now < prev && now <= next) {
+      // A local minimum of r′ above zero on the grid: look closer.
+      let a = (top * (k - 1)) / n;
+      let b = Math.min(top, (top * (k + 1)) / n);
+      const g = (Math.sqrt(5) - 1) / 2;
+      for (let i = 0; i < 80; i++) {
+        const x1 = b - g * (b - a);
+        const x2 = a + g * (b - a);
+        if (dr(x1) < dr(x2)) b = x2;
+        else a = x1;
+      }
+      const lowest = (a + b) / 2;
+      if (dr(lowest) <= 0) return bisect((x) => -dr(x), (top * (k - 1)) / n, lowest);
+    }
+    prev = now;
+  }
+  return null;
 }
 
 /**

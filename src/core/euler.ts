@@ -238,8 +238,19 @@ export function eulerFromMatrix(m: Mat3, order: EulerOrder, frame: EulerFrame): 
     }
     return { solutions: [best], gimbalLock: true };
   }
-  const first = inOrder(solutions[0]);
-  const second = inOrder(solutions[1]);
+  // Near the lock band the first and last angles read from the entries alone carry an error of
+  // about ε/|cos β| (ε/|sin β| for proper orders): each alone is ill-determined there, though
+  // the turn they make together is not. So the last angle is taken again from what remains of m
+  // once the first two rotations are removed, and every solution rebuilds m to rounding.
+  const [f, l] = extrinsic ? [x1, x3] : [x3, x1];
+  const refine = ([a, b, c]: Vec3): Vec3 => {
+    // Extrinsic form M = R_l(c)·R_mid(b)·R_f(a): R_l(c) = M·(R_mid(b)·R_f(a))ᵀ.
+    const rest = mul3(m, transpose3(mul3(rotAxis(x2, b), rotAxis(f, a))));
+    const refined = angleAbout(axisIndex(l), rest);
+    return Number.isFinite(refined) ? [a, b, refined] : [a, b, c];
+  };
+  const first = inOrder(refine(solutions[0]));
+  const second = inOrder(refine(solutions[1]));
   const same = first.every((v, n) => Math.abs(v - second[n]!) < 1e-15);
   return { solutions: same ? [first] : [first, second], gimbalLock: false };
 }

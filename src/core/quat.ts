@@ -108,9 +108,10 @@ export function quatRotate(q: Quat, v: Vec3): Vec3 {
     const b = v[1];
     const c = v[2];
     const n2 = l * l + x * x + y * y + z * z;
-    const t = a * 0 + b * 0 + c * 0;
+    // Finite (NaN or ±Infinity make it NaN) and small enough that no sum below overflows.
+    const m = a * a + b * b + c * c;
     if (
-      t === 0 &&
+      m < 1e300 &&
       n2 > 1e-150 &&
       n2 < 1e150 &&
       typeof l === 'number' &&
@@ -134,6 +135,13 @@ export function quatRotate(q: Quat, v: Vec3): Vec3 {
   }
   checkNonZeroQuat(q, 'q');
   checkVec3(v, 'v');
+  // A vector near the top of the floating-point range: turn it scaled down, then scale back (a
+  // turn keeps lengths, so the answer is finite whenever v is).
+  const big = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
+  if (big > 1e150) {
+    const r = qRotate(qNormalize(q), [v[0] / big, v[1] / big, v[2] / big]);
+    return [r[0] * big, r[1] * big, r[2] * big];
+  }
   return qRotate(qNormalize(q), v);
 }
 

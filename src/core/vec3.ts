@@ -12,10 +12,18 @@ export function dot(a: Vec3, b: Vec3): number {
   return dot3(a, b);
 }
 
-/** a × b (right-handed). */
+/** a × b (right-handed); finite whenever the answer is (inputs near the top of the range are scaled first). */
 export function cross(a: Vec3, b: Vec3): Vec3 {
   checkVec3(a, 'a');
   checkVec3(b, 'b');
+  // Scaled so that no product or difference overflows on the way to a finite answer.
+  const sa = Math.max(Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2]));
+  const sb = Math.max(Math.abs(b[0]), Math.abs(b[1]), Math.abs(b[2]));
+  if (sa > 1e150 || sb > 1e150) {
+    const u: Vec3 = [a[0] / sa, a[1] / sa, a[2] / sa];
+    const w: Vec3 = [b[0] / sb, b[1] / sb, b[2] / sb];
+    return cross3(u, w).map((x) => x * sa * sb) as unknown as Vec3;
+  }
   return cross3(a, b);
 }
 

@@ -348,3 +348,59 @@ describe('frames are distinct', () => {
     },
   );
 });
+
+describe('matrixToEuler near the lock band (issue 16)', () => {
+  it('every solution rebuilds m to about 1e-15 where |cos β| (|sin β|) is 1e-7 to 1e-6', () => {
+    const orders = [
+      'XYZ',
+      'XZY',
+      'YXZ',
+      'YZX',
+      'ZXY',
+      'ZYX',
+      'XYX',
+      'XZX',
+      'YXY',
+      'YZY',
+      'ZXZ',
+      'ZYZ',
+    ] as const;
+    let worst = 0;
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...orders),
+        fc.constantFrom('extrinsic' as const, 'intrinsic' as const),
+        fc.double({ min: -3.1, max: 3.1, noNaN: true }),
+        fc.double({ min: -3.1, max: 3.1, noNaN: true }),
+        fc.double({ min: 1.2e-7, max: 1e-6, noNaN: true }),
+        fc.boolean(),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        (order, frame, a, c, delta, other, p, q) => {
+          const proper = order[0] === order[2];
+          const b = proper
+            ? other
+              ? Math.PI - delta
+              : delta
+            : (other ? -1 : 1) * (Math.PI / 2 - delta);
+          // A matrix as real data arrives: rounding of a few ulps in every entry, so that its
+          // small entries are not the products the angles would give.
+          const exact = eulerToMatrix([a, b, c], order, frame);
+          const m = exact.map((row, r) =>
+            row.map((x, k) => x + 2e-16 * Math.sin(7 * r + 3 * k + 13 * p + 5 * q)),
+          ) as unknown as Mat3;
+          const { solutions, gimbalLock } = matrixToEuler(m, order, frame);
+          expect(gimbalLock).toBe(false);
+          for (const s of solutions) {
+            const back = eulerToMatrix(s, order, frame);
+            for (let r = 0; r < 3; r++)
+              for (let k = 0; k < 3; k++)
+                worst = Math.max(worst, Math.abs(back[r]![k]! - m[r]![k]!));
+          }
+        },
+      ),
+      { seed: 20261216, numRuns: 2000 },
+    );
+    expect(worst).toBeLessThan(2e-15);
+  });
+});

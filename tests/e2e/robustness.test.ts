@@ -193,9 +193,9 @@ describe('WebGL unavailable', () => {
     await page.goto(new URL('index.html?preset=table1', baseUrl()).href);
     await whenLoaded(page);
     const lab = page.locator('perspective-lab');
-    await lab.locator('.rotation-view canvas').scrollIntoViewIfNeeded();
+    await lab.locator('.rotation-panel .rotation-view canvas').scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
-    expect(await lab.locator('.rotation-view .view-message').textContent()).toMatch(
+    expect(await lab.locator('.rotation-panel .rotation-view .view-message').textContent()).toMatch(
       /WebGL could not start/,
     );
     expect(await lab.locator('[data-readout="matrix"] .katex').count()).toBe(1);
