@@ -351,25 +351,11 @@ describe('frames are distinct', () => {
 
 describe('matrixToEuler near the lock band (issue 16)', () => {
   it('every solution rebuilds m to about 1e-15 where |cos β| (|sin β|) is 1e-7 to 1e-6', () => {
-    const orders = [
-      'XYZ',
-      'XZY',
-      'YXZ',
-      'YZX',
-      'ZXY',
-      'ZYX',
-      'XYX',
-      'XZX',
-      'YXY',
-      'YZY',
-      'ZXZ',
-      'ZYZ',
-    ] as const;
     let worst = 0;
     fc.assert(
       fc.property(
-        fc.constantFrom(...orders),
-        fc.constantFrom('extrinsic' as const, 'intrinsic' as const),
+        fc.constantFrom(...EULER_ORDERS),
+        fc.constantFrom(...EULER_FRAMES),
         fc.double({ min: -3.1, max: 3.1, noNaN: true }),
         fc.double({ min: -3.1, max: 3.1, noNaN: true }),
         fc.double({ min: 1.2e-7, max: 1e-6, noNaN: true }),

@@ -11,7 +11,6 @@ import { viewerOf } from '../../state';
 const DEG = Math.PI / 180;
 export const W = 800;
 export const H = 600;
-const NS = 'http://www.w3.org/2000/svg';
 
 /** Half the picture's width in picture units, for a projection and field of view. */
 export function pictureExtent(state: LabState): number {
@@ -21,14 +20,7 @@ export function pictureExtent(state: LabState): number {
     : state.d * airyRadius(half, state.balance * DEG);
 }
 
-export function svgEl<K extends keyof SVGElementTagNameMap>(
-  tag: K,
-  attrs: Record<string, string | number> = {},
-): SVGElementTagNameMap[K] {
-  const el = document.createElementNS(NS, tag);
-  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
-  return el;
-}
+export { svgEl } from '../panel';
 
 /** One drawing of the picture: the state, its world, and the maps from scene to SVG. */
 export interface PictureFrame {

@@ -4,20 +4,11 @@
  */
 import type { Permutation } from '../../core';
 import { cycleNotation } from '../../core';
+import { svgEl } from '../panel';
 
-const NS = 'http://www.w3.org/2000/svg';
 const SIZE = 240;
 const R = 88;
 const CYCLE_COLOURS = ['var(--z)', 'var(--x)', 'var(--green)', 'var(--purple)'];
-
-function svgEl<K extends keyof SVGElementTagNameMap>(
-  tag: K,
-  attrs: Record<string, string | number> = {},
-): SVGElementTagNameMap[K] {
-  const el = document.createElementNS(NS, tag);
-  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
-  return el;
-}
 
 /** Where point k (1…8) sits: clockwise from the top. */
 const at = (k: number): [number, number] => {
