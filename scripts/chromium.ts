@@ -1,6 +1,6 @@
 /**
  * Headless Debian Chromium through playwright-core, with the flags these machines need
- * (../shared/browser-testing.md). No browser is ever downloaded. Shared by the end-to-end
+ * (the notes on browser testing). No browser is ever downloaded. Shared by the end-to-end
  * tests and the benchmark.
  */
 import type { Browser } from 'playwright-core';

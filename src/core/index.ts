@@ -1,5 +1,5 @@
 /**
- * The math core's public entry point: the contract of ../shared/core-api.md, plus a few
+ * The math core's public entry point: the contract of docs/core-api.md, plus a few
  * documented additions. Pure functions over readonly tuples; radians throughout; no DOM, no
  * three.js, no globals.
  */

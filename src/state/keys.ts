@@ -1,5 +1,5 @@
 /**
- * The state keys of ../shared/embed-api.md: one schema for element attributes, URL query
+ * The state keys of docs/embed-api.md: one schema for element attributes, URL query
  * parameters and `setState`. Every key has a parser (from the text of an attribute or a URL)
  * and a validator (for typed values); both throw a RangeError that names the key.
  * Angles are in degrees here, as in the contract.
