@@ -168,5 +168,6 @@ describe('the npm package', () => {
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
-  });
+    // npm pack, npm install, tsc and a Vite build: slow on a busy 2-core machine.
+  }, 240_000);
 });
