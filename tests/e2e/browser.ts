@@ -19,6 +19,8 @@ export async function openPage(
   browser: Browser,
   path: string,
   viewport = { width: 1200, height: 900 },
+  /** Load every part of the lab (false: only what is near the screen, as a reader's page does). */
+  loadAll = true,
 ): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
@@ -29,7 +31,7 @@ export async function openPage(
       errors.push(`console: ${m.text()}`);
   });
   await page.goto(new URL(path, baseUrl()).href);
-  await whenLoaded(page);
+  if (loadAll) await whenLoaded(page);
   return { page, context, errors };
 }
 

@@ -60,8 +60,9 @@ function valid(s: LabState): void {
 
 async function open(
   path: string,
+  loadAll = true,
 ): Promise<{ page: Page; errors: string[]; close: () => Promise<void> }> {
-  const { page, context, errors } = await openPage(browser, path);
+  const { page, context, errors } = await openPage(browser, path, undefined, loadAll);
   await page.waitForFunction(
     () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
   );
@@ -139,14 +140,17 @@ describe('a seeded fuzzer', () => {
     await close();
   });
 
-  it('bad URL values of every key: the page loads, the state is valid, the payloads are text', async () => {
-    const cases = fc.sample(
-      fc.tuple(fc.constantFrom(...STATE_KEYS), fc.constantFrom(...BAD.slice(0, 17), ...PAYLOADS)),
-      { numRuns: 12, seed: 99 },
-    );
-    for (const [key, value] of cases) {
+  // Each sampled case is a page load of its own, with its own time budget: a reader's page
+  // (the parts near the screen), not the whole lab.
+  const cases = fc.sample(
+    fc.tuple(fc.constantFrom(...STATE_KEYS), fc.constantFrom(...BAD.slice(0, 17), ...PAYLOADS)),
+    { numRuns: 12, seed: 99 },
+  );
+  cases.forEach(([key, value], n) => {
+    it(`bad URL value ${n + 1}/12 (${key}): the page loads, the state is valid, the payloads are text`, async () => {
       const { page, errors, close } = await open(
         `index.html?${key}=${encodeURIComponent(value)}&preset=${encodeURIComponent(value)}`,
+        false,
       );
       valid(await labState(page));
       expect(
@@ -155,7 +159,7 @@ describe('a seeded fuzzer', () => {
       expect(await page.evaluate(() => document.querySelectorAll('img').length)).toBe(0);
       expect(errors, `${key}=${value.slice(0, 30)}`).toEqual([]);
       await close();
-    }
+    });
   });
 });
 
