@@ -4,15 +4,7 @@
  * (Fig 22 right); the area and shape errors ε_A, ε_D (Eq 22). Table 2 live, with a perturbation
  * the learner shapes; Airy's balance radius and the free edge (notes 7, 8); Tissot indicatrices.
  */
-import type { Vec3 } from '../../core';
-import {
-  airyErrors,
-  airyInverse,
-  airyMisrepresentation,
-  airyRadius,
-  projectAiry,
-  projectLinear,
-} from '../../core';
+import { airyErrors, airyInverse, airyMisrepresentation, airyRadius } from '../../core';
 import type { LabState, PerturbShape } from '../../state';
 import { misrepresentationOf, perturbation } from '../../state';
 import { LinePlot, sample } from '../../render/plot';
@@ -21,33 +13,11 @@ import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h } from '../panel';
+import { TABLE2, likePrinted } from './table2';
+import { drawTissot } from './tissot';
 
 const DEG = Math.PI / 180;
 const C = { airy: '#2f6fd6', general: '#1e8449', tan: '#d1432f', equi: '#8a8a8a', h: '#9c1a8a' };
-
-/** Table 2 of the article: θmax (degrees), perturbation (a, n, with n as in the `perturb` key), printed value. */
-export const TABLE2: readonly {
-  readonly label: string;
-  readonly thetaMax: number;
-  readonly perturb: readonly [number, number];
-  readonly printed: string;
-}[] = [
-  { label: 'h = 0, θmax = 1', thetaMax: 180 / Math.PI, perturb: [0, 1], printed: '0.007260' },
-  { label: 'h = 0, θmax = π/2', thetaMax: 90, perturb: [0, 2], printed: '0.13325' },
-  { label: 'h = 0, θmax = 3π/4', thetaMax: 135, perturb: [0, 3], printed: '3.0601' },
-  { label: '−0.005 sin πθ', thetaMax: 180 / Math.PI, perturb: [-0.005, 1], printed: '0.007347' },
-  { label: '+0.01 sin πθ', thetaMax: 180 / Math.PI, perturb: [0.01, 1], printed: '0.007608' },
-  { label: '−0.002 sin 4θ', thetaMax: 90, perturb: [-0.002, 2], printed: '0.13329' },
-  { label: '+0.005 sin 4θ', thetaMax: 90, perturb: [0.005, 2], printed: '0.13349' },
-  { label: '−0.01 sin 4θ, 3π/4', thetaMax: 135, perturb: [-0.01, 3], printed: '3.0617' },
-  { label: '+0.01 sin 4θ, 3π/4', thetaMax: 135, perturb: [0.01, 3], printed: '3.0617' },
-];
-
-/** Significant digits as printed in Table 2 (the printed string's own precision). */
-function likePrinted(value: number, printed: string): string {
-  const digits = printed.replace(/^0\.0*/, '').replace('.', '').length;
-  return value.toPrecision(digits);
-}
 
 export function createAiryPanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
@@ -460,54 +430,4 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       root.remove();
     },
   };
-}
-
-/** Draws Tissot indicatrices through one projection: small circles of angular radius 4°. */
-function drawTissot(target: HTMLElement, kind: 'linear' | 'airy', s: LabState): void {
-  const half = Math.min(s.fov / 2, 179) * DEG;
-  const limit = kind === 'linear' ? Math.min(half, 75 * DEG) : half;
-  const radius = 4 * DEG;
-  const beta = s.balance * DEG;
-  const project = (v: Vec3): [number, number] | null =>
-    kind === 'linear' ? projectLinear(v) : projectAiry(v, beta);
-  const rMax =
-    kind === 'linear' ? Math.tan(limit) : airyRadius(Math.min(limit, Math.PI - 1e-3), beta);
-  const size = 240;
-  const k = (size / 2 - 8) / Math.max(rMax, 1e-6);
-  const parts: string[] = [];
-  const dir = (theta: number, phi: number): Vec3 => [
-    Math.sin(theta) * Math.cos(phi),
-    Math.sin(theta) * Math.sin(phi),
-    Math.cos(theta),
-  ];
-  for (let theta = 0; theta <= limit + 1e-9; theta += 15 * DEG) {
-    const phis = theta === 0 ? [0] : Array.from({ length: 12 }, (_, i) => (i * Math.PI) / 6);
-    for (const phi of phis) {
-      const c = dir(theta, phi);
-      // Two directions perpendicular to c, to trace a small circle around it.
-      const e1: Vec3 =
-        theta === 0
-          ? [1, 0, 0]
-          : [Math.cos(theta) * Math.cos(phi), Math.cos(theta) * Math.sin(phi), -Math.sin(theta)];
-      const e2: Vec3 = [-Math.sin(phi), Math.cos(phi), 0];
-      const pts: string[] = [];
-      for (let i = 0; i <= 32; i++) {
-        const a = (i / 32) * 2 * Math.PI;
-        const v: Vec3 = [0, 1, 2].map(
-          (j) =>
-            Math.cos(radius) * c[j]! +
-            Math.sin(radius) * (Math.cos(a) * e1[j]! + Math.sin(a) * e2[j]!),
-        ) as unknown as Vec3;
-        const p = project(v);
-        if (!p) break;
-        pts.push(`${(size / 2 + p[0] * k).toFixed(1)},${(size / 2 - p[1] * k).toFixed(1)}`);
-      }
-      if (pts.length > 2) parts.push(`<polygon points="${pts.join(' ')}" />`);
-    }
-  }
-  const rim =
-    kind === 'linear'
-      ? ''
-      : `<circle cx="${size / 2}" cy="${size / 2}" r="${(rMax * k).toFixed(1)}" class="rim" />`;
-  target.innerHTML = `<svg viewBox="0 0 ${size} ${size}" role="img" aria-label="Tissot indicatrices, ${kind === 'linear' ? 'linear perspective' : "Airy's projection"}">${rim}<g class="ellipses">${parts.join('')}</g></svg><p class="hint">${kind === 'linear' ? `linear, out to ${textNumber(limit / DEG, 0)}°` : `Airy, out to ${textNumber(limit / DEG, 0)}°`}</p>`;
 }
