@@ -223,7 +223,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   container.append(root);
   const stopHover = store.onHover(() => {
     highlight();
-    if (lastWorld && st().stereo !== 'off') stereo.update(st(), lastWorld);
+    if (lastWorld) stereo.showDepth(st(), lastWorld);
   });
 
   function highlight(): void {

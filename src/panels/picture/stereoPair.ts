@@ -14,7 +14,10 @@ import { H, W, pictureFrame, scenePaths, svgEl } from './svg';
 
 export interface StereoPair {
   readonly element: HTMLElement;
+  /** Draws both eyes' pictures and the depth readout. */
   update(state: LabState, world: World): void;
+  /** The depth readout only, for the corner now pointed at (the pictures do not change). */
+  showDepth(state: LabState, world: World): void;
 }
 
 export function createStereoPair(store: LabStore): StereoPair {
@@ -31,8 +34,46 @@ export function createStereoPair(store: LabStore): StereoPair {
     depth,
     depthNote,
   );
+  /** Depth from disparity, for the corner pointed at (or the first one both eyes see). */
+  const showDepth = (s: LabState, world: World): void => {
+    if (s.stereo === 'off') return;
+    const eyes = store.derived.stereo;
+    const left = pictureFrame({ ...s, eye: eyes.left, projection: 'linear' }, world);
+    const right = pictureFrame({ ...s, eye: eyes.right, projection: 'linear' }, world);
+    const centre = pictureFrame({ ...s, projection: 'linear' }, world);
+    const seen = world.corners
+      .map((c) => {
+        const l = left.project(left.toView(c.p));
+        const r = right.project(right.toView(c.p));
+        return l && r ? { c, l, r, z: centre.toView(c.p)[2] } : null;
+      })
+      .filter((x) => x !== null);
+    const chosen = seen.find((x) => x.c.id === store.hover) ?? seen[0];
+    if (!chosen) {
+      renderMath(depth, '');
+      depthNote.textContent = 'No corner of this scene is in front of both eyes.';
+      return;
+    }
+    const { c, l, r, z } = chosen;
+    const disparity = l[0] - r[0];
+    const b = s.separation;
+    const n = (x: number) => texNumber(x, 4);
+    const parts = [
+      `u_L, v_L = ${n(l[0])},\\ ${n(l[1])}`,
+      `u_R, v_R = ${n(r[0])},\\ ${n(r[1])}`,
+      `u_L - u_R = ${texNumber(disparity, 5)}`,
+      `z = \\frac{d\\,b}{u_L - u_R} = \\frac{${texNumber(s.d, 3)} \\times ${texNumber(b, 3)}}{${texNumber(disparity, 5)}} = ${n((s.d * b) / disparity)}`,
+    ];
+    renderMath(
+      depth,
+      [parts.join(',\\quad '), `\\begin{gathered} ${parts.join(' \\\\ ')} \\end{gathered}`],
+      { display: true },
+    );
+    depthNote.textContent = `${c.label}: its true depth from the eyes is z = ${z.toFixed(4)}. The two images of a corner lie on one level (v_L = v_R) and are shifted sideways by d·b/z, so the shift gives the depth back exactly. Point at another corner in the picture or Table 1 to choose it.`;
+  };
   return {
     element,
+    showDepth,
     update(s, world) {
       element.hidden = s.stereo === 'off';
       if (s.stereo === 'off') return;
@@ -40,11 +81,7 @@ export function createStereoPair(store: LabStore): StereoPair {
       const left = pictureFrame({ ...s, eye: eyes.left, projection: 'linear' }, world);
       const right = pictureFrame({ ...s, eye: eyes.right, projection: 'linear' }, world);
       const anaglyph = s.stereo === 'anaglyph';
-      const pair = anaglyph
-        ? [left, right]
-        : s.stereo === 'parallel'
-          ? [left, right]
-          : [right, left];
+      const pair = s.stereo === 'cross' ? [right, left] : [left, right];
       svg.setAttribute('viewBox', `0 0 ${anaglyph ? W : 2 * W} ${H}`);
       svg.classList.toggle('anaglyph', anaglyph);
       svg.replaceChildren();
@@ -86,37 +123,7 @@ export function createStereoPair(store: LabStore): StereoPair {
         `A stereo pair of the picture, ${s.stereo === 'anaglyph' ? 'as a red–cyan anaglyph' : `for ${s.stereo} viewing`}.`,
       );
 
-      // Depth from disparity, for the corner pointed at (or the first one both eyes see).
-      const centre = pictureFrame({ ...s, projection: 'linear' }, world);
-      const seen = world.corners
-        .map((c) => {
-          const l = left.project(left.toView(c.p));
-          const r = right.project(right.toView(c.p));
-          return l && r ? { c, l, r, z: centre.toView(c.p)[2] } : null;
-        })
-        .filter((x) => x !== null);
-      const chosen = seen.find((x) => x.c.id === store.hover) ?? seen[0];
-      if (!chosen) {
-        renderMath(depth, '');
-        depthNote.textContent = 'No corner of this scene is in front of both eyes.';
-        return;
-      }
-      const { c, l, r, z } = chosen;
-      const disparity = l[0] - r[0];
-      const b = s.separation;
-      const n = (x: number) => texNumber(x, 4);
-      const parts = [
-        `u_L, v_L = ${n(l[0])},\\ ${n(l[1])}`,
-        `u_R, v_R = ${n(r[0])},\\ ${n(r[1])}`,
-        `u_L - u_R = ${texNumber(disparity, 5)}`,
-        `z = \\frac{d\\,b}{u_L - u_R} = \\frac{${texNumber(s.d, 3)} \\times ${texNumber(b, 3)}}{${texNumber(disparity, 5)}} = ${n((s.d * b) / disparity)}`,
-      ];
-      renderMath(
-        depth,
-        [parts.join(',\\quad '), `\\begin{gathered} ${parts.join(' \\\\ ')} \\end{gathered}`],
-        { display: true },
-      );
-      depthNote.textContent = `${c.label}: its true depth from the eyes is z = ${z.toFixed(4)}. The two images of a corner lie on one level (v_L = v_R) and are shifted sideways by d·b/z, so the shift gives the depth back exactly. Point at another corner in the picture or Table 1 to choose it.`;
+      showDepth(s, world);
     },
   };
 }
