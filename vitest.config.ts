@@ -10,6 +10,7 @@ export default defineConfig({
             'tests/core/**/*.test.ts',
             'tests/state/**/*.test.ts',
             'tests/scripts/**/*.test.ts',
+            'tests/panels/**/*.test.ts',
           ],
           environment: 'node',
         },

@@ -57,10 +57,22 @@ export function conicImage(centre: Vec3, normal: Vec3, r: number, d = 1): ConicI
   ];
   const big = Math.max(...coef.map(Math.abs));
   coef = coef.map((x) => x / big) as typeof coef;
+  return { coefficients: coef, ...ellipseOfConic(coef) };
+}
+
+/**
+ * What kind of conic A u² + B uv + C v² + D u + E v + F = 0 is, and for an ellipse its centre,
+ * semi-axes (major first) and the angle of its major axis from +u (radians, in (−π/2, π/2]).
+ * The coefficients are used as given (no validation: `conicImage` and `conicThroughPoints`
+ * check theirs); an "ellipse" with no real points is `degenerate`.
+ */
+export function ellipseOfConic(
+  coef: readonly [number, number, number, number, number, number],
+): Omit<ConicImage, 'coefficients'> {
   const [A, B, C, D, E, F] = coef;
   const disc = B * B - 4 * A * C;
   const kind: ConicKind = Math.abs(disc) < 1e-14 ? 'parabola' : disc < 0 ? 'ellipse' : 'hyperbola';
-  if (kind !== 'ellipse') return { coefficients: coef, kind, ellipse: null };
+  if (kind !== 'ellipse') return { kind, ellipse: null };
   // Centre: the gradient vanishes.
   const det = 4 * A * C - B * B;
   const u0 = (B * E - 2 * C * D) / det;
@@ -71,19 +83,14 @@ export function conicImage(centre: Vec3, normal: Vec3, r: number, d = 1): ConicI
   const diff = Math.hypot((A - C) / 2, B / 2);
   const l1 = mean - diff; // smaller eigenvalue: the major axis
   const l2 = mean + diff;
-  if (!(-f0 / l1 > 0 && -f0 / l2 > 0))
-    return { coefficients: coef, kind: 'degenerate', ellipse: null };
+  if (!(-f0 / l1 > 0 && -f0 / l2 > 0)) return { kind: 'degenerate', ellipse: null };
   const major = Math.sqrt(-f0 / l1);
   const minor = Math.sqrt(-f0 / l2);
   let angle = 0.5 * Math.atan2(B, A - C) + Math.PI / 2; // direction of the smaller eigenvalue
   if (angle > Math.PI / 2) angle -= Math.PI;
   if (angle <= -Math.PI / 2) angle += Math.PI;
   if (diff < 1e-15) angle = 0; // a circle: any direction
-  return {
-    coefficients: coef,
-    kind,
-    ellipse: { centre: [u0, v0], semiAxes: [major, minor], angle },
-  };
+  return { kind, ellipse: { centre: [u0, v0], semiAxes: [major, minor], angle } };
 }
 
 /**

@@ -49,7 +49,7 @@ export { directionFromViewer, directionToViewer, toViewer } from './viewer';
 export type { PictureBox, PictureProjection, Projector } from './picture';
 export { clipPolylines, projectPolyline, projector } from './picture';
 export type { ConicImage, ConicKind } from './conic';
-export { axleAngle, conicImage } from './conic';
+export { axleAngle, conicImage, ellipseOfConic } from './conic';
 export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';
 export {
   quatConjugate,
@@ -111,3 +111,5 @@ export {
   vanishingPointOfLines,
   viewerFromVanishingPoints,
 } from './viewerRecovery';
+export type { ConicCoefficients } from './circleEstimate';
+export { conicThroughPoints, distanceFromCircleImage } from './circleEstimate';

@@ -29,7 +29,7 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @tag perspective-lab
  * @summary A live figure of "Perspective Drawing of Simple Shapes with Notes on Calculating Rotations".
  *
- * @attr {lab|rotation|gimbal|compose|q8|scene|picture|airy} panel - Which panel to show (default `lab`, every panel, linked).
+ * @attr {lab|rotation|gimbal|compose|q8|scene|picture|camera|airy} panel - Which panel to show (default `lab`, every panel, linked).
  * @attr {string} group - Elements with the same group on a page share one state.
  * @attr {string} aspect - Width-to-height ratio of the panel's 3-D views, such as `16/9` or `1.5`.
  * @attr {auto|light|dark} theme - The colour scheme; `auto` (the default) follows `prefers-color-scheme`.
@@ -60,6 +60,9 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @attr {string} times - The q8 panel's right-hand factor of the product shown, named as for `element`.
  * @attr {off|parallel|cross|anaglyph} stereo - Two eyes (§1): one eye, a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph.
  * @attr {string} separation - The distance between the eyes in metres, in (0, 1] (default 0.065).
+ * @attr {string} lines - The camera panel's drawn lines, `x:u1,v1,u2,v2;z:…`, each along the scene's x, y or z, in picture coordinates.
+ * @attr {string} principal - The camera panel's principal point when fewer than three directions have lines: `centre` or `u,v`.
+ * @attr {string} circle - The camera panel's five points on the image of a circle lying flat, `u1,v1,…,u5,v5` (an addition).
  *
  * @fires {CustomEvent<LabState>} statechange - After every change from any source; `detail` is the new state. Bubbles and is composed.
  *

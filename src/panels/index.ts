@@ -55,10 +55,20 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
   scene: () => import('./scene/scenePanel').then((m) => m.createScenePanel),
   picture: () => import('./picture/picturePanel').then((m) => m.createPicturePanel),
   airy: () => import('./airy/airyPanel').then((m) => m.createAiryPanel),
+  camera: () => import('./camera/cameraPanel').then((m) => m.createCameraPanel),
 };
 
-/** §3 (rotations, Appendix 3's group), then §2 (the scene and its picture), then §4 (Airy). */
-const LAB_PARTS = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'airy'] as const;
+/** §3 (rotations, Appendix 3's group), then §2 (the scene, its picture, and §2 turned round), then §4 (Airy). */
+const LAB_PARTS = [
+  'rotation',
+  'gimbal',
+  'compose',
+  'q8',
+  'scene',
+  'picture',
+  'camera',
+  'airy',
+] as const;
 
 /** How far below the screen a part of the lab starts loading. */
 const LAB_MARGIN = '600px 0px';

@@ -20,6 +20,8 @@ import {
 } from '../core';
 import type { LabState, ProjectionName, Triple } from './keys';
 import { rotationOf } from './rotation';
+import type { CameraDerived } from './camera';
+import { cameraOf } from './camera';
 
 export const DEG = Math.PI / 180;
 
@@ -43,6 +45,8 @@ export interface Derived {
   readonly q8: Q8Derived;
   /** The two eyes (§1): `eye ∓ (separation/2)·r`, r the viewer's right-hand direction. */
   readonly stereo: { readonly left: Triple; readonly right: Triple };
+  /** The camera panel: the viewer recovered from the drawn lines (computed on first read). */
+  readonly camera: CameraDerived;
 }
 
 export interface Q8Derived {
@@ -115,12 +119,18 @@ export function misrepresentationOf(state: LabState): number {
   });
 }
 
-export function derive(state: LabState): Derived {
+/**
+ * What the panels display for a state. `cameraHalfWidth` is the half-width, in picture units, of
+ * the frame the camera panel's lines are drawn in (1 for a photo; by default the group's own
+ * picture).
+ */
+export function derive(state: LabState, cameraHalfWidth?: number | null): Derived {
   const q = rotationOf(state);
   const matrix = quatToMatrix(q);
   const euler = matrixToEuler(matrix, state.order, state.frame);
   const toDeg = (v: Vec3): Triple => Object.freeze([v[0] / DEG, v[1] / DEG, v[2] / DEG]) as Triple;
   let misrepresentation: number | undefined;
+  let camera: CameraDerived | undefined;
   const out = {
     matrix: freezeMatrix(matrix),
     quat: Object.freeze([...q]) as unknown as Quat,
@@ -146,6 +156,10 @@ export function derive(state: LabState): Derived {
   Object.defineProperty(out, 'misrepresentation', {
     enumerable: true,
     get: () => (misrepresentation ??= misrepresentationOf(state)),
+  });
+  Object.defineProperty(out, 'camera', {
+    enumerable: true,
+    get: () => (camera ??= cameraOf(state, cameraHalfWidth ?? undefined)),
   });
   return Object.freeze(out) as Derived;
 }

@@ -7,3 +7,4 @@ export * from './derived';
 export { rotationOf, reconcile } from './rotation';
 export * from './continuity';
 export * from './world';
+export * from './camera';

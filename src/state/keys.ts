@@ -15,6 +15,14 @@ export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
 /** Two eyes (§1): one (the article's), a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph. */
 export type StereoMode = 'off' | 'parallel' | 'cross' | 'anaglyph';
+/** A scene direction that a drawn line follows (the camera panel). */
+export type SceneAxis = 'x' | 'y' | 'z';
+/** A line drawn over the picture along an edge parallel to a scene axis, in picture coordinates. */
+export interface CameraLine {
+  readonly dir: SceneAxis;
+  readonly from: readonly [number, number];
+  readonly to: readonly [number, number];
+}
 
 /** The state of a panel group. Angles in degrees. */
 export interface LabState {
@@ -51,6 +59,12 @@ export interface LabState {
   readonly stereo: StereoMode;
   /** The distance between the eyes, in metres (of the scene's units), in (0, 1]. */
   readonly separation: number;
+  /** The camera panel: the lines drawn over the picture, each along a scene axis. */
+  readonly lines: readonly CameraLine[];
+  /** The camera panel: the principal point when fewer than three directions have lines. */
+  readonly principal: 'centre' | readonly [number, number];
+  /** The camera panel (an addition): five points on the image of a circle lying flat, or none. */
+  readonly circle: readonly number[];
 }
 
 export type StateKey = keyof LabState;
@@ -87,8 +101,14 @@ const DEFAULTS: LabState = {
   times: 'j',
   stereo: 'off',
   separation: 0.065,
+  lines: [],
+  principal: 'centre',
+  circle: [],
 };
 export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
+
+/** At most this many lines: enough for any picture, few enough to redraw at once. */
+export const MAX_LINES = 60;
 
 /** The keys in the order they are written to a URL. */
 export const STATE_KEYS: readonly StateKey[] = Object.keys(DEFAULT_STATE) as StateKey[];
@@ -190,6 +210,68 @@ function turn(key: string, value: unknown): Triple {
   return [theta, phi, angle];
 }
 
+/** `x:u1,v1,u2,v2;z:…`, or typed lines; a line's two ends must differ. */
+function cameraLines(value: unknown): readonly CameraLine[] {
+  const key = 'lines';
+  let raw: { dir: unknown; nums: unknown[] }[];
+  if (typeof value === 'string') {
+    const t = value.trim();
+    raw =
+      t === ''
+        ? []
+        : t.split(';').map((part, i) => {
+            const m = /^\s*([a-zA-Z]*)\s*:(.*)$/.exec(part);
+            if (!m)
+              fail(
+                key,
+                `line ${i + 1}: expected a direction and four numbers, x:u1,v1,u2,v2`,
+                part,
+              );
+            const nums = m[2]!.split(',');
+            if (nums.length !== 4)
+              fail(key, `line ${i + 1}: expected four numbers u1,v1,u2,v2`, part);
+            return { dir: m[1]!.toLowerCase(), nums: nums.map((n) => parseNumber(key, n)) };
+          });
+  } else if (Array.isArray(value)) {
+    raw = value.map((l: unknown, i) => {
+      const line = l as Partial<CameraLine> | null;
+      if (!line || typeof line !== 'object' || !Array.isArray(line.from) || !Array.isArray(line.to))
+        fail(key, `line ${i + 1}: expected { dir, from: [u, v], to: [u, v] }`, l);
+      if (line.from.length !== 2 || line.to.length !== 2)
+        fail(key, `line ${i + 1}: expected two numbers at each end`, l);
+      return { dir: line.dir, nums: [...line.from, ...line.to] };
+    });
+  } else {
+    return fail(key, 'expected lines x:u1,v1,u2,v2;…', value);
+  }
+  if (raw.length > MAX_LINES)
+    fail(key, `expected at most ${MAX_LINES} lines`, `${raw.length} lines`);
+  return Object.freeze(
+    raw.map(({ dir, nums }, i) => {
+      if (dir !== 'x' && dir !== 'y' && dir !== 'z')
+        fail(key, `line ${i + 1}: expected the direction x, y or z`, dir);
+      const [u1, v1, u2, v2] = nums.map((x) => checkNumber(key, x)) as [
+        number,
+        number,
+        number,
+        number,
+      ];
+      if (u1 === u2 && v1 === v2)
+        fail(key, `line ${i + 1} has two equal ends: a line needs two points`, `${u1},${v1}`);
+      return Object.freeze({
+        dir,
+        from: Object.freeze([u1, v1] as const),
+        to: Object.freeze([u2, v2] as const),
+      });
+    }),
+  );
+}
+
+/** The text form of drawn lines, as in a URL. */
+export function formatLines(lines: readonly CameraLine[]): string {
+  return lines.map((l) => `${l.dir}:${[...l.from, ...l.to].map(formatNumber).join(',')}`).join(';');
+}
+
 export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K] } = {
   mode: (v) => choice('mode', v, ['euler', 'axis', 'quat'] as const),
   order: (v) => choice('order', typeof v === 'string' ? v.trim().toUpperCase() : v, EULER_ORDERS),
@@ -246,6 +328,19 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
     if (!(b > 0)) fail('separation', 'expected a distance in (0, 1] metres', v);
     return b;
   },
+  lines: cameraLines,
+  principal: (v) => {
+    if (typeof v === 'string' && v.trim() === 'centre') return 'centre';
+    return numbers('principal', v, 2) as unknown as readonly [number, number];
+  },
+  circle: (v) => {
+    if ((typeof v === 'string' && v.trim() === '') || (Array.isArray(v) && v.length === 0))
+      return [];
+    const n = typeof v === 'string' ? v.split(',').length : Array.isArray(v) ? v.length : 0;
+    if (n % 2 || n > 10)
+      fail('circle', 'expected up to five points u,v (an even count of up to 10 numbers)', v);
+    return numbers('circle', v, n);
+  },
 };
 
 /** True if `key` is one of the state keys. */
@@ -255,6 +350,8 @@ export function isStateKey(key: string): key is StateKey {
 
 /** The text form of a value, as written to attributes and URLs. */
 export function formatValue(value: LabState[StateKey]): string {
+  if (Array.isArray(value) && value.some((x) => typeof x === 'object'))
+    return formatLines(value as readonly CameraLine[]);
   if (Array.isArray(value)) return value.map(formatNumber).join(',');
   if (typeof value === 'number') return formatNumber(value);
   return String(value);

@@ -43,7 +43,13 @@ export function parseInput(input: StateInput): Partial<LabState> {
 
 function sameValue(a: unknown, b: unknown): boolean {
   if (Array.isArray(a) && Array.isArray(b))
-    return a.length === b.length && a.every((x, i) => x === b[i]);
+    return (
+      a.length === b.length &&
+      a.every(
+        (x, i) =>
+          x === b[i] || (typeof x === 'object' && JSON.stringify(x) === JSON.stringify(b[i])),
+      )
+    );
   return a === b;
 }
 
@@ -68,7 +74,7 @@ export class LabStore {
 
   /** What the panels display, computed from the state (cached until the next change). */
   get derived(): Derived {
-    return (this.#derived ??= derive(this.#state));
+    return (this.#derived ??= derive(this.#state, this.#cameraHalfWidth));
   }
 
   /**
@@ -151,6 +157,23 @@ export class LabStore {
   onHover(fn: (id: string | null) => void): () => void {
     this.#hoverListeners.add(fn);
     return () => this.#hoverListeners.delete(fn);
+  }
+
+  #cameraHalfWidth: number | null = null;
+
+  /**
+   * The half-width, in picture units, of the frame the camera panel's lines are drawn in: 1 for
+   * a photo (its half-width is the unit), null for the group's own picture. Transient: a photo
+   * never goes into the state or the URL.
+   */
+  get cameraHalfWidth(): number | null {
+    return this.#cameraHalfWidth;
+  }
+
+  setCameraHalfWidth(halfWidth: number | null): void {
+    if (halfWidth === this.#cameraHalfWidth) return;
+    this.#cameraHalfWidth = halfWidth;
+    this.#derived = undefined;
   }
 
   /** How many listeners are attached (for leak tests). */

@@ -13,6 +13,7 @@ export const PANEL_NAMES = [
   'scene',
   'picture',
   'airy',
+  'camera',
 ] as const;
 export type PanelName = (typeof PANEL_NAMES)[number];
 
@@ -36,8 +37,8 @@ export function queryFromState(state: LabState, panel: string): string {
   const params = new URLSearchParams();
   if (panel !== 'lab') params.set('panel', panel);
   for (const key of keysToWrite(state)) params.set(key, formatValue(state[key]));
-  // Commas are safe in a query; keep links readable.
-  return params.toString().replace(/%2C/g, ',');
+  // Commas, colons and semicolons are safe in a query; keep links readable.
+  return params.toString().replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%3B/g, ';');
 }
 
 /** Splits a query string into the panel name and the raw text of the state keys and preset. */
