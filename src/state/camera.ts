@@ -64,33 +64,48 @@ function distance(line: CameraLine, p: Vec2): number {
 }
 
 /**
- * Lines far from the others of their direction. Leave each out in turn: the line whose absence
- * lets the others meet best is flagged when it misses their vanishing point by more than 0.5 %
- * of the frame's half-width and four times their own residual; then the rest are looked at
- * again, while three remain. Of three lines any two meet exactly, so there the one that misses
- * most is flagged only if it misses by twice as much as the next.
+ * How far a line's ends would have to move for it to pass through p: its turn from p (its
+ * distance from p over p's distance from its middle) times half its length. Comparable across
+ * long and short lines and near and far vanishing points, like the hand's error in placing ends.
+ */
+function endMiss(line: CameraLine, p: Vec2): number {
+  const mid: Vec2 = [(line.from[0] + line.to[0]) / 2, (line.from[1] + line.to[1]) / 2];
+  const half = Math.hypot(line.to[0] - line.from[0], line.to[1] - line.from[1]) / 2;
+  return (distance(line, p) / Math.max(1e-12, Math.hypot(mid[0] - p[0], mid[1] - p[1]))) * half;
+}
+
+/**
+ * Lines far from the others of their direction, judged by how far their ends miss (`endMiss`).
+ * Leave each out in turn: the line whose absence lets the others meet best is flagged when its
+ * ends miss the others' vanishing point by more than 1.5 % of the frame's half-width and four
+ * times the others' own root-mean-square miss; then the rest are looked at again, while three
+ * remain. Of three lines any two meet exactly, so there the one that misses most is flagged
+ * only if it misses by twice as much as the next.
  */
 function flagsOf(lines: readonly CameraLine[], halfWidth: number): boolean[] {
   const flags = lines.map(() => false);
-  const floor = 0.005 * halfWidth;
+  const floor = 0.015 * halfWidth;
   let rest = lines.map((_, i) => i);
   while (rest.length >= 3) {
     const misses = rest.map((i) => {
-      const others = rest
-        .filter((k) => k !== i)
-        .map((k) => [lines[k]!.from, lines[k]!.to] as const);
-      const r = vanishingPointOfLines(others);
-      return { i, d: r.point ? distance(lines[i]!, r.point) : 0, rms: r.rms };
+      const others = rest.filter((k) => k !== i);
+      const r = vanishingPointOfLines(others.map((k) => [lines[k]!.from, lines[k]!.to] as const));
+      if (!r.point) return { i, miss: 0, spread: 0 };
+      const p = r.point;
+      const spread = Math.sqrt(
+        others.reduce((sum, k) => sum + endMiss(lines[k]!, p) ** 2, 0) / others.length,
+      );
+      return { i, miss: endMiss(lines[i]!, p), spread };
     });
     let pick: (typeof misses)[number];
     let far: boolean;
     if (rest.length > 3) {
-      pick = misses.reduce((a, b) => (b.rms < a.rms ? b : a));
-      far = pick.d > floor && pick.d > 4 * pick.rms;
+      pick = misses.reduce((a, b) => (b.spread < a.spread ? b : a));
+      far = pick.miss > floor && pick.miss > 4 * pick.spread;
     } else {
-      const byMiss = [...misses].sort((a, b) => b.d - a.d);
+      const byMiss = [...misses].sort((a, b) => b.miss - a.miss);
       pick = byMiss[0]!;
-      far = pick.d > floor && pick.d > 2 * byMiss[1]!.d;
+      far = pick.miss > floor && pick.miss > 2 * byMiss[1]!.miss;
     }
     if (!far) break;
     flags[pick.i] = true;

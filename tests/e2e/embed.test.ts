@@ -65,7 +65,7 @@ describe('the embed demo page', () => {
     );
     expect(panels.length).toBeGreaterThanOrEqual(12);
     expect(new Set(panels.map((p) => p.kind))).toEqual(
-      new Set(['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'airy']),
+      new Set(['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy']),
     );
     for (const p of panels) {
       expect(p.status, p.id).toBe('');
@@ -178,7 +178,7 @@ describe('the embed demo page', () => {
     await scrollThrough(page);
     const start = await debug(page);
     await page.evaluate(async () => {
-      const kinds = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'airy'];
+      const kinds = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy'];
       const host = document.querySelector('article')!;
       for (let i = 0; i < 100; i++) {
         const el = document.createElement('perspective-lab');

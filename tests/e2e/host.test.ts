@@ -14,7 +14,7 @@ import { findLowContrast } from './contrast';
 let browser: Browser;
 useBrowser((b) => (browser = b));
 
-const ALL = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'airy']
+const ALL = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy']
   .map((p) => `<perspective-lab panel="${p}"></perspective-lab>`)
   .join('\n');
 

@@ -7,7 +7,7 @@
  * group and exported as JSON.
  */
 import type { Vec2, Vec3 } from '../../core';
-import { circlePoints, projectLinear } from '../../core';
+import { circlePoints, clipPolylines, projectLinear } from '../../core';
 import type { CameraDerived, CameraLine, LabState, SceneAxis } from '../../state';
 import { SCENE_AXES, ownHalfWidth, viewerOf, worldOf, rotationOf } from '../../state';
 import { renderMath } from '../../render/katex';
@@ -20,7 +20,7 @@ import { cameraJson } from './cameraJson';
 import type { CameraFrame } from './frame';
 import { ownFrame, photoFrame } from './frame';
 import type { Tool } from './lineEditor';
-import { AXIS_COLOURS, createLineEditor } from './lineEditor';
+import { createLineEditor } from './lineEditor';
 import type { Photo } from './photo';
 import { closePhoto, openPhoto } from './photo';
 
@@ -52,7 +52,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     const s = linearState();
     const world = worldOf(s, rotationOf(s));
     const pf = pictureFrame(s, world);
-    const paths = scenePaths({ ...pf, k: f.k, X: f.X, Y: f.Y });
+    const paths = scenePaths({ ...pf, k: f.k, X: f.X, Y: f.Y }, f);
     layer.replaceChildren(svgEl('path', { d: paths.horizon, class: 'horizon' }));
     for (const l of paths.lines)
       layer.append(
@@ -189,6 +189,15 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     const axesOfBox: readonly SceneAxis[] = ['x', 'z', 'y'];
     const colour = box[0]?.color;
     const lines: CameraLine[] = [];
+    // Only what is in the frame, so that every end can be reached and seen.
+    const f = frameNow();
+    const inset = 8 / f.k;
+    const clip = {
+      minX: -f.width / 2 / f.k + inset,
+      maxX: f.width / 2 / f.k - inset,
+      minY: -f.height / 2 / f.k + inset,
+      maxY: f.height / 2 / f.k - inset,
+    };
     for (const l of world.lines) {
       if (l.color !== colour || l.points.length !== 2) continue;
       const [a, b] = l.points as [Vec3, Vec3];
@@ -200,7 +209,12 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       const pa = projectLinear(toView(a), s.d);
       const pb = projectLinear(toView(b), s.d);
       if (k < 0 || !pa || !pb) continue;
-      lines.push({ dir: axesOfBox[k]!, from: roundPoint(pa), to: roundPoint(pb) });
+      const seen = clipPolylines([[pa, pb]], clip)[0];
+      if (!seen || seen.length < 2) continue;
+      const [from, to] = [seen[0]!, seen[seen.length - 1]!];
+      // Too short to place by hand or to give a direction.
+      if (Math.hypot(to[0] - from[0], to[1] - from[1]) * f.k < 12) continue;
+      lines.push({ dir: axesOfBox[k]!, from: roundPoint(from), to: roundPoint(to) });
     }
     store.setState({ lines });
   };
@@ -433,12 +447,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       return h(
         'tr',
         { 'data-direction': a },
-        h(
-          'th',
-          { scope: 'row' },
-          h('span', { class: 'swatch', style: `background:${AXIS_COLOURS[a]}` }),
-          DIR_NAMES[a],
-        ),
+        h('th', { scope: 'row' }, h('span', { class: `swatch axis-${a}` }), DIR_NAMES[a]),
         h('td', {}, String(n)),
         h('td', {}, where),
         h(
@@ -552,7 +561,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
             'data-photo': photo.name,
           }),
         );
-        photoNote.textContent = `${photo.name}: ${photo.width} × ${photo.height} pixels as shown${photo.reoriented ? ' (turned upright by its EXIF orientation)' : ''}. The centre is (0, 0), v points up and half the width is 1 unit, so d comes out in half-widths and the horizontal field of view is 2·atan(1/d). The photo stays in this browser: it is not in the link and is sent nowhere.`;
+        photoNote.textContent = `${photo.name}: ${photo.width} × ${photo.height} pixels as shown${photo.orientation !== 1 ? ` (turned upright by its EXIF orientation, ${photo.orientation})` : ''}. The centre is (0, 0), v points up and half the width is 1 unit, so d comes out in half-widths and the horizontal field of view is 2·atan(1/d). The photo stays in this browser: it is not in the link and is sent nowhere.`;
       } else {
         drawScene(editor.pictureLayer, f);
         photoNote.textContent = `The group’s own picture: coordinates of Eq 1 (the line of sight at (0, 0), v up, units of the picture plane at d = ${textNumber(st().d, 4)}).${st().scene === 'boxes' ? ' The dashed ring is a round plate lying on the floor, for the circle.' : ''}`;

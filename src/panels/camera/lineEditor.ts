@@ -91,6 +91,14 @@ export function createLineEditor(
       circleLayer.cloneNode(true),
       linesLayer.cloneNode(true),
     );
+    // A picture only: none of the originals' names or hooks.
+    for (const el of loupeContent.querySelectorAll(
+      '[data-line], [data-extension], [data-photo], title',
+    ))
+      if (el.tagName === 'title') el.remove();
+      else
+        for (const a of ['data-line', 'data-extension', 'data-photo', 'data-dir'])
+          el.removeAttribute(a);
     const s = LOUPE_SPAN;
     loupe.setAttribute('viewBox', `${x - s / 2} ${y - s / 2} ${s} ${s}`);
     crossH.setAttribute('x1', String(x - s / 2));
@@ -349,6 +357,7 @@ export function createLineEditor(
         };
         g.append(
           svgEl('line', { ...attrs, class: 'hit' }),
+          svgEl('line', { ...attrs, class: 'halo' }),
           svgEl('line', { ...attrs, class: 'stroke', stroke: colour }),
         );
         const title = svgEl('title');

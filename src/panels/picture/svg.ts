@@ -77,24 +77,18 @@ export interface ScenePaths {
 /**
  * The SVG paths of the horizon and of every line of the world, cut to the pane (and a margin):
  * far off, near the eye or behind it, images reach enormous coordinates that cost the renderer
- * dearly.
+ * dearly. The pane is the picture panel's W × H unless `pane` says otherwise.
  */
-export function scenePaths({
-  state: s,
-  world,
-  k,
-  X,
-  Y,
-  project,
-  toView,
-  dirToView,
-}: PictureFrame): ScenePaths {
+export function scenePaths(
+  { state: s, world, k, X, Y, project, toView, dirToView }: PictureFrame,
+  pane: { readonly width: number; readonly height: number } = { width: W, height: H },
+): ScenePaths {
   const tol = 0.35 / k;
   const box = {
-    minX: -(W / 2 + 20) / k,
-    maxX: (W / 2 + 20) / k,
-    minY: -(H / 2 + 20) / k,
-    maxY: (H / 2 + 20) / k,
+    minX: -(pane.width / 2 + 20) / k,
+    maxX: (pane.width / 2 + 20) / k,
+    minY: -(pane.height / 2 + 20) / k,
+    maxY: (pane.height / 2 + 20) / k,
   };
   const pathOf = (parts: Vec2[][]): string =>
     clipPolylines(parts, box)

@@ -1,0 +1,359 @@
+/**
+ * The camera panel (issue 16, §2 turned round), in Chromium: lines traced along a box in a
+ * picture that the app projects from a known viewer give that viewer back; Eq 4 on a level
+ * view; noisy lines give a residual and a near answer; handles move by mouse (with the loupe)
+ * and by keyboard; a photo opened through the file input is shown, turned upright by its EXIF
+ * orientation, and stays out of the URL; bad lines are reported with the state kept; the
+ * recovered camera applies to the group and downloads as JSON.
+ */
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import type { CameraDerived } from '../../src/state';
+import { openPage, shot, useBrowser } from './browser';
+import { centre, labState, setLabState } from './helpers';
+
+let browser: Browser;
+useBrowser((b) => (browser = b));
+
+const camera = (page: Page): Promise<CameraDerived> =>
+  page.evaluate(
+    () =>
+      (
+        document.querySelector('perspective-lab') as unknown as {
+          derived: { camera: CameraDerived };
+        }
+      ).derived.camera,
+  );
+
+/** The text of one of the viewer's readouts on screen. */
+const shown = (page: Page, key: string): Promise<string> =>
+  page.locator(`perspective-lab [data-camera-value="${key}"]`).innerText();
+
+describe('the camera panel', () => {
+  it('gives back the viewer from lines traced along the green box (three vanishing points)', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&yaw=25&pitch=-15&d=1.3',
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-green"]').click();
+    const c = await camera(page);
+    expect(c.status).toEqual({ x: 'finite', y: 'finite', z: 'finite' });
+    expect(Math.abs(c.d! - 1.3)).toBeLessThan(1e-6);
+    expect(Math.abs(c.yaw! - 25)).toBeLessThan(1e-6);
+    expect(Math.abs(c.pitch! + 15)).toBeLessThan(1e-6);
+    expect(Math.abs(c.roll!)).toBeLessThan(1e-6);
+    // On screen, with all three vanishing points marked (x off the frame: an arrow).
+    expect(await shown(page, 'd')).toBe('1.30000');
+    expect(await shown(page, 'yaw')).toBe('25.000°');
+    expect(await shown(page, 'pitch')).toBe('−15.000°');
+    expect(await lab.locator('[data-camera-vp]').count()).toBe(3);
+    expect(await lab.locator('[data-camera-vp="x"] path').count()).toBe(1);
+    expect(await lab.locator('[data-direction="y"]').innerText()).toContain('(0.0000, −4.8517)');
+    // Placing the plate's five points gives d a second time.
+    await lab.locator('[data-camera="trace-plate"]').click();
+    expect((await camera(page)).circle.d).toBeCloseTo(1.3, 6);
+    expect(await lab.locator('[data-readout="camera-circle"]').innerText()).toMatch(
+      /From the circle: d = 1\.30000, beside the vanishing points’ d = 1\.30000/,
+    );
+    await page.screenshot({ path: shot('camera-green'), fullPage: true });
+    // Apply: move the viewer away, the lines stay, and applying brings the viewer back.
+    await setLabState(page, { yaw: 0, pitch: 0, d: 1 });
+    await lab.locator('[data-camera="apply"]').click();
+    const s = await labState(page);
+    expect(s.yaw).toBeCloseTo(25, 6);
+    expect(s.pitch).toBeCloseTo(-15, 6);
+    expect(s.d).toBeCloseTo(1.3, 6);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('gives d by Eq 4 from the blue box’s two horizontal directions on a level view', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html?panel=camera');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-blue"]').click();
+    const c = await camera(page);
+    expect(c.status.y).toBe('parallel');
+    expect(c.vanishingPoints.x![0]).toBeCloseTo(Math.sqrt(3), 9);
+    expect(c.vanishingPoints.z![0]).toBeCloseTo(-1 / Math.sqrt(3), 9);
+    expect(c.d).toBeCloseTo(1, 9);
+    expect(c.yaw).toBeCloseTo(30, 7);
+    const eq4 = await lab.locator('[data-readout="camera-eq4"] annotation').first().textContent();
+    expect(eq4).toContain('u_x\\,u_z = (1.7321)(-0.5774) = -1.0000 = -d^2');
+    expect(eq4).toContain('d = 1.0000');
+    expect(await lab.locator('[data-direction="y"]').innerText()).toContain('at infinity');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('gives a residual and a near answer for noisy lines, and flags a wrong one', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&yaw=-20&pitch=-15&d=1.3',
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-green"]').click();
+    await lab.locator('[data-camera="shake"]').click();
+    const c = await camera(page);
+    // Two lines always meet exactly; three or more miss by a little.
+    const counts = (await labState(page)).lines.reduce(
+      (n, l) => ({ ...n, [l.dir]: (n[l.dir] ?? 0) + 1 }),
+      {} as Record<string, number>,
+    );
+    expect(counts.x).toBeGreaterThanOrEqual(3);
+    for (const a of ['x', 'y', 'z'] as const)
+      if (counts[a]! >= 3) expect(c.rms[a]).toBeGreaterThan(1e-4);
+    expect(Math.abs(c.d! - 1.3)).toBeGreaterThan(1e-5);
+    expect(Math.abs(c.d! - 1.3)).toBeLessThan(0.1);
+    expect(Math.abs(c.yaw! + 20)).toBeLessThan(3);
+    expect(Math.abs(c.pitch! + 15)).toBeLessThan(3);
+    expect(c.flagged.some(Boolean)).toBe(false);
+    const meter = await lab
+      .locator('[data-direction="x"] meter')
+      .evaluate((m) => (m as HTMLMeterElement).value);
+    expect(meter).toBeGreaterThan(0);
+    // One x line turned onto a z edge's slant: flagged on screen and in the list.
+    const lines = (await labState(page)).lines;
+    const i = lines.findIndex((l) => l.dir === 'x');
+    const wrong = lines.map((l, k) => (k === i ? { ...l, to: [l.to[0], l.to[1] + 0.3] } : l));
+    await setLabState(page, { lines: wrong });
+    expect((await camera(page)).flagged[i]).toBe(true);
+    await expect.poll(() => lab.locator(`[data-line="${i}"].flagged`).count()).toBe(1);
+    expect(await lab.locator(`[data-flagged="${i}"]`).innerText()).toContain(`x line ${i + 1}`);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('moves a line’s end by mouse drag, with the loupe, and by the keyboard alone', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&yaw=25&pitch=-15&d=1.3',
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-green"]').click();
+    const before = await camera(page);
+    const traced = (await labState(page)).lines[0]!;
+    const handle = lab.locator('[data-handle="0:from"]');
+    const [x, y] = await centre(handle);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 20, y + 12, { steps: 6 });
+    // The loupe shows what is under the handle while it moves.
+    expect(await lab.locator('.camera-wrap.loupe-on .loupe').isVisible()).toBe(true);
+    await page.mouse.move(x + 40, y + 25, { steps: 6 });
+    await page.mouse.up();
+    expect(await lab.locator('.camera-wrap.loupe-on').count()).toBe(0);
+    const after = await camera(page);
+    const moved = (await labState(page)).lines[0]!;
+    expect(moved.from[0]).toBeGreaterThan(traced.from[0] + 0.02);
+    expect(moved.from[1]).toBeLessThan(traced.from[1] - 0.01);
+    expect(after.d).not.toBe(before.d);
+    expect(after.rms[moved.dir]).toBeGreaterThan(1e-3);
+
+    // Keyboard only: Tab to the first handle, arrows, a direction key, Delete.
+    await lab.locator('[data-camera="clear"]').focus();
+    await lab.locator('[data-camera="trace-green"]').press('Enter');
+    const start = (await labState(page)).lines;
+    await lab.locator('[data-handle="0:from"]').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowUp');
+    const nudged = (await labState(page)).lines[0]!;
+    const hw = (await camera(page)).halfWidth;
+    expect(nudged.from[0] - start[0]!.from[0]).toBeCloseTo((2 * hw) / 200, 3);
+    expect(nudged.from[1] - start[0]!.from[1]).toBeCloseTo((10 * hw) / 200, 3);
+    // Focus stays on the handle through the redraws.
+    expect(
+      await page.evaluate(() =>
+        document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.activeElement?.getAttribute('data-handle'),
+      ),
+    ).toBe('0:from');
+    await page.keyboard.press('z');
+    expect((await labState(page)).lines[0]!.dir).toBe('z');
+    await page.keyboard.press('Delete');
+    expect((await labState(page)).lines).toHaveLength(start.length - 1);
+    // A click on a line changes its direction: x → y.
+    const dir = (await labState(page)).lines[1]!.dir;
+    const line = lab.locator('[data-line="1"] .hit');
+    const box = (await line.boundingBox())!;
+    await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    expect((await labState(page)).lines[1]!.dir).toBe({ x: 'y', y: 'z', z: 'x' }[dir]);
+    // A drag on empty picture draws a new line of the chosen direction.
+    await lab.locator('[data-field="camera-tool:y"]').click();
+    const n = (await labState(page)).lines.length;
+    const svg = (await lab.locator('.camera-svg').boundingBox())!;
+    await page.mouse.move(svg.x + svg.width * 0.55, svg.y + svg.height * 0.2);
+    await page.mouse.down();
+    await page.mouse.move(svg.x + svg.width * 0.56, svg.y + svg.height * 0.45, { steps: 8 });
+    await page.mouse.up();
+    const drawn = (await labState(page)).lines;
+    expect(drawn).toHaveLength(n + 1);
+    expect(drawn[n]!.dir).toBe('y');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('shows a photo opened from disk, upright by its EXIF orientation, and keeps it out of the URL', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html?panel=camera');
+    // A 60 × 30 JPEG made by the browser, with an EXIF block saying "turn 90° clockwise" (6).
+    const jpeg = Buffer.from(
+      await page.evaluate(() => {
+        const c = document.createElement('canvas');
+        c.width = 60;
+        c.height = 30;
+        const g = c.getContext('2d')!;
+        g.fillStyle = '#c33';
+        g.fillRect(0, 0, 60, 30);
+        g.fillStyle = '#33c';
+        g.fillRect(0, 0, 20, 30);
+        return c.toDataURL('image/jpeg').split(',')[1]!;
+      }),
+      'base64',
+    );
+    const tiff = Buffer.from([
+      0x49,
+      0x49,
+      0x2a,
+      0x00,
+      0x08,
+      0x00,
+      0x00,
+      0x00, // II*, IFD at 8
+      0x01,
+      0x00, // one entry
+      0x12,
+      0x01,
+      0x03,
+      0x00,
+      0x01,
+      0x00,
+      0x00,
+      0x00,
+      0x06,
+      0x00,
+      0x00,
+      0x00, // Orientation = 6
+      0x00,
+      0x00,
+      0x00,
+      0x00, // no next IFD
+    ]);
+    const body = Buffer.concat([Buffer.from('Exif\0\0', 'binary'), tiff]);
+    const app1 = Buffer.concat([
+      Buffer.from([0xff, 0xe1, (body.length + 2) >> 8, (body.length + 2) & 255]),
+      body,
+    ]);
+    const file = Buffer.concat([jpeg.subarray(0, 2), app1, jpeg.subarray(2)]);
+    await page.locator('perspective-lab [data-camera-file]').setInputFiles({
+      name: 'kitchen.jpg',
+      mimeType: 'image/jpeg',
+      buffer: file,
+    });
+    const lab = page.locator('perspective-lab');
+    await expect.poll(() => lab.locator('image[data-photo="kitchen.jpg"]').count()).toBe(1);
+    const note = await lab.locator('[data-readout="camera-photo"]').innerText();
+    expect(note).toContain('30 × 60 pixels');
+    expect(note).toContain('EXIF');
+    // Half the photo's width is one unit: the frame is 1 × 2 units either side.
+    const href = await lab.locator('image[data-photo]').getAttribute('href');
+    expect(href).toMatch(/^blob:/);
+    expect((await camera(page)).halfWidth).toBe(1);
+    // Two directions drawn over the photo: the recovery works in half-widths.
+    await setLabState(page, {
+      lines: 'x:-0.8,0.1,0,0.2;x:-0.8,-0.5,0,-0.3;z:0.8,0.1,0.2,0.2;z:0.8,-0.5,0.2,-0.3',
+    });
+    const c = await camera(page);
+    expect(c.d).not.toBeNull();
+    expect(c.fov).toBeCloseTo((2 * Math.atan(1 / c.d!) * 180) / Math.PI, 9);
+    expect(await shown(page, 'd')).toContain('half-widths');
+    // The address follows the state once it is still.
+    await expect.poll(() => page.url()).toContain('lines=x:-0.8,0.1,0,0.2;');
+    expect(page.url()).not.toMatch(/blob|data:|kitchen|photo/);
+    await page.screenshot({ path: shot('camera-photo'), fullPage: true });
+    // Back to the group's picture: the photo is gone and its URL revoked.
+    await lab.locator('[data-camera="own-picture"]').click();
+    expect(await lab.locator('image[data-photo]').count()).toBe(0);
+    // d = 1 and fov 90: the group's picture is tan 45° = 1 unit either side.
+    expect((await camera(page)).halfWidth).toBeCloseTo(1, 12);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('reports malformed lines and a file that is not an image, with the state kept', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&lines=x:0,0,0,0;z:1,2,3,4&yaw=10',
+    );
+    const lab = page.locator('perspective-lab');
+    expect(await lab.locator('[part="status"], .status').first().innerText()).toMatch(
+      /lines: line 1 has two equal ends/,
+    );
+    const s = await labState(page);
+    expect(s.lines).toEqual([]);
+    expect(s.yaw).toBe(10);
+    // setState refuses and keeps what is drawn.
+    await lab.locator('[data-camera="trace-blue"]').click();
+    const drawn = (await labState(page)).lines;
+    const thrown = await page.evaluate(() => {
+      try {
+        (
+          document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+        ).setState({
+          lines: 'x:1,1,2',
+        });
+        return null;
+      } catch (e) {
+        return e instanceof RangeError ? e.message : String(e);
+      }
+    });
+    expect(thrown).toMatch(/^lines: line 1: expected four numbers/);
+    expect((await labState(page)).lines).toEqual(drawn);
+    // Too few vanishing points, said in words.
+    await setLabState(page, { lines: 'x:0,0,1,0;x:0,1,1,1;z:0,0,1,1;z:1,0,0,1' });
+    expect(await lab.locator('[data-readout="camera-problem"]').innerText()).toMatch(
+      /Too few vanishing points.*x’s lines are parallel/,
+    );
+    expect(await lab.locator('[data-camera="apply"]').isDisabled()).toBe(true);
+    // A text file is not an image.
+    await page.locator('perspective-lab [data-camera-file]').setInputFiles({
+      name: 'notes.txt',
+      mimeType: 'text/plain',
+      buffer: Buffer.from('hello'),
+    });
+    await expect
+      .poll(() => lab.locator('[part="status"], .status').first().innerText())
+      .toMatch(/notes\.txt is not an image/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('downloads the recovered camera as JSON, with three.js’s parameters', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&yaw=25&pitch=-15&d=1.3',
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-green"]').click();
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-camera="export"]').click(),
+    ]);
+    expect(download.suggestedFilename()).toBe('camera.json');
+    const json = JSON.parse(readFileSync((await download.path())!, 'utf8'));
+    expect(json.d).toBeCloseTo(1.3, 8);
+    expect(json.yaw).toBeCloseTo(25, 7);
+    expect(json.pitch).toBeCloseTo(-15, 7);
+    expect(json.units).toBe('picture units of Eq 1');
+    // The group's own picture at fov 90 is 1.3 · tan 45° = 1.3 units either side of its centre.
+    expect(json.horizontalFov).toBeCloseTo(90, 6);
+    // Its frame: 380 by 280 of the picture's 800 × 600 units, inside a 20-unit margin.
+    expect(json.threejs.aspect).toBeCloseTo(380 / 280, 9);
+    expect(json.threejs.fov).toBeCloseTo((2 * Math.atan(280 / 380) * 180) / Math.PI, 6);
+    expect(Math.hypot(...json.threejs.quaternion)).toBeCloseTo(1, 12);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
