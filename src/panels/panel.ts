@@ -101,3 +101,49 @@ export function whileVisible(panel: Panel, root: Element): Panel {
     },
   };
 }
+
+/** How long the state must be still before a panel's summary is spoken. */
+export const SUMMARY_QUIET_MS = 500;
+
+export interface LiveSummary {
+  /** A visually hidden, polite live region: the panel's one voice for screen readers. */
+  readonly element: HTMLElement;
+  /** Says `text` once the panel has been still for SUMMARY_QUIET_MS, if focus is in `within`. */
+  say(text: string): void;
+  destroy(): void;
+}
+
+/**
+ * A panel's spoken summary (WCAG 4.1.3): one polite region per panel, in words, written only
+ * after the state has been still for half a second and only while focus is inside the panel
+ * (so that a change made in one panel is spoken once, not by every panel of its group). Drags
+ * and pointer moves say nothing until they settle.
+ */
+export function liveSummary(within: () => Element | null): LiveSummary {
+  const element = h('p', { class: 'visually-hidden live-summary', 'aria-live': 'polite' });
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let pending: string | null = null;
+  const focusInside = (): boolean => {
+    const root = within();
+    if (!root) return false;
+    let active = (root.getRootNode() as Document | ShadowRoot).activeElement;
+    while (active?.shadowRoot?.activeElement) active = active.shadowRoot.activeElement;
+    return !!active && root.contains(active);
+  };
+  return {
+    element,
+    say(text) {
+      pending = text;
+      if (timer) clearTimeout(timer);
+      timer = setTimeout(() => {
+        timer = null;
+        if (pending !== null && pending !== element.textContent && focusInside())
+          element.textContent = pending;
+        pending = null;
+      }, SUMMARY_QUIET_MS);
+    },
+    destroy() {
+      if (timer) clearTimeout(timer);
+    },
+  };
+}

@@ -6,18 +6,15 @@
  * of the reference circle's five points.
  */
 import type { Vec2 } from '../../core';
-import { ellipseOfConic, conicThroughPoints } from '../../core';
 import type { CameraDerived, CameraLine, LabStore, SceneAxis } from '../../state';
-import { SCENE_AXES } from '../../state';
 import { textNumber } from '../../render/tex';
 import { h, svgEl } from '../panel';
+import { AXIS_COLOURS } from './axisColours';
+import { drawCircle, drawExtensions, drawPrincipal, drawVanishingPoints } from './cameraMarks';
 import type { CameraFrame } from './frame';
+import { createLoupe } from './loupe';
 
-export const AXIS_COLOURS: Readonly<Record<SceneAxis, string>> = {
-  x: '#d1432f',
-  y: '#2e9d4a',
-  z: '#2f6fd6',
-};
+export { AXIS_COLOURS } from './axisColours';
 const NEXT: Readonly<Record<SceneAxis, SceneAxis>> = { x: 'y', y: 'z', z: 'x' };
 
 /** What a click or drag on empty picture does. */
@@ -73,51 +70,20 @@ export function createLineEditor(
     handlesLayer,
   );
 
-  // The loupe: a magnified copy of what is under the handle being placed.
-  const loupe = svgEl('svg', { class: 'loupe', 'aria-hidden': 'true' });
-  const loupeContent = svgEl('g');
-  const crossH = svgEl('line', { class: 'loupe-cross' });
-  const crossV = svgEl('line', { class: 'loupe-cross' });
-  loupe.append(loupeContent, crossH, crossV);
-  const element = h('div', { class: 'picture-wrap camera-wrap' }, svg, loupe);
-  let loupeAt: { x: number; y: number } | null = null;
-  const LOUPE_SPAN = 60; // SVG units across the loupe: ×4 or so at the default size
-
-  const showLoupe = (x: number, y: number): void => {
-    loupeAt = { x, y };
-    loupeContent.replaceChildren(
-      pictureLayer.cloneNode(true),
-      extensions.cloneNode(true),
-      circleLayer.cloneNode(true),
-      linesLayer.cloneNode(true),
-    );
-    // A picture only: none of the originals' names or hooks.
-    for (const el of loupeContent.querySelectorAll(
-      '[data-line], [data-extension], [data-photo], title',
-    ))
-      if (el.tagName === 'title') el.remove();
-      else
-        for (const a of ['data-line', 'data-extension', 'data-photo', 'data-dir'])
-          el.removeAttribute(a);
-    const s = LOUPE_SPAN;
-    loupe.setAttribute('viewBox', `${x - s / 2} ${y - s / 2} ${s} ${s}`);
-    crossH.setAttribute('x1', String(x - s / 2));
-    crossH.setAttribute('x2', String(x + s / 2));
-    crossH.setAttribute('y1', String(y));
-    crossH.setAttribute('y2', String(y));
-    crossV.setAttribute('x1', String(x));
-    crossV.setAttribute('x2', String(x));
-    crossV.setAttribute('y1', String(y - s / 2));
-    crossV.setAttribute('y2', String(y + s / 2));
-    // On the side away from the point.
-    element.classList.toggle('loupe-left', frame ? x > frame.width / 2 : false);
-    element.classList.add('loupe-on');
-  };
-  const hideLoupe = (): void => {
-    loupeAt = null;
-    element.classList.remove('loupe-on');
-    loupeContent.replaceChildren();
-  };
+  const element = h('div', { class: 'picture-wrap camera-wrap' }, svg);
+  const loupe = createLoupe(element, () => [pictureLayer, extensions, circleLayer, linesLayer]);
+  // Handles, labels and strokes keep their size on screen however wide the picture is drawn:
+  // --unit is SVG units per CSS pixel.
+  const resize =
+    typeof ResizeObserver === 'undefined'
+      ? null
+      : new ResizeObserver(() => {
+          const w = svg.getBoundingClientRect().width;
+          if (frame && w > 0) svg.style.setProperty('--unit', String(frame.width / w));
+        });
+  resize?.observe(svg);
+  const showLoupe = (x: number, y: number): void => loupe.show(x, y, frame);
+  const hideLoupe = (): void => loupe.hide();
 
   const setLines = (lines: readonly CameraLine[]): boolean => {
     try {
@@ -309,35 +275,16 @@ export function createLineEditor(
       frame = f;
       camera = cam;
       svg.setAttribute('viewBox', `0 0 ${f.width} ${f.height}`);
+      const w = svg.getBoundingClientRect().width;
+      if (w > 0) svg.style.setProperty('--unit', String(f.width / w));
       frameRect.setAttribute('x', String(f.X(-f.halfWidth)));
       frameRect.setAttribute('y', String(f.Y(f.halfHeight)));
       frameRect.setAttribute('width', String(2 * f.k * f.halfWidth));
       frameRect.setAttribute('height', String(2 * f.k * f.halfHeight));
       const keep = focusedHandle();
       const lines = store.state.lines;
-      const far = 3 * Math.max(f.width, f.height);
-      const clampX = (x: number) => Math.max(-far, Math.min(far, x));
-      const clampY = clampX;
 
-      extensions.replaceChildren();
-      for (const [i, line] of lines.entries()) {
-        const vp = cam.vanishingPoints[line.dir];
-        if (!vp) continue;
-        // From the end nearer the vanishing point, on to it.
-        const dFrom = Math.hypot(line.from[0] - vp[0], line.from[1] - vp[1]);
-        const dTo = Math.hypot(line.to[0] - vp[0], line.to[1] - vp[1]);
-        const near = dFrom < dTo ? line.from : line.to;
-        extensions.append(
-          svgEl('line', {
-            x1: f.X(near[0]),
-            y1: f.Y(near[1]),
-            x2: clampX(f.X(vp[0])),
-            y2: clampY(f.Y(vp[1])),
-            stroke: AXIS_COLOURS[line.dir],
-            'data-extension': i,
-          }),
-        );
-      }
+      drawExtensions(extensions, f, cam, lines);
 
       linesLayer.replaceChildren();
       handlesLayer.replaceChildren();
@@ -369,7 +316,7 @@ export function createLineEditor(
           const c = svgEl('circle', {
             cx: f.X(p[0]),
             cy: f.Y(p[1]),
-            r: 7,
+            r: 9,
             class: 'cam-handle',
             stroke: colour,
             tabindex: 0,
@@ -382,101 +329,15 @@ export function createLineEditor(
         }
       });
 
-      vpLayer.replaceChildren();
-      for (const a of SCENE_AXES) {
-        const vp = cam.vanishingPoints[a];
-        if (!vp) continue;
-        const x = f.X(vp[0]);
-        const y = f.Y(vp[1]);
-        const inside = x >= 0 && x <= f.width && y >= 0 && y <= f.height;
-        const g = svgEl('g', { class: 'vp', 'data-camera-vp': a });
-        const label = `${a}: (${textNumber(vp[0], 3)}, ${textNumber(vp[1], 3)})`;
-        if (inside) {
-          g.append(svgEl('circle', { cx: x, cy: y, r: 5, fill: AXIS_COLOURS[a] }));
-          const t = svgEl('text', { x: x + 8, y: y - 8 });
-          t.textContent = label;
-          g.append(t);
-        } else {
-          // Off the frame: an arrow at the frame's edge, pointing at it.
-          const cx = f.width / 2;
-          const cy = f.height / 2;
-          const s = Math.min(
-            (f.width / 2 - 14) / Math.max(1e-9, Math.abs(x - cx)),
-            (f.height / 2 - 14) / Math.max(1e-9, Math.abs(y - cy)),
-          );
-          const ex = cx + (x - cx) * s;
-          const ey = cy + (y - cy) * s;
-          const ang = (Math.atan2(y - cy, x - cx) * 180) / Math.PI;
-          g.append(
-            svgEl('path', {
-              d: 'M 0 0 L -14 -7 L -14 7 Z',
-              fill: AXIS_COLOURS[a],
-              transform: `translate(${ex.toFixed(1)} ${ey.toFixed(1)}) rotate(${ang.toFixed(1)})`,
-            }),
-          );
-          const t = svgEl('text', {
-            x: Math.min(f.width - 150, Math.max(6, ex - 40)),
-            y: Math.min(f.height - 24, Math.max(18, ey + (ey > cy ? -14 : 22))),
-          });
-          t.textContent = `${label} →`;
-          g.append(t);
-        }
-        vpLayer.append(g);
-      }
-
-      principalLayer.replaceChildren();
-      const p = cam.principal;
-      const px = f.X(p[0]);
-      const py = f.Y(p[1]);
-      const computed = SCENE_AXES.every((a) => cam.vanishingPoints[a]);
-      const mark = svgEl('g', {
-        class: computed ? 'cam-principal computed' : 'cam-principal',
-        ...(computed
-          ? {}
-          : {
-              'data-principal': '',
-              tabindex: 0,
-              role: 'button',
-              'aria-roledescription': 'principal point',
-              'aria-label': `principal point at u ${textNumber(p[0], 3)}, v ${textNumber(p[1], 3)}. Arrow keys move it.`,
-            }),
-      });
-      mark.append(
-        svgEl('circle', { cx: px, cy: py, r: 9, class: 'hit' }),
-        svgEl('path', { d: `M${px - 8},${py}H${px + 8}M${px},${py - 8}V${py + 8}` }),
-      );
-      principalLayer.append(mark);
-
-      circleLayer.replaceChildren();
-      const c = store.state.circle;
-      for (let i = 0; i + 1 < c.length; i += 2)
-        circleLayer.append(
-          svgEl('circle', { cx: f.X(c[i]!), cy: f.Y(c[i + 1]!), r: 4, class: 'circle-point' }),
-        );
-      if (c.length === 10) {
-        try {
-          const pts: Vec2[] = [0, 1, 2, 3, 4].map((k) => [c[2 * k]!, c[2 * k + 1]!]);
-          const e = ellipseOfConic(conicThroughPoints(pts)).ellipse;
-          if (e)
-            circleLayer.append(
-              svgEl('ellipse', {
-                cx: f.X(e.centre[0]),
-                cy: f.Y(e.centre[1]),
-                rx: e.semiAxes[0] * f.k,
-                ry: e.semiAxes[1] * f.k,
-                transform: `rotate(${((-e.angle * 180) / Math.PI).toFixed(3)} ${f.X(e.centre[0])} ${f.Y(e.centre[1])})`,
-                class: 'circle-fit',
-              }),
-            );
-        } catch {
-          // derived.camera.circle says why in words.
-        }
-      }
+      drawVanishingPoints(vpLayer, f, cam);
+      drawPrincipal(principalLayer, f, cam);
+      drawCircle(circleLayer, f, store.state.circle);
       if (keep)
         (handlesLayer.querySelector(`[data-handle="${keep}"]`) as SVGElement | null)?.focus();
-      if (loupeAt) showLoupe(loupeAt.x, loupeAt.y);
+      loupe.refresh(f);
     },
     destroy() {
+      resize?.disconnect();
       element.remove();
     },
   };
