@@ -68,15 +68,41 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
     if (!document.fullscreenElement && document.body.classList.contains('present'))
       togglePresent(false);
   });
+  // The one single-letter shortcut (P) can be turned off (WCAG 2.1.4); the choice is kept.
+  const letters = bar.querySelector<HTMLInputElement>('[data-tour="letters"]');
+  const LETTERS_KEY = 'perspective-lab:letter-shortcuts';
+  try {
+    if (letters && localStorage.getItem(LETTERS_KEY) === 'off') letters.checked = false;
+  } catch {
+    // Storage may be unavailable (a private window, a sandboxed frame): the default stays.
+  }
+  letters?.addEventListener('change', () => {
+    try {
+      localStorage.setItem(LETTERS_KEY, letters.checked ? 'on' : 'off');
+    } catch {
+      // As above.
+    }
+  });
   document.addEventListener('keydown', (e) => {
-    // Keys typed into a field, or used by a focused 3-D view, are not the tour's.
-    const inside = e.composedPath()[0] as HTMLElement | undefined;
-    if (
-      inside &&
-      (/^(INPUT|SELECT|TEXTAREA|CANVAS)$/.test(inside.tagName) || inside.isContentEditable)
-    )
-      return;
+    // Keys meant for something focused are not the tour's: a field, a button (Space and Enter
+    // press it), a link, a 3-D view or any other control that takes keys.
+    if (e.defaultPrevented) return;
+    const owner = e
+      .composedPath()
+      .find(
+        (n): n is Element =>
+          n instanceof Element &&
+          (n.matches(
+            'input, select, textarea, button, a[href], summary, canvas, [role="application"], [role="slider"], [role="button"], [tabindex]:not([tabindex="-1"])',
+          ) ||
+            (n instanceof HTMLElement && n.isContentEditable)),
+      );
+    // Escape always leaves presentation; the tour bar's own buttons let ← → step the tour.
+    const leaving = e.key === 'Escape' && document.body.classList.contains('present');
+    const ownBar = owner && bar.contains(owner) && e.key !== ' ' && e.key !== 'Enter';
+    if (owner && !leaving && !ownBar) return;
     if (e.altKey || e.ctrlKey || e.metaKey) return;
+    if ((e.key === 'p' || e.key === 'P') && letters && !letters.checked) return;
     if (e.key === 'ArrowRight' || e.key === 'PageDown') go(index + 1);
     else if (e.key === 'ArrowLeft' || e.key === 'PageUp') go(index - 1);
     else if (e.key === ' ' && index >= 0) play();

@@ -32,7 +32,13 @@ const inFrame = window.parent !== window;
 const tourBar = document.getElementById('tour');
 if (tourBar && panelName === 'lab' && !inFrame) setUpClassroom(el, tourBar);
 else tourBar?.remove();
-if (panelName !== 'lab') document.body.classList.add('single');
+if (panelName !== 'lab') {
+  document.body.classList.add('single');
+  const heading = document.querySelector('header.site h1');
+  const title = `Perspective Lab: the ${panelName} panel`;
+  if (heading) heading.textContent = title;
+  document.title = title;
+}
 
 function writeUrl(state: LabState): void {
   const query = queryFromState(state, panelName);

@@ -54,7 +54,16 @@ export function numberField(o: NumberFieldOptions): Control {
     name: o.name,
     'data-field': o.name,
   });
-  const message = h('span', { class: 'field-message', role: 'alert', 'data-message-for': o.name });
+  const message = h('span', {
+    class: 'field-message',
+    role: 'alert',
+    id: `${id}-message`,
+    'data-message-for': o.name,
+  });
+  input.setAttribute('aria-describedby', message.id);
+  /** The unit as a screen reader should say it. */
+  const unitWords = o.unit === '°' ? 'degrees' : (o.unit ?? '');
+  const valueText = (v: number): string => `${format(v)}${unitWords ? ` ${unitWords}` : ''}`;
   const show = (m: string | null): void => {
     message.textContent = m ?? '';
     input.setAttribute('aria-invalid', m ? 'true' : 'false');
@@ -69,9 +78,13 @@ export function numberField(o: NumberFieldOptions): Control {
       max: String(o.slider.max),
       step: String(o.slider.step),
       'aria-label': o.label,
+      'aria-describedby': `${id}-message`,
       'data-slider': o.name,
     });
-    slider.addEventListener('input', () => attempt(() => o.set(Number(slider!.value)), show));
+    slider.addEventListener('input', () => {
+      attempt(() => o.set(Number(slider!.value)), show);
+      slider!.setAttribute('aria-valuetext', valueText(o.get()));
+    });
     parts.push(slider);
   }
   parts.push(input);
@@ -94,6 +107,7 @@ export function numberField(o: NumberFieldOptions): Control {
     element: row,
     update() {
       const v = o.get();
+      slider?.setAttribute('aria-valuetext', valueText(v));
       if (slider && document.activeElement !== slider) slider.value = String(v);
       if (!isFocused(input)) {
         input.value = format(v);

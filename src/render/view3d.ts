@@ -9,11 +9,20 @@ import { getSharedRenderer, webglFailure } from './sharedRenderer';
 import { counters } from './counters';
 
 export interface View3DOptions {
+  /** What the view shows, in words: its accessible name. */
   readonly label: string;
+  /**
+   * What the view's keys do. A view with keys is a tab stop with role `application` (so that a
+   * screen reader in browse mode lets its keys through) and this help linked to it by
+   * `aria-describedby`; a view without keys is a picture (role `img`) and no tab stop.
+   */
+  readonly keys?: string;
   readonly cameraPosition?: readonly [number, number, number];
   readonly fov?: number;
   readonly background?: string;
 }
+
+let viewIds = 0;
 
 export class View3D {
   readonly element: HTMLDivElement;
@@ -32,6 +41,7 @@ export class View3D {
   #wheel: (e: WheelEvent) => void;
   #stopRestore: (() => void) | null = null;
   #message: HTMLElement;
+  #now: HTMLElement;
   draws = 0;
 
   constructor(options: View3DOptions) {
@@ -39,12 +49,29 @@ export class View3D {
     this.element = document.createElement('div');
     this.element.className = 'view3d';
     this.canvas = document.createElement('canvas');
-    this.canvas.tabIndex = 0;
-    this.canvas.setAttribute('role', 'img');
     this.canvas.setAttribute('aria-label', options.label);
     this.#message = document.createElement('p');
     this.#message.className = 'view-message';
-    this.element.append(this.canvas, this.#message);
+    // What the view now shows, in words (see `describe`), and, for a view with keys, its keys.
+    this.#now = document.createElement('p');
+    this.#now.className = 'visually-hidden';
+    this.#now.id = `view-now-${++viewIds}`;
+    const described = [this.#now.id];
+    this.element.append(this.canvas, this.#message, this.#now);
+    if (options.keys) {
+      this.canvas.tabIndex = 0;
+      this.canvas.setAttribute('role', 'application');
+      this.canvas.setAttribute('aria-roledescription', '3-D view');
+      const keys = document.createElement('p');
+      keys.className = 'visually-hidden';
+      keys.id = `view-keys-${viewIds}`;
+      keys.textContent = options.keys;
+      this.element.append(keys);
+      described.push(keys.id);
+    } else {
+      this.canvas.setAttribute('role', 'img');
+    }
+    this.canvas.setAttribute('aria-describedby', described.join(' '));
 
     this.camera = new PerspectiveCamera(options.fov ?? 40, 1, 0.05, 100);
     const [x, y, z] = options.cameraPosition ?? [2.7, 2.0, 4.0];
@@ -98,6 +125,11 @@ export class View3D {
       this.#stopRestore = shared.onRestore(() => this.requestDraw());
     }
     return shared;
+  }
+
+  /** Says what the view now shows (its description, read with its name); call when a change settles. */
+  describe(text: string): void {
+    if (this.#now.textContent !== text) this.#now.textContent = text;
   }
 
   /** Schedules one draw on the next animation frame. */

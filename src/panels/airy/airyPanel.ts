@@ -12,7 +12,8 @@ import { renderMath } from '../../render/katex';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h } from '../panel';
+import { changeGate, h, liveSummary } from '../panel';
+import { degrees, spoken } from '../words';
 import { TABLE2, likePrinted } from './table2';
 import { drawTissot } from './tissot';
 
@@ -104,15 +105,16 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     report,
   });
 
-  const integral = h('div', {
-    class: 'math',
-    'data-readout': 'misrepresentation',
-    'aria-live': 'polite',
-  });
+  const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
   const rows = h('tbody');
   const table = h(
     'table',
     { class: 'table2', 'data-readout': 'table2' },
+    h(
+      'caption',
+      { class: 'visually-hidden' },
+      'Table 2: the misrepresentation for each of the article’s perturbations, as printed and as computed now',
+    ),
     h(
       'thead',
       {},
@@ -180,9 +182,11 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
   const tissotLinear = h('div', { class: 'tissot', 'data-readout': 'tissot-linear' });
   const tissotAiry = h('div', { class: 'tissot', 'data-readout': 'tissot-airy' });
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel airy-panel' },
+    summary.element,
     h('header', { class: 'panel-head' }, h('h2', {}, 'Airy’s balance of errors (§4)')),
     h(
       'p',
@@ -425,8 +429,12 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
 
       drawTissot(tissotLinear, 'linear', s);
       drawTissot(tissotAiry, 'airy', s);
+      summary.say(
+        `Balance radius ${degrees(s.balance)}, edge of the map ${degrees(s.thetaMax)}${s.perturb[0] ? `, perturbation ${spoken(s.perturb[0], 3)} with n ${s.perturb[1]}` : ''}: misrepresentation ${value.toPrecision(4)}.`,
+      );
     },
     destroy() {
+      summary.destroy();
       root.remove();
     },
   };

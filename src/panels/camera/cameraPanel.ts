@@ -11,7 +11,8 @@ import { SCENE_AXES, ownHalfWidth } from '../../state';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, segmented } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h, svgEl } from '../panel';
+import { changeGate, h, liveSummary, svgEl } from '../panel';
+import { degrees, spoken } from '../words';
 import { cameraJson } from './cameraJson';
 import type { CameraFrame } from './frame';
 import { ownFrame, photoFrame } from './frame';
@@ -186,9 +187,11 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
   const readouts = createCameraReadouts();
   const { dirTable, lineList, viewerList, eq4, problem, circleNote } = readouts;
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel camera-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -323,6 +326,11 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     editor.update(f, c);
     readouts.show(c, st().lines, photo !== null);
     showState(c);
+    summary.say(
+      c.d === null || c.yaw === null || c.pitch === null || c.roll === null
+        ? (c.problem ?? '')
+        : `${st().lines.length} lines give d ${spoken(c.d, 3)}, yaw ${degrees(c.yaw)}, pitch ${degrees(c.pitch)}, roll ${degrees(c.roll)}.`,
+    );
     toolControl.update();
     principalFields.forEach((p) => p.update());
   };
@@ -343,6 +351,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     },
     destroy() {
       destroyed = true;
+      summary.destroy();
       closePhoto(photo);
       store.setCameraHalfWidth(null);
       editor.destroy();

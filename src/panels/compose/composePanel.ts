@@ -21,7 +21,8 @@ import { texDegrees, texNumber, texTuple } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { attempt, numberField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h } from '../panel';
+import { changeGate, h, liveSummary } from '../panel';
+import { degrees, triple } from '../words';
 
 const DEG = Math.PI / 180;
 
@@ -43,7 +44,29 @@ export function composition(pTurn: Triple, qTurn: Triple) {
 export function createComposePanel({ store, container, report }: PanelContext): Panel {
   const view = new View3D({
     label: 'The unit sphere with the poles P, Q, R, S and the triangle PQR',
+    keys: 'Arrow keys move the pole P over the sphere: up and down change its polar angle, left and right its azimuth, by 5 degrees. Alt + arrow keys move Q the same way. Shift + arrow keys orbit the view.',
     cameraPosition: [2.2, 1.9, 3.3],
+  });
+  /** The pole moved last, from the keyboard: said first in the summary. */
+  let lastPole: 'p' | 'q' | null = null;
+  view.canvas.addEventListener('keydown', (e) => {
+    const d = (
+      { ArrowLeft: [0, -5], ArrowRight: [0, 5], ArrowUp: [-5, 0], ArrowDown: [5, 0] } as Record<
+        string,
+        [number, number]
+      >
+    )[e.key];
+    if (!d) return;
+    e.preventDefault();
+    if (e.shiftKey) {
+      view.orbit((-d[1] * Math.PI) / 180, (d[0] * Math.PI) / 180);
+      return;
+    }
+    const key = e.altKey ? 'q' : 'p';
+    lastPole = key;
+    const [theta, phi, angle] = store.state[key];
+    const t = Math.max(0, Math.min(180, theta + d[0]));
+    attempt(() => store.setState({ [key]: [t, phi + d[1], angle] }), report);
   });
   const scene = createComposeScene(view);
   const digits = 4;
@@ -82,9 +105,11 @@ export function createComposePanel({ store, container, report }: PanelContext): 
   const preset = h('button', { type: 'button', 'data-action': 'app2' }, 'Appendix 2’s example');
   preset.addEventListener('click', () => attempt(() => store.setState({ preset: 'app2' }), report));
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel compose-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -162,6 +187,14 @@ export function createComposePanel({ store, container, report }: PanelContext): 
       fields.forEach((f) => f.update());
       const c = composition(store.state.p, store.state.q);
       scene.update({ p: c.p, q: c.q, r: c.r, s: c.s });
+      const pole = (k: 'p' | 'q') => {
+        const [theta, phi, angle] = store.state[k];
+        return `${k.toUpperCase()} at polar ${degrees(theta)}, azimuth ${degrees(phi)}, turn ${degrees(angle)}`;
+      };
+      const together = `together one turn of ${degrees((c.gamma * 180) / Math.PI)} about R, ${triple(c.r)}`;
+      view.describe(`${pole('p')}; ${pole('q')}; ${together}`);
+      const first = lastPole ? pole(lastPole) : `${pole('p')}; ${pole('q')}`;
+      summary.say(`${first}. ${together.charAt(0).toUpperCase()}${together.slice(1)}.`);
       view.requestDraw();
       const n = (x: number) => texNumber(x, digits);
       const v = (x: Vec3) => texTuple(x, digits);
@@ -227,6 +260,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
       );
     },
     destroy() {
+      summary.destroy();
       scene.dispose();
       view.destroy();
       root.remove();

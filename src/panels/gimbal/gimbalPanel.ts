@@ -16,7 +16,8 @@ import { texNumber, textNumber } from '../../render/tex';
 import { renderMath } from '../../render/katex';
 import { attempt, numberField, orderAndFrame } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { h, liveSummary } from '../panel';
+import { degrees, spoken } from '../words';
 import { eulerLabel } from '../rotation/rotationPanel';
 import { createInterpolationRace } from './interpolationRace';
 
@@ -28,9 +29,12 @@ const reducedMotion = (): boolean =>
 export function createGimbalPanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
   const view = new View3D({
-    label: 'A gimbal: three nested rings with the t inside. Drag a ring to turn it.',
+    label: 'A gimbal: three nested rings with the t inside',
+    keys: 'Keys 1, 2 and 3 turn ring 1, 2 or 3 by 5 degrees; with Shift, back by 5 degrees. Arrow keys orbit the view.',
     cameraPosition: [4.2, 3.0, 5.6],
   });
+  /** The ring moved last (by a key or a drag), said first in the summary. */
+  let lastRing: number | null = null;
   let gimbal: GimbalScene | null = null;
   let built = '';
   const rebuild = (): void => {
@@ -134,6 +138,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       delta -= 2 * Math.PI * Math.round(delta / (2 * Math.PI));
       drag.last = a;
       const angles = [...st().angles];
+      lastRing = drag.rotation;
       angles[drag.rotation] = angles[drag.rotation]! + delta / DEG;
       attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
     },
@@ -147,10 +152,13 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       '@': [1, -1],
       '#': [2, -1],
     };
-    const m = map[e.key];
+    // By the key's place too, so that Shift + 1 means −5° on any keyboard layout.
+    const digit = /^(?:Digit|Numpad)([123])$/.exec(e.code)?.[1];
+    const m = digit ? ([Number(digit) - 1, e.shiftKey ? -1 : 1] as [number, number]) : map[e.key];
     if (m) {
       e.preventDefault();
       const angles = [...st().angles];
+      lastRing = m[0];
       angles[m[0]] = angles[m[0]]! + 5 * m[1];
       attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
     } else if (e.key.startsWith('Arrow')) {
@@ -181,7 +189,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
 
   const meterBar = h('div', { class: 'meter-fill' });
   const meterValue = h('output', { 'data-readout': 'lock-measure' });
-  const lockMath = h('div', { class: 'math', 'data-readout': 'lock-math', 'aria-live': 'polite' });
+  const lockMath = h('div', { class: 'math', 'data-readout': 'lock-math' });
   const meter = h(
     'div',
     {
@@ -196,7 +204,6 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
   );
   const lockText = h('p', {
     class: 'lock-text',
-    'aria-live': 'polite',
     'data-readout': 'lock-text',
   });
 
@@ -244,9 +251,11 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
 
   const race = createInterpolationRace(store);
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel gimbal-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -320,10 +329,20 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         lockText.textContent = 'The three ring axes are independent: any small turn is reachable.';
         lockText.classList.remove('locked');
       }
+      const ring = (k: number) =>
+        `ring ${k + 1}, about ${s.order[k]!.toLowerCase()}, ${degrees(s.angles[k]!)}`;
+      const rings = [0, 1, 2].map(ring).join('; ');
+      const lock = `lock measure ${spoken(measure, 2)}${measure < 0.03 ? ': gimbal lock, one direction of turn is lost' : ''}`;
+      view.describe(`${rings}; ${lock}`);
+      const first = lastRing === null ? rings : ring(lastRing);
+      summary.say(
+        `${first.charAt(0).toUpperCase()}${first.slice(1)}. ${lock.charAt(0).toUpperCase()}${lock.slice(1)}.`,
+      );
       view.requestDraw();
       race.draw();
     },
     destroy() {
+      summary.destroy();
       cancelAnimationFrame(animation);
       stopDrag();
       gimbal?.dispose();

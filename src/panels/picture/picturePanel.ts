@@ -10,7 +10,8 @@ import { worldOf } from '../../state';
 import { timingEnd, timingStart } from '../../render/timing';
 import { attempt, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h } from '../panel';
+import { changeGate, h, liveSummary } from '../panel';
+import { degrees, viewerWords } from '../words';
 import { createCircles } from './circles';
 import { createHoverReadout } from './hoverReadout';
 import { createSolidViews } from './solidViews';
@@ -193,9 +194,11 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     'Looking up by θ from an eye lowered by h turns the scene by y → (y + h)cos θ − z sin θ, z → (y + h)sin θ + z cos θ. The signs of the z terms in the printed Eq 5 are the other way round; its own worked example and the vanishing point (0, √3) need these (note 1). Table 1’s first corner is at z = 4, not −4 (note 2).',
   );
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel picture-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -309,8 +312,12 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       highlight();
       hover.draw();
       solid.draw();
+      summary.say(
+        `${s.projection === 'linear' ? 'Linear perspective' : 'Airy’s projection'} of the ${s.scene === 't' ? 't' : s.scene}, field of view ${degrees(s.fov)}; ${viewerWords(s)}.`,
+      );
     },
     destroy() {
+      summary.destroy();
       stopHover();
       hover.destroy();
       solid.destroy();

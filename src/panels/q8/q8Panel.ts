@@ -14,7 +14,8 @@ import { textNumber } from '../../render/tex';
 import { numberField } from '../controls';
 import type { Control } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h } from '../panel';
+import { changeGate, h, liveSummary } from '../panel';
+import { rotationWords } from '../words';
 import { createRotationView } from '../rotation/rotationView';
 import { article, createCayleyTable, unit } from './cayleyTable';
 import { generalTex, productTex, relationsTex, texComplexMatrix } from './groupTex';
@@ -99,9 +100,11 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
   const section = (title: string, ...children: (Node | string)[]) =>
     h('section', { class: 'readout' }, h('h3', {}, title), ...children);
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel q8-panel' },
+    summary.element,
     h('header', { class: 'panel-head' }, h('h2', {}, 'The quaternion group (Appendix 3)')),
     h(
       'p',
@@ -161,6 +164,9 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
       facts.textContent = `${unit(s.element)} = ${article(s.element)}: order ${d.order}, inverse ${unit(d.inverse)} = ${article(d.inverse)}, permutation ${d.permutation}.`;
       diagram.show(q8Permutation(s.element), `${unit(s.element)} (${article(s.element)})`);
       const r = d.rotation;
+      const words = `${unit(s.element)} times ${unit(s.times)} is ${unit(d.product)}; ${unit(s.element)} has order ${d.order}`;
+      view.view.describe(rotationWords(store.derived));
+      summary.say(`${words.replace(/−/g, 'minus ')}.`);
       turn.textContent =
         s.element === '1' || s.element === '-1'
           ? `${unit(s.element)} turns the t by ${textNumber(r.angle, 0)}°: not at all.`
@@ -173,6 +179,7 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
       renderMath(algebra, g.algebra, { display: true });
     },
     destroy() {
+      summary.destroy();
       view.destroy();
       root.remove();
     },

@@ -33,7 +33,7 @@ function block(
   title: string,
   note?: string,
 ): { el: HTMLElement; math: HTMLElement; say: (text: string) => void } {
-  const math = h('div', { class: 'math', 'data-readout': name, 'aria-live': 'polite' });
+  const math = h('div', { class: 'math', 'data-readout': name });
   const words = h('p', { class: 'readout-text', 'data-readout-text': name });
   const el = h('section', { class: 'readout' }, h('h3', {}, title), math, words);
   if (note) el.append(h('p', { class: 'erratum' }, note));

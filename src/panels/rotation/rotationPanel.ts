@@ -8,7 +8,8 @@ import { PRESETS } from '../../state';
 import type { Control } from '../controls';
 import { numberField, segmented, orderAndFrame, attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h } from '../panel';
+import { h, liveSummary } from '../panel';
+import { rotationWords } from '../words';
 import { createReadouts } from './readouts';
 import { createRotationView } from './rotationView';
 import { createFigures } from './figures';
@@ -155,9 +156,11 @@ export function createRotationPanel({ store, container, report }: PanelContext):
     ...quatFields,
   ];
 
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel rotation-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -188,10 +191,14 @@ export function createRotationPanel({ store, container, report }: PanelContext):
         box.classList.toggle('editing', box.dataset.rep === s.mode);
       quatNorm.textContent = Math.hypot(...s.quat).toFixed(digits);
       readouts.update(s, store.derived, digits);
+      const words = rotationWords(store.derived);
+      view3d.view.describe(words);
+      summary.say(words.charAt(0).toUpperCase() + words.slice(1));
       view3d.update();
       figures.update();
     },
     destroy() {
+      summary.destroy();
       figures.destroy();
       view3d.destroy();
       root.remove();

@@ -32,7 +32,8 @@ export function createRotationView(
   report: (m: string | null) => void,
 ): RotationView {
   const view = new View3D({
-    label: 'The t in 3-D: drag it to turn it, drag around it to orbit the view',
+    label: 'The t in 3-D, turned by the rotation',
+    keys: 'Arrow keys turn the t about the screen’s axes; Alt + arrow keys move the rotation axis over the sphere; Shift + arrow keys orbit the view; + and − zoom.',
   });
   const scene = createRotationScene(view);
   view.beforeDraw = () => {
@@ -156,7 +157,18 @@ export function createRotationView(
       ArrowDown: [0, -1],
     };
     const d = dirs[e.key];
-    if (d) {
+    if (d && e.altKey) {
+      // The axis handle, from the keyboard: the axis turns over the sphere, the angle stays.
+      e.preventDefault();
+      const screenAxis = d[0] !== 0 ? new Vector3(0, 1, 0) : new Vector3(-1, 0, 0);
+      const worldAxis = screenAxis.applyQuaternion(view.camera.quaternion).normalize();
+      const { axis, angle } = store.derived.axisAngle;
+      const a = new Vector3(...axis)
+        .normalize()
+        .applyQuaternion(new Quaternion().setFromAxisAngle(worldAxis, (d[0] || d[1]) * KEY_STEP));
+      const keep = store.state.mode === 'axis' ? store.state.angle : angle;
+      attempt(() => store.setState({ axis: [a.x, a.y, a.z], angle: keep }), report);
+    } else if (d) {
       e.preventDefault();
       if (e.shiftKey) {
         view.orbit(-d[0] * KEY_STEP, -d[1] * KEY_STEP);
@@ -181,7 +193,7 @@ export function createRotationView(
   const help = h(
     'p',
     { class: 'hint view-help' },
-    'Drag the t to turn it; drag the green handle to move the rotation axis over the sphere; drag around to orbit. Keys: arrows turn the t, Shift + arrows orbit, + / − zoom. ',
+    'Drag the t to turn it; drag the green handle to move the rotation axis over the sphere; drag around to orbit. Keys: arrows turn the t, Alt + arrows move the axis, Shift + arrows orbit, + / − zoom. ',
     h('label', {}, sphereToggle, ' unit sphere (Fig 14)'),
   );
   const element = h('div', { class: 'rotation-view' }, view.element, help);

@@ -16,7 +16,8 @@ import { View3D } from '../../render/view3d';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { changeGate, h } from '../panel';
+import { changeGate, h, liveSummary } from '../panel';
+import { viewerWords } from '../words';
 import { renderMath } from '../../render/katex';
 import { texNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/svg';
@@ -26,8 +27,8 @@ const DEG = Math.PI / 180;
 export function createScenePanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
   const view = new View3D({
-    label:
-      'The scene from outside: the eye, the picture plane and the world. Drag the handles to move the viewer.',
+    label: 'The scene from outside: the eye, the picture plane and the world',
+    keys: 'Move the eye: W and S forward and back, A and D left and right, R and F up and down (Shift: 1 metre, else a quarter). Aim: arrow keys turn the view 5 degrees. The pane: [ and ] move the picture plane nearer or farther.',
     cameraPosition: [11, 9, 6],
     fov: 45,
   });
@@ -187,14 +188,12 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   });
 
   const readout = h('p', { class: 'hint', 'data-readout': 'viewer' });
-  const viewerMath = h('div', {
-    class: 'math',
-    'data-readout': 'viewer-math',
-    'aria-live': 'polite',
-  });
+  const viewerMath = h('div', { class: 'math', 'data-readout': 'viewer-math' });
+  const summary = liveSummary(() => root);
   const root = h(
     'div',
     { class: 'panel scene-panel' },
+    summary.element,
     h(
       'header',
       { class: 'panel-head' },
@@ -249,9 +248,13 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
         ],
         { display: true },
       );
+      const words = viewerWords(s);
+      view.describe(words);
+      summary.say(`${words.charAt(0).toUpperCase()}${words.slice(1)}.`);
       view.requestDraw();
     },
     destroy() {
+      summary.destroy();
       stopHover();
       hotMarker.geometry.dispose();
       (hotMarker.material as MeshBasicMaterial).dispose();
