@@ -34,16 +34,16 @@ export const TOUR: readonly TourStep[] = [
   {
     id: 'W3',
     title: 'Three-point perspective (Fig 7, Eq 5)',
-    text: 'Lower the eye by 3 m and look up 30°: the corner (1.866, −1, 4.5) moves to (1.866, −0.518, 4.90) and is drawn at (0.381, −0.106). The verticals now vanish too, at (0, √3).',
+    text: 'Lower the eye by 3 m and look up 30°: Table 1 now shows Eq 5 for each corner — (1.866, −1, 4.5) turns to (1.866, −0.518, 4.90) and is drawn at (0.381, −0.106). The verticals now vanish too, at (0, √3).',
     state: { preset: 'fig7' },
-    target: '.picture-panel .picture-svg',
+    target: '.picture-panel [data-readout="table1"]',
   },
   {
     id: 'W4',
     title: 'The three boxes of Fig 6, from outside',
     text: 'The green box faces us (one vanishing point), the blue and red boxes are turned 30° (two). The red strings are Dürer’s: from each corner of Table 1 to the eye, through the pane.',
     state: { preset: 'table1' },
-    target: '.scene-panel .view3d',
+    target: '.scene-panel [data-readout="boxes"]',
   },
   {
     id: 'W5',
@@ -102,9 +102,9 @@ export const TOUR: readonly TourStep[] = [
   {
     id: 'W11',
     title: 'Eq 21b rotates a vector',
-    text: 'The quaternion of Rx90 takes the face normal (0, 0, 1) to (0, −1, 0); that of Rz90 takes it on to (1, 0, 0). The readout applies Eq 21b to the current rotation.',
+    text: 'The quaternion of Rx90 takes the face normal (0, 0, 0, 1) to (0, 0, −1, 0); that of Rz90 takes it on to (0, 1, 0, 0). Each step is worked below, and q₂q₁ does both at once.',
     state: { preset: 'fig16' },
-    target: '.rotation-panel [data-readout="quat"]',
+    target: '.rotation-panel [data-readout="quat-chain"]',
   },
   {
     id: 'W12',

@@ -44,8 +44,13 @@ export class LinePlot {
   y: ScaleLinear<number, number>;
   readonly #o: PlotOptions;
   readonly #margin = { top: 14, right: 14, bottom: 40, left: 52 };
-  readonly #w: number;
-  readonly #h: number;
+  /** The drawing's size in SVG units: the size it is shown at, so that text is 12 px on screen. */
+  #w: number;
+  #h: number;
+  readonly #ratio: number;
+  #domains: readonly [readonly [number, number], readonly [number, number]];
+  #last: { series: readonly Series[]; markers: readonly Marker[] } | null = null;
+  #resize: ResizeObserver | null = null;
 
   constructor(options: PlotOptions) {
     this.#o = options;
@@ -62,10 +67,32 @@ export class LinePlot {
     this.element.append(this.svg, caption);
     this.x = scaleLinear();
     this.y = scaleLinear();
+    this.#ratio = this.#h / this.#w;
+    this.#domains = [options.xDomain, options.yDomain];
     this.setDomains(options.xDomain, options.yDomain);
+    // Lay the plot out again at the width it is shown: labels and ticks keep their size and
+    // spacing on screen however narrow the column (a scaled drawing shrinks its text to 7 px).
+    if (typeof ResizeObserver !== 'undefined') {
+      this.#resize = new ResizeObserver(() => {
+        const w = Math.round(this.svg.getBoundingClientRect().width);
+        if (w < 120 || Math.abs(w - this.#w) < 2) return;
+        this.#w = w;
+        this.#h = Math.round(Math.max(220, w * this.#ratio));
+        this.svg.setAttribute('viewBox', `0 0 ${this.#w} ${this.#h}`);
+        this.setDomains(...this.#domains);
+        if (this.#last) this.draw(this.#last.series, this.#last.markers);
+      });
+      this.#resize.observe(this.svg);
+    }
+  }
+
+  /** Stops following the plot's size. */
+  dispose(): void {
+    this.#resize?.disconnect();
   }
 
   setDomains(x: readonly [number, number], y: readonly [number, number]): void {
+    this.#domains = [x, y];
     const m = this.#margin;
     this.x = scaleLinear()
       .domain([x[0], x[1]])
@@ -78,6 +105,7 @@ export class LinePlot {
 
   /** Redraws the axes, the series (clipped to the plot), a legend, and markers. */
   draw(series: readonly Series[], markers: readonly Marker[] = []): void {
+    this.#last = { series, markers };
     const m = this.#margin;
     const root = select(this.svg);
     root.selectAll('*').remove();
@@ -94,12 +122,12 @@ export class LinePlot {
       .append('g')
       .attr('class', 'axis')
       .attr('transform', `translate(0,${this.#h - m.bottom})`)
-      .call(axisBottom(this.x).ticks(7));
+      .call(axisBottom(this.x).ticks(Math.max(3, Math.min(7, Math.round(this.#w / 75)))));
     root
       .append('g')
       .attr('class', 'axis')
       .attr('transform', `translate(${m.left},0)`)
-      .call(axisLeft(this.y).ticks(6));
+      .call(axisLeft(this.y).ticks(Math.max(3, Math.min(6, Math.round(this.#h / 50)))));
     root
       .append('text')
       .attr('class', 'axis-label')

@@ -28,7 +28,26 @@ describe('the guided tour', () => {
       );
       expect(pointed, `${step} points at something`).toBe(1);
       if (step === 'W1') expect((await labState(page)).scene).toBe('boxes');
-      if (step === 'W3') expect((await labState(page)).pitch).toBe(30);
+      if (step === 'W3') {
+        expect((await labState(page)).pitch).toBe(30);
+        // Eq 5 per corner: the turned corner (1.866, −0.518, 4.90) is on screen (W3).
+        expect(
+          await page.locator('perspective-lab table.table1 tr[data-corner="blue-2"]').innerText(),
+        ).toMatch(/1\.866\s+−1\.000\s+4\.500\s+1\.866\s+−0\.518\s+4\.897\s+0\.381\s+−0\.106/);
+      }
+      if (step === 'W4')
+        expect(await page.locator('perspective-lab [data-box="green"]').innerText()).toMatch(
+          /green: a 2 m × 1 m top at y = 1, 1\.5 m tall, square to the view/,
+        );
+      if (step === 'W11')
+        // The quarter turns one after the other, with the intermediate (0, 0, −1, 0).
+        expect(await readoutTex(page, 'quat-chain')).toContain(
+          'q_1\\,\\left(0.000,\\ 0.000,\\ 0.000,\\ 1.000\\right)\\,q_1^{*} &= \\left(0.000,\\ 0.000,\\ -1.000,\\ 0.000\\right)',
+        );
+      // The tour card stays in view at every step (fixed, not sticky).
+      const card = (await page.locator('#tour').boundingBox())!;
+      expect(card.y, `${step}: the card's top`).toBeGreaterThanOrEqual(0);
+      expect(card.y + card.height, `${step}: the card's bottom`).toBeLessThanOrEqual(900 + 0.5);
       if (step === 'W6')
         expect(await readoutTex(page, 'matrix')).toContain('0.612 & -0.612 & 0.500');
       if (step === 'W10') expect((await labState(page)).mode).toBe('axis');

@@ -25,7 +25,12 @@ export function findOverflow(selector = 'perspective-lab'): Overflow[] {
     return `${where}: ${el?.tagName.toLowerCase()} "${text}"`;
   };
   const hidden = (el: Element): boolean => {
-    if (el.classList.contains('katex-mathml') || el.classList.contains('sr-only')) return true;
+    if (
+      el.classList.contains('katex-mathml') ||
+      el.classList.contains('sr-only') ||
+      el.classList.contains('visually-hidden')
+    )
+      return true;
     const cs = getComputedStyle(el);
     return cs.display === 'none' || cs.visibility === 'hidden';
   };

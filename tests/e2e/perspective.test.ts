@@ -3,6 +3,7 @@
  * figures, dragging the viewer moves the picture exactly as the core says, linear ↔ Airy keeps the
  * state, and the solid views render and agree with the wireframe at sampled points.
  */
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { Vec3 } from '../../src/core';
@@ -64,7 +65,57 @@ describe('presets show the article’s figures (§2)', () => {
   it('fig7: 3 m lower, looking up 30°: (0.381, −0.106) and the third vanishing point (0, √3) (W3)', async () => {
     const { page, context } = await open('index.html?panel=picture&preset=fig7');
     const rows = await table1(page);
-    expect(rows[1]!.slice(4)).toEqual(['0.381', '−0.106']);
+    // Eq 5 per corner: the scene point, the turned point, the picture point (W3).
+    expect(rows[1]!.slice(1)).toEqual([
+      '1.866',
+      '−1.000',
+      '4.500',
+      '1.866',
+      '−0.518',
+      '4.897',
+      '0.381',
+      '−0.106',
+    ]);
+    expect(
+      await page
+        .locator('perspective-lab table.table1 th')
+        .evaluateAll((t) => t.map((x) => x.textContent)),
+    ).toEqual(['corner', 'x', 'y', 'z', 'x′', 'y′', 'z′', 'u', 'v']);
+    // And for a worksheet: the same numbers as CSV and as LaTeX.
+    const lab = page.locator('perspective-lab');
+    const [csv] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-download="table1-csv"]').click(),
+    ]);
+    expect(csv.suggestedFilename()).toBe('table1.csv');
+    const text = readFileSync((await csv.path())!, 'utf8');
+    expect(text.split('\r\n')[0]).toBe('corner,x,y,z,x′,y′,z′,u,v');
+    expect(text).toContain('blue top 2,1.866,−1.000,4.500,1.866,−0.518,4.897,0.381,−0.106\r\n');
+    const [tex] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-download="table1-latex"]').click(),
+    ]);
+    const latex = readFileSync((await tex.path())!, 'utf8');
+    // The picture itself, as a standalone SVG file with its paint written in.
+    const [svgFile] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-download="picture-svg"]').click(),
+    ]);
+    expect(svgFile.suggestedFilename()).toBe('picture.svg');
+    const svg = readFileSync((await svgFile.path())!, 'utf8');
+    expect(svg).toMatch(/^<\?xml[^>]*>\n<svg [^>]*xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+    expect(svg).toContain('viewBox="0 0 800 600"');
+    expect(svg).not.toMatch(/data-|class=/);
+    // Every edge of the boxes and the four corners of Table 1, drawn where the page draws them.
+    const paths = await lab.locator('.picture-svg .scene-lines path').count();
+    expect((svg.match(/<path /g) ?? []).length).toBeGreaterThanOrEqual(paths);
+    const corner = await cornerImage(page, 'blue-2');
+    expect(svg).toContain(`cx="${corner[0]}" cy="${corner[1]}"`);
+    expect(svg).toMatch(/stroke="rgb\(/);
+    expect(latex).toContain('\\begin{tabular}{lrrrrrrrr}');
+    expect(latex).toContain(
+      'blue top 2 & 1.866 & $-$1.000 & 4.500 & 1.866 & $-$0.518 & 4.897 & 0.381 & $-$0.106 \\\\',
+    );
     expect(await readoutTex(page, 'vanishing')).toContain('blue verticals: (0.000,\\ 1.732)');
     await context.close();
   });
@@ -119,7 +170,7 @@ describe('the viewer', () => {
     expect(after[1]).toBeCloseTo(300 - k * uv[1], 6);
     // And Table 1 follows.
     const rows = await table1(page);
-    expect(rows[1]![4]).toBe(uv[0].toFixed(3).replace('-', '−'));
+    expect(rows[1]!.at(-2)).toBe(uv[0].toFixed(3).replace('-', '−'));
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -13,6 +13,8 @@ import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
+import type { TableText } from '../worksheet';
+import { download, downloadButtons, tableToCsv, tableToLatex } from '../worksheet';
 import { degrees, spoken } from '../words';
 import { TABLE2, likePrinted } from './table2';
 import { drawTissot } from './tissot';
@@ -129,6 +131,14 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     ),
     rows,
   );
+  /** Table 2 as printed and as computed, for a worksheet. */
+  const table2Text = (): TableText => ({
+    caption:
+      'Table 2: the misrepresentation of Airy’s projection (Eq 26) under each perturbation, as printed and as computed now',
+    head: ['row', 'printed', 'computed'],
+    rows: TABLE2.map((row, i) => [row.label, row.printed, computedCells[i]!.textContent ?? '']),
+  });
+  const computedCells: HTMLElement[] = [];
   for (const row of TABLE2) {
     const value = airyMisrepresentation(row.thetaMax * DEG, {
       ...(row.perturb[0]
@@ -157,7 +167,11 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
         {},
         h('td', {}, row.label),
         h('td', {}, row.printed),
-        h('td', { 'data-computed': row.label }, likePrinted(value, row.printed)),
+        (computedCells[computedCells.length] = h(
+          'td',
+          { 'data-computed': row.label },
+          likePrinted(value, row.printed),
+        )),
         h('td', {}, button),
       ),
     );
@@ -182,6 +196,8 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
   const tissotLinear = h('div', { class: 'tissot', 'data-readout': 'tissot-linear' });
   const tissotAiry = h('div', { class: 'tissot', 'data-readout': 'tissot-airy' });
 
+  const integralHeading = h('span', { class: 'math-inline' });
+  renderMath(integralHeading, String.raw`\int_0^{\theta_{\max}} Q\sin\theta\,d\theta`);
   const summary = liveSummary(() => root);
   const root = h(
     'div',
@@ -209,7 +225,13 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     h(
       'section',
       { class: 'table-section' },
-      h('h3', {}, 'Table 2, live: the misrepresentation ∫₀^θmax Q sin θ dθ (Eq 24 without its 2π)'),
+      h(
+        'h3',
+        {},
+        'Table 2, live: the misrepresentation ',
+        integralHeading,
+        ' (Eq 24 without its 2π)',
+      ),
       h(
         'div',
         { class: 'controls two' },
@@ -225,6 +247,22 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       integral,
       h('div', { class: 'plots' }, hPlot.element, iPlot.element),
       table,
+      downloadButtons(
+        'Table 2 for a worksheet',
+        [
+          [
+            'Table 2 as CSV',
+            'table2-csv',
+            () => download('table2.csv', tableToCsv(table2Text()), 'text/csv'),
+          ],
+          [
+            'as LaTeX',
+            'table2-latex',
+            () => download('table2.tex', tableToLatex(table2Text()), 'application/x-tex'),
+          ],
+        ],
+        report,
+      ),
     ),
     h('section', { class: 'readout' }, h('h3', {}, 'A map whose edge is free (note 7)'), free),
     h(
@@ -435,6 +473,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     },
     destroy() {
       summary.destroy();
+      for (const p of [radiusPlot, qPlot, errorPlot, hPlot, iPlot]) p.dispose();
       root.remove();
     },
   };

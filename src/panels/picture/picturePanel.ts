@@ -11,6 +11,7 @@ import { timingEnd, timingStart } from '../../render/timing';
 import { attempt, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
+import { download, downloadButtons, standaloneSvg, svgToPng } from '../worksheet';
 import { degrees, viewerWords } from '../words';
 import { createCircles } from './circles';
 import { createHoverReadout } from './hoverReadout';
@@ -181,7 +182,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     panel.update();
   });
 
-  const table1 = createTable1(store);
+  const table1 = createTable1(store, report);
   const vanishing = createVanishingPoints();
   const circles = createCircles([wheelBox]);
   const solid = createSolidViews(store);
@@ -208,6 +209,22 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     ),
     h('div', { class: 'buttons presets' }, ...presetButtons),
     h('div', { class: 'picture-wrap' }, svg),
+    downloadButtons(
+      'The picture for a worksheet',
+      [
+        [
+          'Picture as SVG',
+          'picture-svg',
+          () => download('picture.svg', standaloneSvg(svg), 'image/svg+xml'),
+        ],
+        [
+          'as PNG',
+          'picture-png',
+          async () => download('picture.png', await svgToPng(standaloneSvg(svg), W, H)),
+        ],
+      ],
+      report,
+    ),
     h(
       'div',
       { class: 'controls two' },

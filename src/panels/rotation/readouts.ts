@@ -5,7 +5,8 @@
  * article differs from the mathematics (notes 3, 4, 6), a note says so beside the result.
  */
 import type { Mat3 } from '../../core';
-import { eulerFactors, quatRotate } from '../../core';
+import { eulerFactors, quatConjugate, quatMultiply, quatRotate } from '../../core';
+import type { Quat } from '../../core';
 import type { LabState } from '../../state';
 import type { Derived } from '../../state';
 import { renderMath } from '../../render/katex';
@@ -63,7 +64,33 @@ export function createReadouts(): Readouts {
     'Quaternion (§3.4, Eq 19, 21b)',
     'Hamilton’s rules are ij = k, jk = i, ki = j, as in Appendix 3; the printed Eq 18 has ij = −k, which contradicts ijk = −1 beside it (note 3).',
   );
-  const element = h('div', { class: 'readouts' }, matrix.el, euler.el, axis.el, quat.el);
+  const chain = block('quat-chain', 'Two quarter turns, one after the other (§3.4, Eq 21b, W11)');
+  const element = h('div', { class: 'readouts' }, matrix.el, euler.el, axis.el, quat.el, chain.el);
+  // W11, worked by the core: the face normal (0, 0, 0, 1) turned by Rx90's quaternion, then by
+  // Rz90's; each intermediate is shown, and the product q₂q₁ does both at once.
+  {
+    const r = Math.SQRT1_2;
+    const q1: Quat = [r, r, 0, 0];
+    const q2: Quat = [r, 0, 0, r];
+    const v0: Quat = [0, 0, 0, 1];
+    const turn = (q: Quat, v: Quat): Quat => quatMultiply(quatMultiply(q, v), quatConjugate(q));
+    const v1 = turn(q1, v0);
+    const v2 = turn(q2, v1);
+    const both = quatMultiply(q2, q1);
+    const t = (q: readonly number[]) => texTuple(q, 3);
+    const half = '\\left(\\tfrac{1}{\\sqrt2},';
+    renderMath(
+      chain.math,
+      [
+        `\\begin{aligned} q_1 &= ${half}\\ \\tfrac{1}{\\sqrt2},\\ 0,\\ 0\\right)\\ (R_x 90^\\circ), & q_1\\,${t(v0)}\\,q_1^{*} &= ${t(v1)} \\\\ q_2 &= ${half}\\ 0,\\ 0,\\ \\tfrac{1}{\\sqrt2}\\right)\\ (R_z 90^\\circ), & q_2\\,${t(v1)}\\,q_2^{*} &= ${t(v2)} \\\\ q_2 q_1 &= ${t(both)}, & (q_2q_1)\\,${t(v0)}\\,(q_2q_1)^{*} &= ${t(turn(both, v0))} \\end{aligned}`,
+        `\\begin{aligned} q_1 &= ${half}\\ \\tfrac{1}{\\sqrt2},\\ 0,\\ 0\\right) \\\\ q_1\\,${t(v0)}\\,q_1^{*} &= ${t(v1)} \\\\ q_2 &= ${half}\\ 0,\\ 0,\\ \\tfrac{1}{\\sqrt2}\\right) \\\\ q_2\\,${t(v1)}\\,q_2^{*} &= ${t(v2)} \\\\ q_2 q_1 &= ${t(both)} \\end{aligned}`,
+      ],
+      { display: true },
+    );
+    chain.say(
+      `The face normal (0, 0, 1) goes to (0, −1, 0) after Rx90, then to (1, 0, 0) after Rz90. The product q₂q₁ = (½, ½, ½, ½) is one turn of 120° about (1, 1, 1)/√3 (W9), and does both at once.`,
+    );
+  }
   return {
     element,
     update(state, derived, digits) {

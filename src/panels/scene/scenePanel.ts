@@ -7,7 +7,7 @@
  */
 import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
 import type { Vec3 } from '../../core';
-import { directionFromViewer } from '../../core';
+import { directionFromViewer, figure6Boxes } from '../../core';
 import type { LabState } from '../../state';
 import { worldOf } from '../../state';
 import { Disposer } from '../../render/axes';
@@ -19,7 +19,7 @@ import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { viewerWords } from '../words';
 import { renderMath } from '../../render/katex';
-import { texNumber } from '../../render/tex';
+import { texNumber, textNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/svg';
 
 const DEG = Math.PI / 180;
@@ -189,6 +189,30 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
 
   const readout = h('p', { class: 'hint', 'data-readout': 'viewer' });
   const viewerMath = h('div', { class: 'math', 'data-readout': 'viewer-math' });
+  // W4: the three boxes of Fig 6, measured from the core's own scene.
+  const boxesList = h(
+    'section',
+    { class: 'readout', 'data-readout': 'boxes' },
+    h('h3', {}, 'The three boxes of Fig 6 (§2.1, W4)'),
+    h(
+      'ul',
+      { class: 'boxes-list' },
+      ...figure6Boxes().map((b) => {
+        const [a, p1, p2] = b.corners as [Vec3, Vec3, Vec3];
+        const len = Math.hypot(p1[0] - a[0], p1[2] - a[2]);
+        const wid = Math.hypot(p2[0] - p1[0], p2[2] - p1[2]);
+        const tall = a[1] - b.corners[4]![1];
+        const turn = Math.abs((Math.atan2(p1[2] - a[2], p1[0] - a[0]) * 180) / Math.PI);
+        const turned = Math.min(turn, 180 - turn);
+        const n = (x: number) => textNumber(x, 3).replace(/\.?0+$/, '');
+        return h(
+          'li',
+          { 'data-box': b.name },
+          `${b.name}: a ${n(len)} m × ${n(wid)} m top at y = ${n(a[1])}, ${n(tall)} m tall, ${turned < 1e-9 ? 'square to the view (one vanishing point)' : `turned ${n(turned)}° (two vanishing points)`}, a top corner at (${n(a[0])}, ${n(a[1])}, ${n(a[2])})`,
+        );
+      }),
+    ),
+  );
   const summary = liveSummary(() => root);
   const root = h(
     'div',
@@ -206,6 +230,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       'Drag empty space to orbit. Drag the black eye to move the viewer (Shift: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
     ),
     readout,
+    boxesList,
     h('h3', {}, 'From the scene to the picture: into the viewer’s frame, then Eq 1'),
     viewerMath,
   );
@@ -230,6 +255,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     update() {
       if (!mine()) return;
       const s = st();
+      boxesList.hidden = s.scene !== 'boxes';
       const eyes = store.derived.stereo;
       readout.textContent = `Eye at (${s.eye.map((x) => x.toFixed(2)).join(', ')}), turned ${s.yaw.toFixed(1)}°, looking up ${s.pitch.toFixed(1)}°, picture plane at d = ${s.d}.${
         s.stereo === 'off'
