@@ -14,6 +14,15 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   const prev = bar.querySelector<HTMLButtonElement>('[data-tour="prev"]')!;
   const next = bar.querySelector<HTMLButtonElement>('[data-tour="next"]')!;
   const present = bar.querySelector<HTMLButtonElement>('[data-tour="present"]')!;
+  // The index of W1–W15: any step, directly.
+  const index_ = bar.querySelector<HTMLSelectElement>('[data-tour="index"]');
+  if (index_) {
+    index_.replaceChildren(new Option('All the worked examples…', ''));
+    TOUR.forEach((step, i) => index_.append(new Option(`${step.id}: ${step.title}`, String(i))));
+    index_.addEventListener('change', () => {
+      if (index_.value !== '') go(Number(index_.value));
+    });
+  }
 
   const go = (i: number): void => {
     index = Math.max(0, Math.min(TOUR.length - 1, i));
@@ -40,6 +49,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
     title.textContent = `${step.id}: ${step.title}`;
     text.textContent = step.text;
     counter.textContent = `${index + 1} / ${TOUR.length}`;
+    if (index_) index_.value = String(index);
     prev.disabled = index === 0;
     next.disabled = index === TOUR.length - 1;
     bar.dataset.step = step.id;

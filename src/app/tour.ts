@@ -22,7 +22,7 @@ export const TOUR: readonly TourStep[] = [
     title: 'Table 1: corners projected by Eq 1',
     text: 'Each corner (x, y, z) lands on the picture at (x/z, y/z) when the picture plane is at d = 1. The first row is at z = 4 — the printed −4 would put it behind the eye.',
     state: { preset: 'table1' },
-    target: '.picture-panel [data-readout="table1"]',
+    target: '.picture-panel .table1-section',
   },
   {
     id: 'W2',
@@ -36,7 +36,7 @@ export const TOUR: readonly TourStep[] = [
     title: 'Three-point perspective (Fig 7, Eq 5)',
     text: 'Lower the eye by 3 m and look up 30°: Table 1 now shows Eq 5 for each corner — (1.866, −1, 4.5) turns to (1.866, −0.518, 4.90) and is drawn at (0.381, −0.106). The verticals now vanish too, at (0, √3).',
     state: { preset: 'fig7' },
-    target: '.picture-panel [data-readout="table1"]',
+    target: '.picture-panel .table1-section',
   },
   {
     id: 'W4',

@@ -116,7 +116,7 @@ export class PerspectiveLabElement extends HTMLElement {
   }
 
   static get observedAttributes(): string[] {
-    return ['panel', 'group', 'aspect', 'theme', ...STATE_ATTRIBUTES];
+    return ['panel', 'group', 'aspect', 'theme', 'present', ...STATE_ATTRIBUTES];
   }
 
   #store: LabStore | null = null;
@@ -160,6 +160,7 @@ export class PerspectiveLabElement extends HTMLElement {
     const root = this.shadowRoot;
     if (!root) return false;
     for (const el of root.querySelectorAll('.spotlight')) el.classList.remove('spotlight');
+    for (const el of root.querySelectorAll('.part.slide')) el.classList.remove('slide');
     if (!selector) return true;
     let target: Element | null;
     try {
@@ -169,6 +170,8 @@ export class PerspectiveLabElement extends HTMLElement {
     }
     if (!target) return false;
     target.classList.add('spotlight');
+    // In presentation mode the part that holds it is the slide: the other parts step aside.
+    target.closest('.part')?.classList.add('slide');
     const reduce = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     target.scrollIntoView({ behavior: reduce ? 'auto' : 'smooth', block: 'center' });
     return true;
@@ -222,7 +225,11 @@ export class PerspectiveLabElement extends HTMLElement {
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
     if (!this.isConnected || !this.#store) return;
     try {
-      if (name === 'aspect') {
+      if (name === 'present') {
+        // Larger type: every formula chooses its form again once the new size is laid out
+        // (render/katex.ts listens; the element itself does not load KaTeX).
+        window.dispatchEvent(new Event('perspective-lab:refit'));
+      } else if (name === 'aspect') {
         this.#applyAspect();
       } else if (name === 'theme') {
         this.#applyTheme();

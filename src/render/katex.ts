@@ -45,7 +45,12 @@ const resizes =
         for (const entry of entries) {
           const element = entry.target as HTMLElement;
           const last = typeset.get(element);
-          if (!last || last.forms.length < 2 || !element.isConnected) continue;
+          if (!last || !element.isConnected) continue;
+          if (last.forms.length < 2) {
+            // One form (typeset perhaps before it was on the page): only whether it scrolls.
+            markScroller(element, element.clientWidth > 0 && overflows(element));
+            continue;
+          }
           if (Math.abs(element.clientWidth - last.width) < 1) continue;
           typesetNow(element, last.forms, last.display, 0);
         }
@@ -56,6 +61,8 @@ const resizes =
  * and glyphs change width when they do: every such element chooses again then.
  */
 const measured = new Set<HTMLElement>();
+/** Elements with one form: only whether they must scroll can change. */
+const singles = new Set<HTMLElement>();
 let fontsWatched = false;
 function refitAll(): void {
   for (const element of [...measured]) {
@@ -67,6 +74,21 @@ function refitAll(): void {
     typesetNow(element, last.forms, last.display, 0);
   }
 }
+/**
+ * Every formula chooses its form again, and whether it scrolls: for a change of type size that
+ * no box's width shows (presentation mode, say).
+ */
+export function refitMath(): void {
+  refitAll();
+  for (const element of [...singles]) {
+    if (!element.isConnected) {
+      singles.delete(element);
+      continue;
+    }
+    markScroller(element, element.clientWidth > 0 && overflows(element));
+  }
+}
+
 function watchFonts(): void {
   if (fontsWatched || typeof document === 'undefined' || !document.fonts) return;
   fontsWatched = true;
@@ -111,6 +133,10 @@ function typesetNow(
     resizes?.observe(element);
     measured.add(element);
     watchFonts();
+  } else {
+    singles.add(element);
+    // A formula typeset before it is on the page is measured when it gets its size.
+    if (!element.isConnected || width === 0) resizes?.observe(element);
   }
   markScroller(element, element.isConnected && width > 0 && overflows(element));
 }
@@ -195,6 +221,10 @@ export function flushMath(): void {
 export function renderMathStrict(tex: string): string {
   return katex.renderToString(tex, { throwOnError: true, strict: 'error', trust: false });
 }
+
+// A change of type size that no box's width shows (presentation mode): choose forms again.
+if (typeof window !== 'undefined')
+  window.addEventListener('perspective-lab:refit', () => requestAnimationFrame(refitMath));
 
 // A printed page shows every readout with its latest value.
 if (typeof window !== 'undefined') window.addEventListener('beforeprint', flushMath);
