@@ -31,12 +31,32 @@ export class Disposer {
 }
 
 /** A text label that always faces the camera. */
-export function label(text: string, color: string, disposer: Disposer, size = 0.3): Sprite {
+export function label(
+  text: string,
+  color: string,
+  disposer: Disposer,
+  size = 0.3,
+  /** A numbered badge: the number in a white disc ringed in the colour (legible on any ring). */
+  badge = false,
+): Sprite {
   const canvas = document.createElement('canvas');
   canvas.width = 128;
   canvas.height = 128;
   const ctx = canvas.getContext('2d');
-  if (ctx) {
+  if (ctx && badge) {
+    ctx.beginPath();
+    ctx.arc(64, 64, 54, 0, 2 * Math.PI);
+    ctx.fillStyle = '#ffffff';
+    ctx.fill();
+    ctx.lineWidth = 12;
+    ctx.strokeStyle = color;
+    ctx.stroke();
+    ctx.font = 'bold 72px system-ui, "Segoe UI", sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = '#111111';
+    ctx.fillText(text, 64, 68);
+  } else if (ctx) {
     ctx.font = 'italic bold 84px Georgia, "Times New Roman", serif';
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';

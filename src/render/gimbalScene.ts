@@ -7,13 +7,14 @@ import {
   CylinderGeometry,
   Group,
   Mesh,
+  MeshBasicMaterial,
   MeshStandardMaterial,
   Quaternion,
   TorusGeometry,
   Vector3,
 } from 'three';
 import type { EulerFrame, EulerOrder, Vec3 } from '../core';
-import { AXIS_COLORS, Disposer, label } from './axes';
+import { AXIS_COLORS, Disposer, arrow, label } from './axes';
 import { createT } from './tShape';
 import type { View3D } from './view3d';
 
@@ -71,6 +72,29 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
     stand.add(pin);
   }
   view.scene.add(stand);
+  // The world's axes, fixed while the rings turn, so that "about z" can be seen.
+  const worldAxes = new Group();
+  for (const [letter, colour] of [
+    ['X', AXIS_COLORS.x],
+    ['Y', AXIS_COLORS.y],
+    ['Z', AXIS_COLORS.z],
+  ] as const)
+    worldAxes.add(
+      arrow(
+        UNIT[letter]!.clone(),
+        RADII[0]! + 0.85,
+        colour,
+        letter.toLowerCase(),
+        disposer,
+        0.012,
+        0.7,
+      ),
+    );
+  view.scene.add(worldAxes);
+  // A ring is easy to take: an unseen, thicker ring around each one answers the pointer.
+  const hitMaterial = disposer.add(
+    new MeshBasicMaterial({ transparent: true, opacity: 0, depthWrite: false, colorWrite: false }),
+  );
 
   const rings: GimbalRing[] = [];
   let parent: Group = stand;
@@ -81,9 +105,12 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
       new MeshStandardMaterial({ color: COLOR[letters[k]!]!, roughness: 0.45, metalness: 0.15 }),
     );
     const torus = disposer.add(new TorusGeometry(RADII[k]!, 0.055, 14, 96));
-    const mesh = new Mesh(torus, material);
+    const shown = new Mesh(torus, material);
+    shown.quaternion.setFromUnitVectors(new Vector3(0, 0, 1), normals[k]!);
+    group.add(shown);
+    const mesh = new Mesh(disposer.add(new TorusGeometry(RADII[k]!, 0.17, 8, 64)), hitMaterial);
     mesh.name = `ring-${rotation}`;
-    mesh.quaternion.setFromUnitVectors(new Vector3(0, 0, 1), normals[k]!);
+    mesh.quaternion.copy(shown.quaternion);
     group.add(mesh);
     // Pins of the next ring (or the t's mount) on this ring.
     if (k < 2) {
@@ -95,7 +122,7 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
         group.add(pin);
       }
     }
-    const tag = label(`${rotation + 1}`, COLOR[letters[k]!]!, disposer, 0.26);
+    const tag = label(`${rotation + 1}`, COLOR[letters[k]!]!, disposer, 0.46, true);
     tag.position.copy(
       new Vector3().crossVectors(normals[k]!, UNIT[letters[k]!]!).multiplyScalar(RADII[k]! + 0.22),
     );
@@ -125,6 +152,7 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
     },
     dispose() {
       view.scene.remove(stand);
+      view.scene.remove(worldAxes);
       disposer.dispose();
     },
   };

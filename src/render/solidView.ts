@@ -6,6 +6,7 @@
  * and looked up in the cube map.
  */
 import {
+  Color,
   CubeCamera,
   HalfFloatType,
   Matrix3,
@@ -36,7 +37,25 @@ uniform float aspect;      // width / height
 uniform float c;           // Airy's balance coefficient ln cos(β/2)/tan²(β/2) (−1/2 for Eq 26)
 uniform float rMax;        // the edge of the map
 uniform mat3 viewToWorld;  // viewer frame → article frame
+uniform float eyeHeight;   // the eye above the ground, in metres
 varying vec2 vUv;
+
+// Where the world has nothing (the cube map is clear there), the ground runs on to the horizon
+// and the sky rises above it: level in every direction, so a wide view shows a true horizon
+// and a 350° view a ground disc, not the edges of a finite floor.
+vec3 groundAndSky(vec3 w) {
+  vec3 horizon = vec3(0.80, 0.84, 0.88);
+  if (w.y < -1e-4 && eyeHeight > 0.0) {
+    float t = eyeHeight / -w.y;
+    vec2 at = w.xz * t;
+    // A faint metre grid that fades with distance, so that the ground reads as a plane.
+    vec2 g = abs(fract(at) - 0.5);
+    float line = smoothstep(0.47, 0.5, max(g.x, g.y)) * exp(-t / 25.0);
+    vec3 ground = mix(vec3(0.80, 0.74, 0.63), vec3(0.66, 0.60, 0.50), line * 0.6);
+    return mix(ground, horizon, 1.0 - exp(-t / 80.0));
+  }
+  return mix(horizon, vec3(0.62, 0.76, 0.92), sqrt(clamp(w.y, 0.0, 1.0)));
+}
 
 float lnCosHalf(float t) { return log(max(cos(t * 0.5), 1e-30)); }
 float airyR(float t) {
@@ -67,8 +86,12 @@ void main() {
     dir = vec3(sin(t) * cos(phi), sin(t) * sin(phi), cos(t));
   }
   vec3 w = viewToWorld * dir;
-  gl_FragColor = textureCube(envMap, vec3(w.x, w.y, -w.z));
+  vec4 seen = textureCube(envMap, vec3(w.x, w.y, -w.z));
+  gl_FragColor = vec4(mix(groundAndSky(normalize(w)), seen.rgb, clamp(seen.a, 0.0, 1.0)), 1.0);
 }`;
+
+/** The ground's height in the article's frame: the arches' floor, below every box. */
+export const GROUND_Y = -3;
 
 export interface SolidViewSettings {
   readonly airy: boolean;
@@ -101,6 +124,7 @@ export class SolidRenderer {
         c: { value: -0.5 },
         rMax: { value: 10 },
         viewToWorld: { value: new Matrix3() },
+        eyeHeight: { value: 3 },
       },
       depthTest: false,
       depthWrite: false,
@@ -114,7 +138,19 @@ export class SolidRenderer {
     const shared = getSharedRenderer();
     if (!shared || shared.lost) return false;
     this.cube.position.copy(new Vector3(eye[0], eye[1], -eye[2]));
-    this.cube.update(shared.renderer, world as Scene);
+    // Clear to nothing (alpha 0): the picture fills what the world leaves with ground and sky.
+    const renderer = shared.renderer;
+    const colour = renderer.getClearColor(new Color());
+    const alpha = renderer.getClearAlpha();
+    const background = (world as Scene).background ?? null;
+    if ('background' in world) (world as Scene).background = null;
+    renderer.setClearColor(0x000000, 0);
+    try {
+      this.cube.update(renderer, world as Scene);
+    } finally {
+      renderer.setClearColor(colour, alpha);
+      if ('background' in world) (world as Scene).background = background;
+    }
     return true;
   }
 
@@ -138,6 +174,7 @@ export class SolidRenderer {
     u.c!.value = s.balanceCoefficient;
     u.rMax!.value = s.rMax;
     (u.viewToWorld!.value as Matrix3).fromArray(s.viewToWorld as number[]);
+    u.eyeHeight!.value = s.eye[1] - GROUND_Y;
     return shared.draw(this.quadScene, this.camera, canvas, size);
   }
 

@@ -74,6 +74,8 @@ export function createWorldMeshes(world: World, scene: string, d: Disposer): Gro
     );
     floor.rotation.x = -Math.PI / 2;
     floor.position.set(0, -3.01, -30);
+    // The solid pictures draw their own ground, to the horizon; the overview keeps this one.
+    floor.name = 'floor';
     g.add(floor);
   }
   return g;

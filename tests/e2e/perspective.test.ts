@@ -121,6 +121,77 @@ describe('presets show the article’s figures (§2)', () => {
   });
 });
 
+describe('vanishing points you can see (issue 13)', () => {
+  it('labels never overlap each other or the boxes; off the picture, an arrow with coordinates; construction lines on request', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=140');
+    const boxes = () =>
+      page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        const svg = root.querySelector('.picture-svg')! as SVGSVGElement;
+        const r = svg.getBoundingClientRect();
+        const s = 800 / r.width;
+        const rect = (e: Element) => {
+          const b = e.getBoundingClientRect();
+          return {
+            x0: (b.left - r.left) * s,
+            y0: (b.top - r.top) * s,
+            x1: (b.right - r.left) * s,
+            y1: (b.bottom - r.top) * s,
+          };
+        };
+        const labels = [...svg.querySelectorAll('.vp text')].map(rect);
+        // Each box's outline: the extent of its edges, by colour.
+        const byColour = new Map<string, { x0: number; y0: number; x1: number; y1: number }>();
+        for (const p of svg.querySelectorAll('.scene-lines path')) {
+          const b = rect(p);
+          const c = p.getAttribute('stroke')!;
+          const o = byColour.get(c);
+          byColour.set(
+            c,
+            o
+              ? {
+                  x0: Math.min(o.x0, b.x0),
+                  y0: Math.min(o.y0, b.y0),
+                  x1: Math.max(o.x1, b.x1),
+                  y1: Math.max(o.y1, b.y1),
+                }
+              : b,
+          );
+        }
+        return {
+          labels,
+          boxes: [...byColour.values()],
+          texts: [...svg.querySelectorAll('.vp text')].map((t) => t.textContent),
+        };
+      });
+    const hit = (a: { x0: number; y0: number; x1: number; y1: number }, b: typeof a) =>
+      a.x0 < b.x1 - 0.5 && b.x0 < a.x1 - 0.5 && a.y0 < b.y1 - 0.5 && b.y0 < a.y1 - 0.5;
+    const wide = await boxes();
+    expect(wide.labels.length).toBeGreaterThanOrEqual(3);
+    for (let i = 0; i < wide.labels.length; i++) {
+      for (let j = i + 1; j < wide.labels.length; j++)
+        expect(hit(wide.labels[i]!, wide.labels[j]!), `${wide.texts[i]} / ${wide.texts[j]}`).toBe(
+          false,
+        );
+      for (const b of wide.boxes)
+        expect(hit(wide.labels[i]!, b), `${wide.texts[i]} on a box`).toBe(false);
+    }
+    // A narrow field of view puts the blue box's right-hand vanishing point (1.732, 0) off the picture.
+    await setLabState(page, { fov: 60 });
+    const arrow = page.locator('perspective-lab .vp.off-frame[data-vp="blue-0"]');
+    await expect.poll(() => arrow.count()).toBe(1);
+    expect(await arrow.locator('text').textContent()).toBe('(1.732, 0.000) off the picture');
+    expect(await arrow.locator('path').count()).toBe(1);
+    // Construction lines: each blue right-hand edge carried on to (1.732, 0).
+    await page.locator('perspective-lab [data-field="construction"]').check();
+    expect(
+      await page.locator('perspective-lab .construction line[data-construction="blue-0"]').count(),
+    ).toBe(4);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('the viewer', () => {
   it('dragging the aim and the eye moves the picture exactly as the core projects it', async () => {
     const { page, context, errors } = await open('index.html?panel=lab&preset=table1');

@@ -183,6 +183,8 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
             .join(','),
         }),
       slider: { min: -180, max: 180, step: 0.5 },
+      // Rounded for reading (a drag leaves 18.000062); the state keeps every digit.
+      format: (x) => String(Number(x.toFixed(2))),
       unit: '°',
     }),
   );

@@ -14,6 +14,7 @@ import { changeGate, h, liveSummary } from '../panel';
 import { download, downloadButtons, standaloneSvg, svgToPng } from '../worksheet';
 import { degrees, viewerWords } from '../words';
 import { createCircles } from './circles';
+import { FIG8_CAPTIONS } from './fig8';
 import { createHoverReadout } from './hoverReadout';
 import { createSolidViews } from './solidViews';
 import { createStereoPair } from './stereoPair';
@@ -181,6 +182,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     fig8Step = (fig8Step + 1) % 6;
     panel.update();
   });
+  const fig8Caption = h('p', { class: 'readout-text', 'data-readout': 'fig8-caption' });
 
   const table1 = createTable1(store, report);
   const vanishing = createVanishingPoints();
@@ -229,7 +231,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       'div',
       { class: 'controls two' },
       h('div', {}, fovField.element, dField.element),
-      h('div', {}, balanceField.element, h('div', { class: 'buttons' }, stepButton)),
+      h('div', {}, balanceField.element, h('div', { class: 'buttons' }, stepButton), fig8Caption),
     ),
     h('div', { class: 'stereo-controls' }, stereoControl.element, separationField.element),
     stereo.element,
@@ -326,6 +328,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       timingEnd('picture-redraw', started);
       stepButton.hidden = !(s.scene === 'arches' && s.projection === 'linear');
       stepButton.textContent = `Fig 8: step ${fig8Step} of 5 — next`;
+      fig8Caption.hidden = stepButton.hidden;
+      fig8Caption.textContent = FIG8_CAPTIONS[fig8Step] ?? '';
       highlight();
       hover.draw();
       solid.draw();

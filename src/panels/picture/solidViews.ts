@@ -90,6 +90,8 @@ export function createSolidViews(store: LabStore): SolidViews {
         worldDisposer.dispose();
         worldDisposer = new Disposer();
         const g = createWorldMeshes(worldOf(s, store.derived.quat), s.scene, worldDisposer);
+        const floor = g.getObjectByName('floor');
+        if (floor) floor.visible = false;
         g.userData.world = true;
         worldScene.add(g);
         captured = '';

@@ -1,16 +1,19 @@
 /**
  * Vanishing points (§2.1, Eq 3 and 4): where the images of each family of parallel edges meet,
  * marked in the picture and listed with their coordinates; with two perpendicular horizontal
- * families on a level view, Eq 4 (u_g = −d²/u_b) checked live. In Airy's projection a family of
- * lines meets at two points on opposite sides of the map, so none is listed.
+ * families on a level view, Eq 4 (u_g = −d²/u_b) checked live. On request each family's edges
+ * are carried on to their vanishing point (the construction an artist draws). Labels are placed
+ * so that they overlap neither each other nor the boxes; a vanishing point off the picture is an
+ * arrow at the picture's edge with its coordinates. In Airy's projection a family of lines meets
+ * at two points on opposite sides of the map, so none is listed.
  */
-import type { Vec2 } from '../../core';
-import { vanishingPoint } from '../../core';
+import type { Vec2, Vec3 } from '../../core';
+import { projectLinear, vanishingPoint } from '../../core';
 import { texNumber, textNumber } from '../../render/tex';
 import { h } from '../panel';
 import { formulaList } from '../formulaList';
 import type { PictureFrame } from './svg';
-import { svgEl } from './svg';
+import { H, W, svgEl } from './svg';
 
 export interface VanishingPoints {
   readonly element: HTMLElement;
@@ -18,56 +21,225 @@ export interface VanishingPoints {
   update(frame: PictureFrame, layer: SVGGElement): void;
 }
 
+/** A rectangle of the picture, in SVG units. */
+interface Box {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+const overlaps = (a: Box, b: Box): boolean =>
+  a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+
+/** Width of a label of `n` characters at the picture's 13 px type (generous: no overlap). */
+const labelWidth = (n: number): number => n * 7.6 + 6;
+const LABEL_H = 17;
+
+/**
+ * A place for a label of size w × h near (x, y): the first of the candidate offsets, in rings
+ * of growing distance, that stays inside the picture and clear of `taken`. Falls back to the
+ * first candidate inside the picture.
+ */
+export function placeLabel(
+  x: number,
+  y: number,
+  w: number,
+  h: number,
+  taken: readonly Box[],
+  bounds: Box = { x0: 0, y0: 0, x1: W, y1: H },
+): Box {
+  const candidates: Box[] = [];
+  for (const r of [8, 22, 40, 64, 96, 140, 200]) {
+    for (const [dx, dy] of [
+      [1, -1],
+      [-1, -1],
+      [1, 1],
+      [-1, 1],
+      [1, 0],
+      [-1, 0],
+      [0, -1],
+      [0, 1],
+    ] as const) {
+      const x0 = dx > 0 ? x + r : dx < 0 ? x - r - w : x - w / 2;
+      const y0 = dy > 0 ? y + r : dy < 0 ? y - r - h : y - h / 2;
+      const box = { x0, y0, x1: x0 + w, y1: y0 + h };
+      if (box.x0 < bounds.x0 || box.y0 < bounds.y0 || box.x1 > bounds.x1 || box.y1 > bounds.y1)
+        continue;
+      candidates.push(box);
+      if (!taken.some((t) => overlaps(t, box))) return box;
+    }
+  }
+  const x0 = Math.min(bounds.x1 - w, Math.max(bounds.x0, x + 8));
+  const y0 = Math.min(bounds.y1 - h, Math.max(bounds.y0, y - 8 - h));
+  return candidates[0] ?? { x0, y0, x1: x0 + w, y1: y0 + h };
+}
+
 export function createVanishingPoints(): VanishingPoints {
   const list = formulaList({ 'data-readout': 'vanishing' });
   const note = h('p', { class: 'readout-text' });
+  const constructionBox = h('input', { type: 'checkbox', 'data-field': 'construction' });
+  const constructionId = `construction-${Math.random().toString(36).slice(2)}`;
+  constructionBox.id = constructionId;
+  let redraw: (() => void) | null = null;
+  constructionBox.addEventListener('change', () => redraw?.());
   const element = h(
     'section',
     { class: 'readout' },
     h('h3', {}, 'Vanishing points (Eq 3, 4)'),
+    h(
+      'div',
+      { class: 'field check' },
+      constructionBox,
+      h('label', { for: constructionId }, 'Carry each family of edges on to its vanishing point'),
+    ),
     list.element,
     note,
   );
-  return {
+  let lastLayer: SVGGElement | null = null;
+  const self: VanishingPoints = {
     element,
-    update({ state: s, world, extent, X, Y, dirToView }, layer) {
-      const vps: { label: string; p: Vec2 | null; color: string; id: string }[] =
-        world.directions.map((d) => ({
-          id: d.id,
-          label: d.label,
-          color: d.color,
-          p: s.projection === 'linear' ? vanishingPoint(dirToView(d.dir), s.d) : null,
-        }));
-      for (const vp of vps) {
-        if (!vp.p || Math.abs(vp.p[0]) > 6 * extent || Math.abs(vp.p[1]) > 6 * extent) continue;
-        const g = svgEl('g', { class: 'vp', 'data-vp': vp.id });
-        g.append(svgEl('circle', { cx: X(vp.p[0]), cy: Y(vp.p[1]), r: 5, fill: vp.color }));
-        const t = svgEl('text', { x: X(vp.p[0]) + 8, y: Y(vp.p[1]) - 8 });
-        t.textContent = `(${textNumber(vp.p[0], 3)}, ${textNumber(vp.p[1], 3)})`;
-        g.append(t);
-        layer.append(g);
-      }
-      const rows = vps
-        .filter((v) => v.p)
-        .map((v) => ({
-          id: v.id,
-          label: v.label,
-          tex: `(${texNumber(v.p![0], 3)},\\ ${texNumber(v.p![1], 3)})`,
-        }));
-      const right = vps.find((v) => v.id === 'blue-0')?.p;
-      const left = vps.find((v) => v.id === 'blue-1')?.p;
-      if (right && left && s.pitch === 0)
-        rows.push({
-          id: 'eq4',
-          label: 'Eq 4, u_g = −d²/u_b',
-          tex: `u_g = ${texNumber(left[0], 4)},\\quad -d^2/u_b = ${texNumber((-s.d * s.d) / right[0], 4)}`,
-        });
-      list.show(rows);
-      note.textContent = rows.length
-        ? ''
-        : s.projection === 'airy'
-          ? 'In Airy’s projection parallel lines meet at two points, on opposite sides of the map.'
-          : 'No finite vanishing points here.';
+    update(frame, layer) {
+      lastLayer = layer;
+      redraw = () => {
+        if (lastLayer) {
+          for (const g of lastLayer.querySelectorAll('.vp, .construction')) g.remove();
+          draw(frame, lastLayer);
+        }
+      };
+      draw(frame, layer);
     },
   };
+
+  function draw(frame: PictureFrame, layer: SVGGElement): void {
+    const { state: s, world, X, Y, dirToView, toView } = frame;
+    const vps: { label: string; p: Vec2 | null; color: string; id: string; dir: Vec3 }[] =
+      world.directions.map((d) => ({
+        id: d.id,
+        label: d.label,
+        color: d.color,
+        dir: d.dir,
+        p: s.projection === 'linear' ? vanishingPoint(dirToView(d.dir), s.d) : null,
+      }));
+
+    // What labels must keep clear of: the drawing's boxes (each box's edges' extent).
+    const taken: Box[] = [];
+    const byColour = new Map<string, Box>();
+    for (const line of world.lines) {
+      if (line.points.length !== 2) continue;
+      for (const p of line.points) {
+        const q = projectLinear(toView(p), s.d);
+        if (!q || s.projection !== 'linear') continue;
+        const x = X(q[0]);
+        const y = Y(q[1]);
+        const b = byColour.get(line.color) ?? { x0: x, y0: y, x1: x, y1: y };
+        b.x0 = Math.min(b.x0, x);
+        b.y0 = Math.min(b.y0, y);
+        b.x1 = Math.max(b.x1, x);
+        b.y1 = Math.max(b.y1, y);
+        byColour.set(line.color, b);
+      }
+    }
+    taken.push(...byColour.values());
+
+    // The construction: each edge of a family carried on, faintly, to its vanishing point.
+    if (constructionBox.checked && s.projection === 'linear') {
+      const g = svgEl('g', { class: 'construction' });
+      const far = 4 * W;
+      const clamp = (v: number) => Math.max(-far, Math.min(far, v));
+      for (const vp of vps) {
+        if (!vp.p) continue;
+        for (const line of world.lines) {
+          if (line.points.length !== 2) continue;
+          const [a, b] = line.points as [Vec3, Vec3];
+          const e: Vec3 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+          const len = Math.hypot(...e);
+          const along = Math.abs(e[0] * vp.dir[0] + e[1] * vp.dir[1] + e[2] * vp.dir[2]);
+          if (!(len > 0) || along < 0.999 * len * Math.hypot(...vp.dir)) continue;
+          const pa = projectLinear(toView(a), s.d);
+          const pb = projectLinear(toView(b), s.d);
+          if (!pa || !pb) continue;
+          const da = Math.hypot(pa[0] - vp.p[0], pa[1] - vp.p[1]);
+          const db = Math.hypot(pb[0] - vp.p[0], pb[1] - vp.p[1]);
+          const near = da < db ? pa : pb;
+          g.append(
+            svgEl('line', {
+              x1: X(near[0]),
+              y1: Y(near[1]),
+              x2: clamp(X(vp.p[0])),
+              y2: clamp(Y(vp.p[1])),
+              stroke: vp.color,
+              'data-construction': vp.id,
+            }),
+          );
+        }
+      }
+      layer.append(g);
+    }
+
+    for (const vp of vps) {
+      if (!vp.p) continue;
+      const x = X(vp.p[0]);
+      const y = Y(vp.p[1]);
+      const text = `(${textNumber(vp.p[0], 3)}, ${textNumber(vp.p[1], 3)})`;
+      const g = svgEl('g', { class: 'vp', 'data-vp': vp.id });
+      if (x >= 4 && x <= W - 4 && y >= 4 && y <= H - 4) {
+        g.append(svgEl('circle', { cx: x, cy: y, r: 5, fill: vp.color }));
+        taken.push({ x0: x - 6, y0: y - 6, x1: x + 6, y1: y + 6 });
+        const box = placeLabel(x, y, labelWidth(text.length), LABEL_H, taken);
+        taken.push(box);
+        const t = svgEl('text', { x: box.x0 + 3, y: box.y1 - 4 });
+        t.textContent = text;
+        g.append(t);
+      } else {
+        // Off the picture: an arrow at its edge, pointing the way, with the coordinates.
+        const cx = W / 2;
+        const cy = H / 2;
+        const k = Math.min(
+          (W / 2 - 16) / Math.max(1e-9, Math.abs(x - cx)),
+          (H / 2 - 16) / Math.max(1e-9, Math.abs(y - cy)),
+        );
+        const ex = cx + (x - cx) * k;
+        const ey = cy + (y - cy) * k;
+        const ang = (Math.atan2(y - cy, x - cx) * 180) / Math.PI;
+        g.classList.add('off-frame');
+        g.append(
+          svgEl('path', {
+            d: 'M 0 0 L -14 -7 L -14 7 Z',
+            fill: vp.color,
+            transform: `translate(${ex.toFixed(1)} ${ey.toFixed(1)}) rotate(${ang.toFixed(1)})`,
+          }),
+        );
+        taken.push({ x0: ex - 14, y0: ey - 14, x1: ex + 14, y1: ey + 14 });
+        const label = `${text} off the picture`;
+        const box = placeLabel(ex, ey, labelWidth(label.length), LABEL_H, taken);
+        taken.push(box);
+        const t = svgEl('text', { x: box.x0 + 3, y: box.y1 - 4 });
+        t.textContent = label;
+        g.append(t);
+      }
+      layer.append(g);
+    }
+    const rows = vps
+      .filter((v) => v.p)
+      .map((v) => ({
+        id: v.id,
+        label: v.label,
+        tex: `(${texNumber(v.p![0], 3)},\\ ${texNumber(v.p![1], 3)})`,
+      }));
+    const right = vps.find((v) => v.id === 'blue-0')?.p;
+    const left = vps.find((v) => v.id === 'blue-1')?.p;
+    if (right && left && s.pitch === 0)
+      rows.push({
+        id: 'eq4',
+        label: 'Eq 4, u_g = −d²/u_b',
+        tex: `u_g = ${texNumber(left[0], 4)},\\quad -d^2/u_b = ${texNumber((-s.d * s.d) / right[0], 4)}`,
+      });
+    list.show(rows);
+    note.textContent = rows.length
+      ? ''
+      : s.projection === 'airy'
+        ? 'In Airy’s projection parallel lines meet at two points, on opposite sides of the map.'
+        : 'No finite vanishing points here.';
+  }
+  return self;
 }
