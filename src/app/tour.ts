@@ -130,7 +130,7 @@ export const TOUR: readonly TourStep[] = [
   {
     id: 'W15',
     title: 'The cone of rays (Appendix 1) and Wootton’s wheels',
-    text: 'The rays from the eye to a circle form an elliptical cone with tan α = a/√(z0² − b²). A wheel at the centre of the picture has the major axis of its ellipse exactly at right angles to the axle.',
+    text: 'The rays from the eye to a flat ellipse form an elliptical cone: tan α = a/√(z0² − b²) across, and A1.2 and A1.3 give its axis and semi-angle from the rays to the nearest and farthest points — change a, b, y0, z0 below. A wheel at the centre of the picture has the major axis of its ellipse exactly at right angles to the axle.',
     state: {
       scene: 'wheels',
       eye: [0, 0, 0],
@@ -140,6 +140,6 @@ export const TOUR: readonly TourStep[] = [
       wheel: [0, 0, 4, 35, 20],
       fov: 60,
     },
-    target: '.picture-panel [data-readout="wootton"]',
+    target: '.picture-panel [data-section="appendix1"]',
   },
 ];

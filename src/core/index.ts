@@ -66,8 +66,15 @@ export {
   quatToAxisAngle,
   quatToMatrix,
 } from './quat';
-export type { CircleImage } from './perspective';
-export { circleImage, coneHalfAngle, lookUp, projectLinear, vanishingPoint } from './perspective';
+export type { CircleImage, EllipticalCone } from './perspective';
+export {
+  circleImage,
+  coneHalfAngle,
+  ellipticalCone,
+  lookUp,
+  projectLinear,
+  vanishingPoint,
+} from './perspective';
 export type { AiryErrors, AiryMisrepresentationOptions } from './airy';
 export {
   airyErrors,

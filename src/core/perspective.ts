@@ -99,6 +99,44 @@ export function coneHalfAngle(a: number, b: number, z0: number): Radians {
   return Math.atan2(a, Math.sqrt((z0 - b) * (z0 + b)));
 }
 
+/** The elliptical cone of Appendix 1: its semi-angles and its axis. */
+export interface EllipticalCone {
+  /** tan α = a/√(z0² − b²): the semi-angle across (in x). */
+  readonly tanAlpha: number;
+  /** The rays to the farthest and nearest points, from the line of sight: tan β₁ = y0/(z0 + b), tan β₂ = y0/(z0 − b). */
+  readonly beta1: Radians;
+  readonly beta2: Radians;
+  /** A1.2: tan β₀ of the cone's axis, (β₁ + β₂)/2, from the half-angle tangents. */
+  readonly tanAxis: number;
+  /** A1.3: tan of the semi-angle (β₂ − β₁)/2 in the vertical plane. */
+  readonly tanSemi: number;
+}
+
+/**
+ * Appendix 1's cone of rays from the eye to a flat ellipse with semi-axes a (along x) and b
+ * (along z) centred at (0, y0, z0): tan α, the angles β₁, β₂ of the rays to its farthest and
+ * nearest points, and through tan(u/2) = (√(1 + tan²u) − 1)/tan u, A1.2 (tan β₀) and A1.3
+ * (tan β_semi). Needs a, b > 0, z0 > b and y0 finite; y0 = 0 (the ellipse at eye level, seen
+ * edge-on) gives β₁ = β₂ = 0.
+ */
+export function ellipticalCone(a: number, b: number, y0: number, z0: number): EllipticalCone {
+  const tanAlpha = Math.tan(coneHalfAngle(a, b, z0));
+  checkFinite(y0, 'y0');
+  const t1 = y0 / (z0 + b);
+  const t2 = y0 / (z0 - b);
+  // tan(u/2) from tan u, in the form that keeps its precision for small u.
+  const half = (t: number): number => t / (1 + Math.sqrt(1 + t * t));
+  const h1 = half(t1);
+  const h2 = half(t2);
+  return {
+    tanAlpha,
+    beta1: Math.atan(t1),
+    beta2: Math.atan(t2),
+    tanAxis: (h2 + h1) / (1 - h1 * h2),
+    tanSemi: (h2 - h1) / (1 + h1 * h2),
+  };
+}
+
 /** Unchecked Eq 1 for hot paths: the caller guarantees z > 0 and d > 0. */
 export function projectLinearUnchecked(p: Vec3, d: number): Vec2 {
   return [(p[0] * d) / p[2], (p[1] * d) / p[2]];

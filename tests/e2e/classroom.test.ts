@@ -64,11 +64,29 @@ describe('the guided tour', () => {
           ),
         ).toBe(true);
       }
-      if (step === 'W15')
+      if (step === 'W15') {
         expect(await page.locator('#tour [data-tour="text"]').textContent()).toMatch(/tan α/);
+        // Appendix 1 in full: tan α, A1.2 and A1.3 with their numbers, for a, b, y0, z0 typed in.
+        const tex = await readoutTex(page, 'appendix1');
+        expect(tex).toContain('= 0.3062'); // tan α = 1.2/√(16 − 0.64)
+        expect(tex).toContain('\\text{A1.2}');
+        expect(tex).toContain('\\text{A1.3}');
+        await page.locator('perspective-lab [data-field="appendix1-a"]').fill('0.8');
+        await expect
+          .poll(() => readoutTex(page, 'appendix1'))
+          .toContain(
+            '\\tan\\alpha = \\frac{a}{\\sqrt{z_0^2 - b^2}} = \\frac{0.8000}{\\sqrt{4.0000^2 - 0.8000^2}} = 0.2041',
+          );
+      }
     }
     expect(seen).toEqual(Array.from({ length: 15 }, (_, i) => `W${i + 1}`));
     expect(new URL(page.url()).hash).toBe('#tour=W15');
+    // Focus left the field typed into at W15: the tour's keys are the tour's again.
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab')!.shadowRoot!.activeElement as HTMLElement | null
+      )?.blur(),
+    );
     await page.keyboard.press('ArrowLeft');
     expect(await page.locator('#tour').getAttribute('data-step')).toBe('W14');
     expect(errors).toEqual([]);

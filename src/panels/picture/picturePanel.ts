@@ -13,6 +13,7 @@ import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { download, downloadButtons, standaloneSvg, svgToPng } from '../worksheet';
 import { degrees, viewerWords } from '../words';
+import { createAppendix1 } from './appendix1';
 import { createCircles } from './circles';
 import { FIG8_CAPTIONS } from './fig8';
 import { createHoverReadout } from './hoverReadout';
@@ -237,6 +238,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     stereo.element,
     hover.element,
     vanishing.element,
+    createAppendix1(),
     table1.element,
     circles.element,
     solid.element,
