@@ -6,20 +6,11 @@
  * circle, the horizon through two vanishing points and the principal point give d, with no use
  * of the right angles that the vanishing points' d rests on (Eq 4).
  */
+import { checkPoint } from './validate';
 import type { Vec2 } from './types';
 
 /** A u² + B uv + C v² + D u + E v + F = 0, as in `conicImage`. */
 export type ConicCoefficients = readonly [number, number, number, number, number, number];
-
-function point(p: unknown, name: string): Vec2 {
-  if (
-    !Array.isArray(p) ||
-    p.length !== 2 ||
-    !p.every((x) => typeof x === 'number' && Number.isFinite(x))
-  )
-    throw new RangeError(`${name} must be a point [u, v] of two finite numbers`);
-  return p as unknown as Vec2;
-}
 
 /** The determinant of a square matrix by Gaussian elimination with partial pivoting. */
 function det(m: number[][]): number {
@@ -53,7 +44,7 @@ function det(m: number[][]): number {
 export function conicThroughPoints(points: readonly Vec2[]): ConicCoefficients {
   if (!Array.isArray(points) || points.length !== 5)
     throw new RangeError('points must be exactly five points [u, v]');
-  const ps = points.map((p, i) => point(p, `points[${i}]`));
+  const ps = points.map((p, i) => checkPoint(p, `points[${i}]`));
   const cu = ps.reduce((s, p) => s + p[0], 0) / 5;
   const cv = ps.reduce((s, p) => s + p[1], 0) / 5;
   const mean = ps.reduce((s, p) => s + Math.hypot(p[0] - cu, p[1] - cv), 0) / 5;
@@ -126,9 +117,9 @@ export function distanceFromCircleImage(
     throw new RangeError('conic must be six finite coefficients [A, B, C, D, E, F]');
   if (!Array.isArray(horizon) || horizon.length !== 2)
     throw new RangeError('horizon must be two points [[u1, v1], [u2, v2]]');
-  const h0 = point(horizon[0], 'horizon[0]');
-  const h1 = point(horizon[1], 'horizon[1]');
-  const p = point(principal, 'principal');
+  const h0 = checkPoint(horizon[0], 'horizon[0]');
+  const h1 = checkPoint(horizon[1], 'horizon[1]');
+  const p = checkPoint(principal, 'principal');
   const [A, B, C, D, E, F] = conic;
   if (!(B * B - 4 * A * C < 0))
     throw new RangeError('conic: the five points are not on an ellipse');

@@ -2,7 +2,7 @@
  * Argument checks shared by the core's exported functions. Each throws a `RangeError`
  * whose message names the argument, so that bad input never turns into a silent NaN.
  */
-import type { EulerFrame, EulerOrder, Mat3, Quat, Vec3 } from './types';
+import type { EulerFrame, EulerOrder, Mat3, Quat, Vec2, Vec3 } from './types';
 import { EULER_ORDERS } from './types';
 import { ROTATION_MATRIX_TOLERANCE } from './tolerance';
 
@@ -28,6 +28,17 @@ export function checkTuple(value: unknown, length: number, name: string): readon
   }
   value.forEach((x, i) => checkFinite(x, `${name}[${i}]`));
   return value as readonly number[];
+}
+
+/** Throws unless `value` is a point [u, v] of the picture: two finite numbers. */
+export function checkPoint(value: unknown, name: string): Vec2 {
+  if (
+    !Array.isArray(value) ||
+    value.length !== 2 ||
+    !value.every((x) => typeof x === 'number' && Number.isFinite(x))
+  )
+    throw new RangeError(`${name} must be a point [u, v] of two finite numbers`);
+  return value as unknown as Vec2;
 }
 
 /** Throws unless `value` is a 3-vector of finite numbers. */

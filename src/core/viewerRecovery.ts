@@ -6,21 +6,12 @@
  * (v₁ − p)·(v₂ − p) = −d² for any two of them — Eq 4, u_g = −d²/u_b, when p = 0 and both lie on
  * the horizon.
  */
+import { checkPoint } from './validate';
 import type { Vec2, Vec3 } from './types';
 import { directionToViewer } from './viewer';
 
 /** Condition number of the lines' normal matrix beyond which they count as parallel. */
 export const PARALLEL_CONDITION = 1e12;
-
-function finite2(p: unknown, name: string): Vec2 {
-  if (
-    !Array.isArray(p) ||
-    p.length !== 2 ||
-    !p.every((x) => typeof x === 'number' && Number.isFinite(x))
-  )
-    throw new RangeError(`${name} must be a point [u, v] of two finite numbers`);
-  return p as unknown as Vec2;
-}
 
 /**
  * The point of the picture nearest to every line in least squares (the sum of squared
@@ -40,8 +31,8 @@ export function vanishingPointOfLines(lines: readonly (readonly [Vec2, Vec2])[])
   const parsed = lines.map((line, i) => {
     if (!Array.isArray(line) || line.length !== 2)
       throw new RangeError(`lines[${i}] must be two points [[u1, v1], [u2, v2]]`);
-    const a = finite2(line[0], `lines[${i}][0]`);
-    const b = finite2(line[1], `lines[${i}][1]`);
+    const a = checkPoint(line[0], `lines[${i}][0]`);
+    const b = checkPoint(line[1], `lines[${i}][1]`);
     const du = b[0] - a[0];
     const dv = b[1] - a[1];
     const len = Math.hypot(du, dv);
@@ -149,7 +140,7 @@ export function viewerFromVanishingPoints(
 ): RecoveredViewer {
   const given = AXES.filter((a) => vps?.[a] !== undefined && vps[a] !== null).map((a) => ({
     axis: a,
-    v: finite2(vps[a], `vps.${a}`),
+    v: checkPoint(vps[a], `vps.${a}`),
   }));
   if (given.length < 2)
     throw new RangeError('vps must hold at least two finite vanishing points (of x, y, z)');
@@ -167,7 +158,8 @@ export function viewerFromVanishingPoints(
     const [a, b, c] = given.map((g) => g.v) as [Vec2, Vec2, Vec2];
     p = orthocentre(a, b, c);
   } else
-    p = options.principal === undefined ? [0, 0] : finite2(options.principal, 'options.principal');
+    p =
+      options.principal === undefined ? [0, 0] : checkPoint(options.principal, 'options.principal');
   const rel = given.map((g) => [g.v[0] - p[0], g.v[1] - p[1]] as const);
   const dots: number[] = [];
   for (let i = 0; i < rel.length; i++)

@@ -4,6 +4,7 @@
  * parts load as they near the screen (or all at once, through `loadAll`, for a tour or a print).
  */
 import type { PanelName } from '../state';
+import { PANEL_NAMES } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
 
@@ -58,17 +59,8 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
   camera: () => import('./camera/cameraPanel').then((m) => m.createCameraPanel),
 };
 
-/** §3 (rotations, Appendix 3's group), then §2 (the scene, its picture, and §2 turned round), then §4 (Airy). */
-const LAB_PARTS = [
-  'rotation',
-  'gimbal',
-  'compose',
-  'q8',
-  'scene',
-  'picture',
-  'camera',
-  'airy',
-] as const;
+/** The lab's parts: every panel, in PANEL_NAMES' order (§3, §2 and §2 turned round, §4). */
+const LAB_PARTS = PANEL_NAMES.filter((n): n is Exclude<PanelName, 'lab'> => n !== 'lab');
 
 /** How far below the screen a part of the lab starts loading. */
 const LAB_MARGIN = '600px 0px';

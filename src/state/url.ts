@@ -4,6 +4,7 @@
 import type { LabState, StateKey } from './keys';
 import { DEFAULT_STATE, STATE_KEYS, formatValue, isStateKey } from './keys';
 
+/** The panels, `lab` first, then in the order the lab shows them: §3, then §2 and §2 turned round, then §4. */
 export const PANEL_NAMES = [
   'lab',
   'rotation',
@@ -12,8 +13,8 @@ export const PANEL_NAMES = [
   'q8',
   'scene',
   'picture',
-  'airy',
   'camera',
+  'airy',
 ] as const;
 export type PanelName = (typeof PANEL_NAMES)[number];
 

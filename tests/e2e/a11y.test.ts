@@ -10,7 +10,7 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { baseUrl, openPage, useBrowser } from './browser';
+import { baseUrl, openPage, useBrowser, whenLoaded } from './browser';
 import { labState } from './helpers';
 
 let browser: Browser;
@@ -331,12 +331,7 @@ describe('forced colours, errors and headings', () => {
     const page = await context.newPage();
     await page.emulateMedia({ forcedColors: 'active' });
     await page.goto(new URL('index.html?panel=rotation', baseUrl()).href);
-    await page.evaluate(async () => {
-      await customElements.whenDefined('perspective-lab');
-      await (
-        document.querySelector('perspective-lab') as unknown as { whenLoaded(): Promise<void> }
-      ).whenLoaded();
-    });
+    await whenLoaded(page);
     const styles = await page.evaluate(() => {
       const root = document.querySelector('perspective-lab')!.shadowRoot!;
       const cs = (sel: string) => getComputedStyle(root.querySelector(sel)!);
@@ -351,12 +346,7 @@ describe('forced colours, errors and headings', () => {
     expect(styles.editing).toBe('3px');
     expect(styles.idle).not.toBe('3px');
     await page.goto(new URL('index.html?panel=gimbal&angles=45,60,18', baseUrl()).href);
-    await page.evaluate(async () => {
-      await customElements.whenDefined('perspective-lab');
-      await (
-        document.querySelector('perspective-lab') as unknown as { whenLoaded(): Promise<void> }
-      ).whenLoaded();
-    });
+    await whenLoaded(page);
     const meter = await page.evaluate(() => {
       const root = document.querySelector('perspective-lab')!.shadowRoot!;
       const fill = getComputedStyle(root.querySelector('.meter-fill')!);
@@ -397,12 +387,7 @@ describe('forced colours, errors and headings', () => {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(new URL('index.html?panel=gimbal', baseUrl()).href);
-    await page.evaluate(async () => {
-      await customElements.whenDefined('perspective-lab');
-      await (
-        document.querySelector('perspective-lab') as unknown as { whenLoaded(): Promise<void> }
-      ).whenLoaded();
-    });
+    await whenLoaded(page);
     await inLab(page, '[data-action="lock-pose"]').click();
     await expect.poll(async () => (await labState(page)).angles[1], { timeout: 3000 }).toBe(90);
     expect(errors).toEqual([]);
