@@ -196,6 +196,41 @@ describe('the camera panel', () => {
     await context.close();
   });
 
+  it('takes the reference circle’s five points from clicks, on lines too, and gives d a second time', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=camera&yaw=25&pitch=-15&d=1.3',
+    );
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-camera="trace-green"]').click();
+    // Where the plate's image is: its five exact points, then cleared to be clicked by hand.
+    await lab.locator('[data-camera="trace-plate"]').click();
+    const exact = (await labState(page)).circle;
+    await setLabState(page, { circle: '' });
+    const lines = (await labState(page)).lines;
+    await lab.locator('[data-field="camera-tool:circle"]').click();
+    const box = (await lab.locator('.camera-svg').boundingBox())!;
+    const k = (380 / 1.3) * (box.width / 800); // CSS px per picture unit (extent d·tan 45° = 1.3)
+    for (let i = 0; i < 5; i++)
+      await page.mouse.click(
+        box.x + box.width / 2 + exact[2 * i]! * k,
+        box.y + box.height / 2 - exact[2 * i + 1]! * k,
+      );
+    const clicked = (await labState(page)).circle;
+    expect(clicked).toHaveLength(10);
+    clicked.forEach((x, i) => expect(Math.abs(x - exact[i]!)).toBeLessThan(2 / k));
+    // The lines were left as they were, and the ellipse through the points is drawn.
+    expect((await labState(page)).lines).toEqual(lines);
+    expect(await lab.locator('.circle-fit').count()).toBe(1);
+    const c = await camera(page);
+    expect(Math.abs(c.circle.d! - 1.3)).toBeLessThan(0.1);
+    expect(await lab.locator('[data-readout="camera-circle"]').innerText()).toMatch(
+      /^From the circle: d = /,
+    );
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('shows a photo opened from disk, upright by its EXIF orientation, and keeps it out of the URL', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html?panel=camera');
     // A 60 × 30 JPEG made by the browser, with an EXIF block saying "turn 90° clockwise" (6).

@@ -131,13 +131,8 @@ export function createLineEditor(
       (handle as SVGElement).focus({ preventScroll: true });
     } else if (target.closest('[data-principal]')) {
       grab = { kind: 'principal' };
-    } else if (line) {
-      // A click on a line changes its direction (on pointerup, if it did not move).
-      grab = null;
-      downAt = p;
-      pointerId = e.pointerId;
-      return;
     } else if (tool() === 'circle') {
+      // Placing the circle's points: a click places one, on a line too (a sixth starts again).
       const c = store.state.circle;
       const next = c.length >= 10 ? [...round(p)] : [...c, ...round(p)];
       try {
@@ -146,6 +141,12 @@ export function createLineEditor(
       } catch (err) {
         report(err instanceof Error ? err.message : String(err));
       }
+      return;
+    } else if (line) {
+      // A click on a line changes its direction (on pointerup, if it did not move).
+      grab = null;
+      downAt = p;
+      pointerId = e.pointerId;
       return;
     } else {
       grab = { kind: 'new', start: round(p), line: null };
