@@ -12,6 +12,9 @@ export function spoken(x: number, digits = 1): string {
   return v < 0 ? `minus ${s}` : s;
 }
 
+/** A phrase as the start of a sentence. */
+export const sentence = (s: string): string => s.charAt(0).toUpperCase() + s.slice(1);
+
 export const degrees = (x: number, digits = 1): string => `${spoken(x, digits)} degrees`;
 
 export const triple = (v: readonly number[], digits = 2): string =>

@@ -4,7 +4,7 @@
  * (Fig 22 right); the area and shape errors ε_A, ε_D (Eq 22). Table 2 live, with a perturbation
  * the learner shapes; Airy's balance radius and the free edge (notes 7, 8); Tissot indicatrices.
  */
-import { airyErrors, airyInverse, airyMisrepresentation, airyRadius } from '../../core';
+import { airyInverse, airyRadius } from '../../core';
 import type { LabState, PerturbShape } from '../../state';
 import { misrepresentationOf, perturbation } from '../../state';
 import { LinePlot, sample } from '../../render/plot';
@@ -13,41 +13,19 @@ import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
-import type { TableText } from '../worksheet';
-import { download, downloadButtons, tableToCsv, tableToLatex } from '../worksheet';
 import { degrees, spoken } from '../words';
-import { TABLE2, likePrinted } from './table2';
+import { AIRY_COLOURS, createMapPlots } from './mapPlots';
+import { createTable2 } from './table2';
 import { drawTissot } from './tissot';
 
 const DEG = Math.PI / 180;
-const C = { airy: '#2f6fd6', general: '#1e8449', tan: '#d1432f', equi: '#8a8a8a', h: '#9c1a8a' };
+const C = AIRY_COLOURS;
 
 export function createAiryPanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
   const set = (input: Parameters<typeof store.setState>[0]) => store.setState(input);
 
-  const radiusPlot = new LinePlot({
-    title:
-      'r(θ): Airy (Eq 26) against linear perspective (tan θ) and the equidistant map (θ) — Fig 22, left',
-    xLabel: 'θ (radians)',
-    yLabel: 'r',
-    xDomain: [0, 2.7],
-    yDomain: [0, 4],
-  });
-  const qPlot = new LinePlot({
-    title: 'Q(θ)·sin θ, the misrepresentation density (Eq 23, 24) — Fig 22, right',
-    xLabel: 'θ (radians)',
-    yLabel: 'Q sin θ',
-    xDomain: [0, 2.4],
-    yDomain: [0, 3],
-  });
-  const errorPlot = new LinePlot({
-    title: 'The two local errors (Eq 22): area ε_A and shape ε_D',
-    xLabel: 'θ (radians)',
-    yLabel: 'error',
-    xDomain: [0, 2.4],
-    yDomain: [-0.6, 1.2],
-  });
+  const mapPlots = createMapPlots();
   const hPlot = new LinePlot({
     title: 'The perturbation h(θ) added to r(θ): drag on the plot to shape it',
     xLabel: 'θ (radians)',
@@ -108,74 +86,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
   });
 
   const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
-  const rows = h('tbody');
-  const table = h(
-    'table',
-    { class: 'table2', 'data-readout': 'table2' },
-    h(
-      'caption',
-      { class: 'visually-hidden' },
-      'Table 2: the misrepresentation for each of the article’s perturbations, as printed and as computed now',
-    ),
-    h(
-      'thead',
-      {},
-      h(
-        'tr',
-        {},
-        h('th', {}, 'Table 2 row'),
-        h('th', {}, 'printed'),
-        h('th', {}, 'computed now'),
-        h('th', {}, ''),
-      ),
-    ),
-    rows,
-  );
-  /** Table 2 as printed and as computed, for a worksheet. */
-  const table2Text = (): TableText => ({
-    caption:
-      'Table 2: the misrepresentation of Airy’s projection (Eq 26) under each perturbation, as printed and as computed now',
-    head: ['row', 'printed', 'computed'],
-    rows: TABLE2.map((row, i) => [row.label, row.printed, computedCells[i]!.textContent ?? '']),
-  });
-  const computedCells: HTMLElement[] = [];
-  for (const row of TABLE2) {
-    const value = airyMisrepresentation(row.thetaMax * DEG, {
-      ...(row.perturb[0]
-        ? {
-            perturbation: (t: number) =>
-              row.perturb[0] * Math.sin((row.perturb[1] * Math.PI * t) / (row.thetaMax * DEG)),
-          }
-        : {}),
-    });
-    const button = h('button', { type: 'button', 'data-table2': row.label }, 'show');
-    button.addEventListener('click', () =>
-      attempt(
-        () =>
-          set({
-            thetaMax: row.thetaMax,
-            perturb: row.perturb as [number, number],
-            perturbShape: 'sine',
-            balance: 0,
-          }),
-        report,
-      ),
-    );
-    rows.append(
-      h(
-        'tr',
-        {},
-        h('td', {}, row.label),
-        h('td', {}, row.printed),
-        (computedCells[computedCells.length] = h(
-          'td',
-          { 'data-computed': row.label },
-          likePrinted(value, row.printed),
-        )),
-        h('td', {}, button),
-      ),
-    );
-  }
+  const table2 = createTable2(set, report);
 
   const free = h('div', { class: 'free-edge', 'data-readout': 'free-edge' });
   const freeButton = h(
@@ -209,7 +120,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       { class: 'lead' },
       'A wide view is a map of the sphere of directions around the eye. Linear perspective maps the angle θ from the line of sight to r = tan θ, which runs off to infinity at 90°. Airy chose r(θ) to make the summed squares of the area and shape errors as small as possible (Eq 22–26).',
     ),
-    h('div', { class: 'plots' }, radiusPlot.element, qPlot.element, errorPlot.element),
+    mapPlots.element,
     h('div', { class: 'math', 'data-readout': 'eq26' }),
     h(
       'section',
@@ -246,23 +157,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       ),
       integral,
       h('div', { class: 'plots' }, hPlot.element, iPlot.element),
-      table,
-      downloadButtons(
-        'Table 2 for a worksheet',
-        [
-          [
-            'Table 2 as CSV',
-            'table2-csv',
-            () => download('table2.csv', tableToCsv(table2Text()), 'text/csv'),
-          ],
-          [
-            'as LaTeX',
-            'table2-latex',
-            () => download('table2.tex', tableToLatex(table2Text()), 'application/x-tex'),
-          ],
-        ],
-        report,
-      ),
+      table2,
     ),
     h('section', { class: 'readout' }, h('h3', {}, 'A map whose edge is free (note 7)'), free),
     h(
@@ -332,74 +227,9 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       const s = st();
       fields.forEach((f) => f.update());
       nField.element.hidden = s.perturbShape === 'bump';
-      const beta = s.balance * DEG;
       const tm = s.thetaMax * DEG;
 
-      radiusPlot.draw(
-        [
-          { name: 'Airy, Eq 26', color: C.airy, points: sample((t) => airyRadius(t), 0, 2.7) },
-          ...(s.balance > 0
-            ? [
-                {
-                  name: `Airy, β = ${textNumber(s.balance, 1)}°`,
-                  color: C.general,
-                  points: sample((t) => airyRadius(t, beta), 0, 2.7),
-                },
-              ]
-            : []),
-          {
-            name: 'linear: tan θ',
-            color: C.tan,
-            dash: '6 4',
-            points: sample((t) => (t < Math.PI / 2 - 0.02 ? Math.tan(t) : NaN), 0, 2.7),
-          },
-          { name: 'equidistant: θ', color: C.equi, dash: '2 4', points: sample((t) => t, 0, 2.7) },
-        ],
-        [
-          { x: 1, y: airyRadius(1), label: `r(1) = ${airyRadius(1).toFixed(4)}`, color: C.airy },
-          {
-            x: airyInverse(1),
-            y: 1,
-            label: `r = 1 at θ = ${airyInverse(1).toFixed(4)}`,
-            color: C.airy,
-            below: true,
-          },
-        ],
-      );
-      const qs = (b: number) =>
-        sample((t) => (t <= 0 ? 0 : airyErrors(t, b).q * Math.sin(t)), 0, Math.min(2.4, tm));
-      qPlot.setDomains(
-        [0, Math.max(0.2, Math.min(2.4, tm))],
-        [0, Math.max(0.01, Math.max(...qs(0).map((p) => p[1])) * 1.1)],
-      );
-      qPlot.draw([
-        { name: 'Eq 26', color: C.airy, points: qs(0) },
-        ...(s.balance > 0
-          ? [{ name: `β = ${textNumber(s.balance, 1)}°`, color: C.general, points: qs(beta) }]
-          : []),
-      ]);
-      const errs = (b: number, key: 'area' | 'shape') =>
-        sample((t) => (t <= 0 ? 0 : airyErrors(t, b)[key]), 0, Math.min(2.4, tm));
-      errorPlot.setDomains([0, Math.max(0.2, Math.min(2.4, tm))], [-0.6, 1.2]);
-      errorPlot.draw([
-        { name: 'ε_A (area), Eq 26', color: C.airy, points: errs(0, 'area') },
-        { name: 'ε_D (shape), Eq 26', color: C.airy, dash: '6 4', points: errs(0, 'shape') },
-        ...(s.balance > 0
-          ? [
-              {
-                name: `ε_A, β = ${textNumber(s.balance, 1)}°`,
-                color: C.general,
-                points: errs(beta, 'area'),
-              },
-              {
-                name: `ε_D, β = ${textNumber(s.balance, 1)}°`,
-                color: C.general,
-                dash: '6 4',
-                points: errs(beta, 'shape'),
-              },
-            ]
-          : []),
-      ]);
+      mapPlots.draw(s);
 
       // Table 2 for the current state.
       const value = store.derived.misrepresentation;
@@ -473,7 +303,8 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     },
     destroy() {
       summary.destroy();
-      for (const p of [radiusPlot, qPlot, errorPlot, hPlot, iPlot]) p.dispose();
+      mapPlots.dispose();
+      for (const p of [hPlot, iPlot]) p.dispose();
       root.remove();
     },
   };

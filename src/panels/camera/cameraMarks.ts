@@ -10,6 +10,7 @@ import type { CameraDerived, CameraLine } from '../../state';
 import { SCENE_AXES } from '../../state';
 import { textNumber } from '../../render/tex';
 import { svgEl } from '../panel';
+import { edgeArrow } from '../edgeArrow';
 import { AXIS_COLOURS } from './axisColours';
 import type { CameraFrame } from './frame';
 
@@ -64,20 +65,9 @@ export function drawVanishingPoints(layer: SVGGElement, f: CameraFrame, cam: Cam
       // Off the frame: an arrow at the frame's edge, pointing at it.
       const cx = f.width / 2;
       const cy = f.height / 2;
-      const s = Math.min(
-        (f.width / 2 - 14) / Math.max(1e-9, Math.abs(x - cx)),
-        (f.height / 2 - 14) / Math.max(1e-9, Math.abs(y - cy)),
-      );
-      const ex = cx + (x - cx) * s;
-      const ey = cy + (y - cy) * s;
-      const ang = (Math.atan2(y - cy, x - cx) * 180) / Math.PI;
-      g.append(
-        svgEl('path', {
-          d: 'M 0 0 L -14 -7 L -14 7 Z',
-          fill: AXIS_COLOURS[a],
-          transform: `translate(${ex.toFixed(1)} ${ey.toFixed(1)}) rotate(${ang.toFixed(1)})`,
-        }),
-      );
+      const arrow = edgeArrow(x, y, f.width, f.height, AXIS_COLOURS[a]);
+      const [ex, ey] = arrow.at;
+      g.append(arrow.element);
       // Inside the frame, on the arrow's side: anchored at its end on the right, its start on
       // the left, so that it never runs off whatever the label's size on screen.
       const right = ex > cx + f.width / 4;

@@ -13,6 +13,7 @@ import { attempt, numberField, segmented } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary, svgEl } from '../panel';
 import { degrees, spoken } from '../words';
+import { download } from '../worksheet';
 import { cameraJson } from './cameraJson';
 import type { CameraFrame } from './frame';
 import { ownFrame, photoFrame } from './frame';
@@ -160,10 +161,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       f,
       photo ? 'half-widths of the photo' : 'picture units of Eq 1',
     );
-    const blob = new Blob([JSON.stringify(json, null, 2) + '\n'], { type: 'application/json' });
-    const a = h('a', { href: URL.createObjectURL(blob), download: 'camera.json' });
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    download('camera.json', `${JSON.stringify(json, null, 2)}\n`, 'application/json');
   });
 
   const principalFields = [0, 1].map((i) =>

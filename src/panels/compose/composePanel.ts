@@ -22,7 +22,7 @@ import { View3D } from '../../render/view3d';
 import { attempt, numberField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
-import { degrees, triple } from '../words';
+import { degrees, sentence, triple } from '../words';
 
 const DEG = Math.PI / 180;
 
@@ -194,7 +194,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
       const together = `together one turn of ${degrees((c.gamma * 180) / Math.PI)} about R, ${triple(c.r)}`;
       view.describe(`${pole('p')}; ${pole('q')}; ${together}`);
       const first = lastPole ? pole(lastPole) : `${pole('p')}; ${pole('q')}`;
-      summary.say(`${first}. ${together.charAt(0).toUpperCase()}${together.slice(1)}.`);
+      summary.say(`${first}. ${sentence(together)}.`);
       view.requestDraw();
       const n = (x: number) => texNumber(x, digits);
       const v = (x: Vec3) => texTuple(x, digits);

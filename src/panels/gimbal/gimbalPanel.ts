@@ -17,7 +17,7 @@ import { renderMath } from '../../render/katex';
 import { attempt, numberField, orderAndFrame } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h, liveSummary } from '../panel';
-import { degrees, spoken } from '../words';
+import { degrees, sentence, spoken } from '../words';
 import { eulerLabel } from '../rotation/rotationPanel';
 import { createInterpolationRace } from './interpolationRace';
 
@@ -337,9 +337,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       const lock = `lock measure ${spoken(measure, 2)}${measure < 0.03 ? ': gimbal lock, one direction of turn is lost' : ''}`;
       view.describe(`${rings}; ${lock}`);
       const first = lastRing === null ? rings : ring(lastRing);
-      summary.say(
-        `${first.charAt(0).toUpperCase()}${first.slice(1)}. ${lock.charAt(0).toUpperCase()}${lock.slice(1)}.`,
-      );
+      summary.say(`${sentence(first)}. ${sentence(lock)}.`);
       view.requestDraw();
       race.draw();
     },

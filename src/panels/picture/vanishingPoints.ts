@@ -11,6 +11,7 @@ import type { Vec2, Vec3 } from '../../core';
 import { projectLinear, vanishingPoint } from '../../core';
 import { texNumber, textNumber } from '../../render/tex';
 import { h } from '../panel';
+import { edgeArrow } from '../edgeArrow';
 import { formulaList } from '../formulaList';
 import type { PictureFrame } from './svg';
 import { H, W, svgEl } from './svg';
@@ -192,23 +193,10 @@ export function createVanishingPoints(): VanishingPoints {
         g.append(t);
       } else {
         // Off the picture: an arrow at its edge, pointing the way, with the coordinates.
-        const cx = W / 2;
-        const cy = H / 2;
-        const k = Math.min(
-          (W / 2 - 16) / Math.max(1e-9, Math.abs(x - cx)),
-          (H / 2 - 16) / Math.max(1e-9, Math.abs(y - cy)),
-        );
-        const ex = cx + (x - cx) * k;
-        const ey = cy + (y - cy) * k;
-        const ang = (Math.atan2(y - cy, x - cx) * 180) / Math.PI;
+        const arrow = edgeArrow(x, y, W, H, vp.color);
+        const [ex, ey] = arrow.at;
         g.classList.add('off-frame');
-        g.append(
-          svgEl('path', {
-            d: 'M 0 0 L -14 -7 L -14 7 Z',
-            fill: vp.color,
-            transform: `translate(${ex.toFixed(1)} ${ey.toFixed(1)}) rotate(${ang.toFixed(1)})`,
-          }),
-        );
+        g.append(arrow.element);
         taken.push({ x0: ex - 14, y0: ey - 14, x1: ex + 14, y1: ey + 14 });
         const label = `${text} off the picture`;
         const box = placeLabel(ex, ey, labelWidth(label.length), LABEL_H, taken);

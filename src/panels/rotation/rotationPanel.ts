@@ -9,7 +9,7 @@ import type { Control } from '../controls';
 import { numberField, segmented, orderAndFrame, attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { h, liveSummary } from '../panel';
-import { rotationWords } from '../words';
+import { rotationWords, sentence } from '../words';
 import { createReadouts } from './readouts';
 import { createRotationView } from './rotationView';
 import { createFigures } from './figures';
@@ -193,7 +193,7 @@ export function createRotationPanel({ store, container, report }: PanelContext):
       readouts.update(s, store.derived, digits);
       const words = rotationWords(store.derived);
       view3d.view.describe(words);
-      summary.say(words.charAt(0).toUpperCase() + words.slice(1));
+      summary.say(sentence(words));
       view3d.update();
       figures.update();
     },

@@ -17,7 +17,7 @@ import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
-import { viewerWords } from '../words';
+import { sentence, viewerWords } from '../words';
 import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/svg';
@@ -276,7 +276,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       );
       const words = viewerWords(s);
       view.describe(words);
-      summary.say(`${words.charAt(0).toUpperCase()}${words.slice(1)}.`);
+      summary.say(`${sentence(words)}.`);
       view.requestDraw();
     },
     destroy() {
