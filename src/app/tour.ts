@@ -48,7 +48,7 @@ export const TOUR: readonly TourStep[] = [
   {
     id: 'W5',
     title: 'A circle becomes an ellipse (§2.2, Fig 8)',
-    text: 'A horizontal circle straight ahead projects to an ellipse whose centre is not the image of the circle’s centre. Press “Fig 8: next step” to build it as the article does.',
+    text: 'A horizontal circle straight ahead projects to an ellipse whose centre is not the image of the circle’s centre. Step through Fig 8 (the ▶ button, or Space) to build it as the article does: the side view A, the view from above B, then the picture; r, y₀, z₀ and d can be changed.',
     state: {
       scene: 'arches',
       eye: [0, 0, 0],
@@ -58,7 +58,7 @@ export const TOUR: readonly TourStep[] = [
       fov: 90,
       d: 1,
     },
-    target: '.picture-panel [data-readout="circle"]',
+    target: '.picture-panel [data-section="fig8"]',
     play: '[data-action="fig8-step"]',
   },
   {

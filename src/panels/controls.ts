@@ -94,8 +94,8 @@ export function numberField(o: NumberFieldOptions): Control {
     const text = input.value;
     attempt(() => o.set(text), show);
   });
-  input.addEventListener('change', () => control.update());
-  input.addEventListener('blur', () => control.update());
+  input.addEventListener('change', () => afterPress(() => control.update()));
+  input.addEventListener('blur', () => afterPress(() => control.update()));
   input.addEventListener('keydown', (e) => {
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     e.preventDefault();
@@ -116,6 +116,29 @@ export function numberField(o: NumberFieldOptions): Control {
     },
   };
   return control;
+}
+
+// Whether a pointer is pressed anywhere on the page. A field that loses focus to a press puts
+// its last valid value back and drops its message only once the press is over: done at once,
+// the message's line would vanish under the pointer and the button pressed would move away
+// before the release, losing the click.
+let pressed = false;
+if (typeof window !== 'undefined') {
+  window.addEventListener('pointerdown', () => (pressed = true), true);
+  window.addEventListener('pointerup', () => (pressed = false), true);
+  window.addEventListener('pointercancel', () => (pressed = false), true);
+}
+
+/** Runs `then` now, or, while a pointer is pressed, just after its release and click. */
+function afterPress(then: () => void): void {
+  if (!pressed) return then();
+  const done = (): void => {
+    window.removeEventListener('pointerup', done, true);
+    window.removeEventListener('pointercancel', done, true);
+    setTimeout(then, 0);
+  };
+  window.addEventListener('pointerup', done, true);
+  window.addEventListener('pointercancel', done, true);
 }
 
 function isFocused(el: HTMLElement): boolean {

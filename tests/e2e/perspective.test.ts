@@ -386,10 +386,47 @@ describe('Table 1, circles and wheels', () => {
       `a = \\tfrac{r d}{\\sqrt{z_0^2 - r^2}} = ${(2.5 / Math.sqrt(93.75)).toFixed(4)}`,
     );
     expect(circle).toContain(`b = \\tfrac{r |y_0| d}{z_0^2 - r^2} = ${(7.5 / 93.75).toFixed(4)}`);
+    const section = lab.locator('[data-section="fig8"]');
     for (let step = 1; step <= 5; step++) {
       await lab.locator('[data-action="fig8-step"]').click();
       expect(await lab.locator(`.picture-svg [data-fig8-step="${step}"]`).count()).toBe(1);
+      // The article's side diagrams and the picture follow the same step, with its caption.
+      expect(await section.locator(`svg[data-fig8-step="${step}"]`).count()).toBe(3);
+      expect(await section.locator('[data-readout="fig8-caption"]').textContent()).toMatch(
+        new RegExp(`^Step ${step}`),
+      );
     }
+    // Panel A: r = 1, 1.5 below the eye, 3 ahead, d = 1: the rays cross at −1.5/2 and −1.5/4.
+    const label = (p: string) =>
+      section.locator(`[data-fig8-panel="${p}"]`).getAttribute('aria-label');
+    expect(await label('A')).toContain('cross the picture at v = −0.750 and −0.375');
+    // Panel B: the tangent OT = √(9 − 1) and a = 1/√8.
+    expect(await label('B')).toContain('the tangent OT, 2.828 long, crosses it at a = 0.354');
+    expect(await label('C')).toContain('the diagonals cross at C′, v = −0.500, δ = 0.063 from E');
+    // Panel C draws the ellipse with a and b in the same units as its trapezium.
+    const ellipse = await section.locator('[data-fig8-panel="C"] .fig8-ellipse').evaluate((e) => ({
+      rx: Number(e.getAttribute('rx')),
+      ry: Number(e.getAttribute('ry')),
+    }));
+    expect(ellipse.rx / ellipse.ry).toBeCloseTo(1 / Math.sqrt(8) / (1.5 / 8), 6);
+    // r, y0, z0 are editable: z0 = 4 gives a = 1/√15, b = 1.5/15.
+    await lab.locator('[data-field="fig8-z0"]').fill('4');
+    await expect
+      .poll(() => readoutTex(page, 'fig8-numbers'))
+      .toContain(`= ${(1 / Math.sqrt(15)).toFixed(4)}`);
+    expect(await readoutTex(page, 'fig8-numbers')).toContain('= 0.1000');
+    // A circle not wholly in front of the eye is refused by name; the drawing stays.
+    await lab.locator('[data-field="fig8-z0"]').fill('0.5');
+    expect(await lab.locator('[data-message-for="fig8-z0"]').textContent()).toContain('z₀ > r');
+    expect(await label('B')).toContain(`crosses it at a = ${(1 / Math.sqrt(15)).toFixed(3)}`);
+    // Back one step, and round from 5 to the start. The press that takes focus from the bad
+    // field must still press the button (the message's line goes only once it is released).
+    await lab.locator('[data-action="fig8-back"]').click();
+    expect(await section.locator('svg[data-fig8-step="4"]').count()).toBe(3);
+    await lab.locator('[data-action="fig8-step"]').click();
+    await lab.locator('[data-action="fig8-step"]').click();
+    expect(await section.locator('svg[data-fig8-step="0"]').count()).toBe(3);
+    expect(await lab.locator('.picture-svg [data-fig8-step]').count()).toBe(0);
     await context.close();
   });
 

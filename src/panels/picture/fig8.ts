@@ -11,9 +11,9 @@ export const FIG8_CAPTIONS: readonly string[] = [
   'Fig 8, step by step: press “next step” to build the ellipse of a circle lying flat straight ahead as §2.2 does.',
   'Step 1 (panel A, the side view): the circle’s nearest and farthest points project to v = y₀d/(z₀ − r) and v = y₀d/(z₀ + r). Midway between those two lines runs the major axis, through the ellipse’s centre E.',
   'Step 2 (panel B, the view from above): the square around the circle projects to a trapezium, whose four sides touch the ellipse.',
-  'Step 3 (panel B): the tangents from the eye to the circle meet the picture at ±a, a = r/√(z₀² − r²): the ends of the major axis, either side of E.',
-  'Step 4 (panel D): the ellipse through these points, with semi-axes a and b = r·y₀/(z₀² − r²).',
-  'Step 5: the trapezium’s diagonals cross at C′, the image of the circle’s centre. It is not E: E lies δ = −r²y₀/(z₀(z₀² − r²)) from it, towards the horizon.',
+  'Step 3 (panel B): the tangents from the eye to the circle meet the picture at ±a, a = rd/√(z₀² − r²): the ends of the major axis, either side of E.',
+  'Step 4 (panel D): vertical guides through ±a, and the ellipse they touch, with semi-axes a and b = r|y₀|d/(z₀² − r²).',
+  'Step 5: the trapezium’s diagonals cross at C′, the image of the circle’s centre. It is not E: C′ lies δ = −r²y₀d/(z₀(z₀² − r²)) from E, nearer the horizon.',
 ];
 
 /** Fig 8's construction, revealed step by step, for the horizontal circle straight ahead. */

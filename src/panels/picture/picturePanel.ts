@@ -15,7 +15,7 @@ import { download, downloadButtons, standaloneSvg, svgToPng } from '../worksheet
 import { degrees, viewerWords } from '../words';
 import { createAppendix1 } from './appendix1';
 import { createCircles } from './circles';
-import { FIG8_CAPTIONS } from './fig8';
+import { createFig8Construction } from './fig8Construction';
 import { createHoverReadout } from './hoverReadout';
 import { createSolidViews } from './solidViews';
 import { createStereoPair } from './stereoPair';
@@ -26,7 +26,6 @@ import { createVanishingPoints } from './vanishingPoints';
 export function createPicturePanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
   const set = (input: Parameters<typeof store.setState>[0]) => store.setState(input);
-  let fig8Step = 0;
 
   const svg = svgEl('svg', {
     viewBox: `0 0 ${W} ${H}`,
@@ -174,17 +173,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     h('legend', {}, 'The wheel: place and turn it (§2.3)'),
     ...wheelFields.map((f) => f.element),
   );
-  const stepButton = h(
-    'button',
-    { type: 'button', 'data-action': 'fig8-step' },
-    'Fig 8: next step',
-  );
-  stepButton.addEventListener('click', () => {
-    fig8Step = (fig8Step + 1) % 6;
-    panel.update();
-  });
-  const fig8Caption = h('p', { class: 'readout-text', 'data-readout': 'fig8-caption' });
-
+  const fig8 = createFig8Construction(() => panel.update());
   const table1 = createTable1(store, report);
   const vanishing = createVanishingPoints();
   const circles = createCircles([wheelBox]);
@@ -232,7 +221,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       'div',
       { class: 'controls two' },
       h('div', {}, fovField.element, dField.element),
-      h('div', {}, balanceField.element, h('div', { class: 'buttons' }, stepButton), fig8Caption),
+      h('div', {}, balanceField.element),
     ),
     h('div', { class: 'stereo-controls' }, stereoControl.element, separationField.element),
     stereo.element,
@@ -241,6 +230,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     createAppendix1(),
     table1.element,
     circles.element,
+    fig8.element,
     solid.element,
     errata,
   );
@@ -271,7 +261,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       s.fov,
       s.wheel,
       s.scene === 't' ? store.derived.quat : 0,
-      fig8Step,
+      fig8.step,
       s.stereo,
       s.separation,
     ];
@@ -325,13 +315,9 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
         );
       vanishing.update(frame, layers.points);
       table1.update(frame, layers.points);
-      circles.update(frame, layers.extra, fig8Step);
+      circles.update(frame, layers.extra, fig8.step);
       stereo.update(s, world);
       timingEnd('picture-redraw', started);
-      stepButton.hidden = !(s.scene === 'arches' && s.projection === 'linear');
-      stepButton.textContent = `Fig 8: step ${fig8Step} of 5 — next`;
-      fig8Caption.hidden = stepButton.hidden;
-      fig8Caption.textContent = FIG8_CAPTIONS[fig8Step] ?? '';
       highlight();
       hover.draw();
       solid.draw();
