@@ -4,6 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
+import { article } from './article';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { drag, labState } from './helpers';
 
@@ -80,7 +81,7 @@ describe('shaping the perturbation', () => {
   it('dragging on the h plot changes the integral, which never falls below h = 0', async () => {
     const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
     const lab = page.locator('perspective-lab');
-    const svg = lab.locator('figure.plot svg').nth(3); // the h(θ) plot
+    const svg = lab.locator('figure.plot > svg').nth(3); // the h(θ) plot
     await svg.scrollIntoViewIfNeeded(); // a person scrolls to it before dragging on it
     const box = (await svg.boundingBox())!;
     const base = await derivedI(page);
@@ -131,11 +132,11 @@ describe('plots', () => {
       );
       const lab = page.locator('perspective-lab');
       const paths = await lab
-        .locator('figure.plot svg path[data-series]')
+        .locator('figure.plot > svg path[data-series]')
         .evaluateAll((ps) => ps.map((p) => (p.getAttribute('d') ?? '').length));
       expect(paths.length).toBeGreaterThanOrEqual(8);
       for (const len of paths) expect(len).toBeGreaterThan(20);
-      const first = lab.locator('figure.plot svg').first();
+      const first = lab.locator('figure.plot > svg').first();
       const b = (await first.boundingBox())!;
       expect(b.width).toBeGreaterThan(250);
       expect(await lab.locator('.tissot polygon').count()).toBeGreaterThan(30);
@@ -145,6 +146,64 @@ describe('plots', () => {
       expect(overflow).toBeLessThanOrEqual(0);
       await page.screenshot({ path: shot(`airy-${name}`), fullPage: true });
       await context.close();
+    }
+  });
+
+  it('no label meets another (ticks, axis titles, markers; legends beside), text at least 12 px, in any column and presenting', async () => {
+    for (const [width, present] of [
+      [320, false],
+      [720, false],
+      [1100, false],
+      [1100, true],
+    ] as const) {
+      const a = await article(browser, {
+        body: `<div style="width:${width}px"><perspective-lab panel="airy" preset="table2" balance="60" perturb="0.01,4" ${present ? 'present' : ''}></perspective-lab></div>`,
+      });
+      const found = await a.page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        const out = {
+          overlaps: [] as string[],
+          legends: [...root.querySelectorAll('.plot-legend')].map((l) =>
+            [...l.querySelectorAll('li')].map((li) => li.textContent).join('|'),
+          ),
+          smallest: Infinity,
+          plots: 0,
+          labels: 0,
+        };
+        for (const svg of root.querySelectorAll<SVGSVGElement>('figure.plot > svg')) {
+          out.plots++;
+          const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+          const texts = [...svg.querySelectorAll('text')].filter((t) => t.textContent!.trim());
+          const boxes = texts.map((t) => {
+            out.smallest = Math.min(out.smallest, parseFloat(getComputedStyle(t).fontSize) * scale);
+            const r = t.getBoundingClientRect();
+            return { t: t.textContent!, r };
+          });
+          out.labels += boxes.length;
+          for (let i = 0; i < boxes.length; i++)
+            for (let j = i + 1; j < boxes.length; j++) {
+              const p = boxes[i]!.r;
+              const q = boxes[j]!.r;
+              if (p.left < q.right && q.left < p.right && p.top < q.bottom && q.top < p.bottom)
+                out.overlaps.push(`"${boxes[i]!.t}" × "${boxes[j]!.t}"`);
+            }
+        }
+        return out;
+      });
+      expect(found.plots, `${width}`).toBe(5);
+      expect(found.labels).toBeGreaterThan(50);
+      // The legends are lists beside the drawings (they can cover neither curves nor labels).
+      expect(found.legends).toEqual([
+        'Airy, Eq 26|Airy, β = 60.0°|linear: tan θ|equidistant: θ',
+        'Eq 26|β = 60.0°',
+        'ε_A (area), Eq 26|ε_D (shape), Eq 26|ε_A, β = 60.0°|ε_D, β = 60.0°',
+        'h(θ)',
+        '∫ Q sin θ dθ',
+      ]);
+      expect(found.overlaps, `${width} px${present ? ', presenting' : ''}`).toEqual([]);
+      // Laid out at a whole number of pixels (and again only past 2 px), so within 0.1 px of 12.
+      expect(found.smallest).toBeGreaterThanOrEqual(12 - 0.1);
+      await a.close();
     }
   });
 });

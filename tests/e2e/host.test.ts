@@ -50,7 +50,7 @@ describe('themes', () => {
     // The plots and the vector picture follow the theme.
     const svgs = await page.evaluate(() =>
       [...document.querySelectorAll('perspective-lab')].flatMap((el) =>
-        [...el.shadowRoot!.querySelectorAll('.picture-svg, figure.plot svg')].map(
+        [...el.shadowRoot!.querySelectorAll('.picture-svg, figure.plot > svg')].map(
           (s) => getComputedStyle(s).backgroundColor,
         ),
       ),
