@@ -278,9 +278,7 @@ export class LinePlot {
         }
       const cost = (place: [number, number, string]): number => {
         const b = labelBox(box, x0, y0, place);
-        return (
-          (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0)
-        );
+        return (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0);
       };
       let chosen = places[0]!;
       let best = Infinity;

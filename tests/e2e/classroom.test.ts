@@ -148,46 +148,58 @@ describe('presentation mode', () => {
     await context.close();
   });
 
-  it('presents each step as a slide: its panel beside its text, every formula unclipped at 1280 × 720', async () => {
-    const { page, context, errors } = await openPage(browser, 'index.html#tour=W1', {
-      width: 1280,
-      height: 720,
-    });
-    await page.keyboard.press('p');
-    for (let i = 0; i < 15; i++) {
-      if (i) await page.keyboard.press('ArrowRight');
-      await page.waitForTimeout(250);
-      const step = await page.locator('#tour').getAttribute('data-step');
-      const parts = await page.evaluate(() =>
-        [...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part')]
-          .filter((p) => getComputedStyle(p).display !== 'none')
-          .map((p) => p.getAttribute('data-part')),
-      );
-      expect(parts, `${step}: one panel on the slide`).toHaveLength(1);
+  it.each([
+    [1280, 720],
+    [1920, 1080],
+  ])(
+    'presents each step as a slide: its panel beside its text, every formula unclipped at %i × %i',
+    async (width, height) => {
+      const { page, context, errors } = await openPage(browser, 'index.html#tour=W1', {
+        width,
+        height,
+      });
+      await page.keyboard.press('p');
+      for (let i = 0; i < 15; i++) {
+        if (i) await page.keyboard.press('ArrowRight');
+        await page.waitForTimeout(250);
+        const step = await page.locator('#tour').getAttribute('data-step');
+        const parts = await page.evaluate(() =>
+          [...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part')]
+            .filter((p) => getComputedStyle(p).display !== 'none')
+            .map((p) => p.getAttribute('data-part')),
+        );
+        expect(parts, `${step}: one panel on the slide`).toHaveLength(1);
+        expect(
+          await page.evaluate(findOverflow, 'perspective-lab'),
+          `${step}: nothing clipped`,
+        ).toEqual([]);
+        // The step's text is beside the panel, not over it.
+        const card = (await page.locator('#tour').boundingBox())!;
+        const lab = (await page.locator('perspective-lab').boundingBox())!;
+        expect(card.x, step!).toBeGreaterThanOrEqual(lab.x + lab.width - 1);
+        expect(card.height, step!).toBeCloseTo(height, 0);
+        if (step === 'W6' || step === 'W5')
+          await page.screenshot({ path: shot(`slide-${step}-${width}x${height}`) });
+      }
+      if (width !== 1280) {
+        expect(errors).toEqual([]);
+        await context.close();
+        return;
+      }
+      await page.keyboard.press('Escape');
       expect(
-        await page.evaluate(findOverflow, 'perspective-lab'),
-        `${step}: nothing clipped`,
-      ).toEqual([]);
-      // The step's text is beside the panel, not over it.
-      const card = (await page.locator('#tour').boundingBox())!;
-      const lab = (await page.locator('perspective-lab').boundingBox())!;
-      expect(card.x, step!).toBeGreaterThanOrEqual(lab.x + lab.width - 1);
-      expect(card.height, step!).toBeCloseTo(720, 0);
-      if (step === 'W6') await page.screenshot({ path: shot('slide-W6-1280x720') });
-    }
-    await page.keyboard.press('Escape');
-    expect(
-      await page.evaluate(
-        () =>
-          [
-            ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
-          ].filter((p) => getComputedStyle(p).display !== 'none').length,
-      ),
-    ).toBe(8);
-    // The index goes straight to a step.
-    await page.locator('#tour [data-tour="index"]').selectOption({ index: 12 });
-    expect(await page.locator('#tour').getAttribute('data-step')).toBe('W12');
-    expect(errors).toEqual([]);
-    await context.close();
-  });
+        await page.evaluate(
+          () =>
+            [
+              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
+            ].filter((p) => getComputedStyle(p).display !== 'none').length,
+        ),
+      ).toBe(8);
+      // The index goes straight to a step.
+      await page.locator('#tour [data-tour="index"]').selectOption({ index: 12 });
+      expect(await page.locator('#tour').getAttribute('data-step')).toBe('W12');
+      expect(errors).toEqual([]);
+      await context.close();
+    },
+  );
 });

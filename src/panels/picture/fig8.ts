@@ -8,7 +8,7 @@ import { svgEl } from './svg';
  * (§2.2's four panels A–D, and the centre's offset).
  */
 export const FIG8_CAPTIONS: readonly string[] = [
-  'Fig 8, step by step: press “next step” to build the ellipse of a circle lying flat straight ahead as §2.2 does.',
+  'Fig 8, step by step: press ▶ to build the ellipse of a circle lying flat straight ahead as §2.2 does.',
   'Step 1 (panel A, the side view): the circle’s nearest and farthest points project to v = y₀d/(z₀ − r) and v = y₀d/(z₀ + r). Midway between those two lines runs the major axis, through the ellipse’s centre E.',
   'Step 2 (panel B, the view from above): the square around the circle projects to a trapezium, whose four sides touch the ellipse.',
   'Step 3 (panel B): the tangents from the eye to the circle meet the picture at ±a, a = rd/√(z₀² − r²): the ends of the major axis, either side of E.',
