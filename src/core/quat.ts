@@ -83,56 +83,45 @@ export function quatInverse(q: Quat): Quat {
 /**
  * Eq 21b: v turned by the rotation q (normalised first),
  * v' = cos ψ·v + 2(V·v)V + 2λ(V × v), with λ = cos(ψ/2), V = sin(ψ/2)·u.
+ * Needs a quaternion of four finite numbers, not all zero, and a vector of three finite numbers;
+ * anything else is a RangeError naming the argument. Returns a new tuple.
  */
 export function quatRotate(q: Quat, v: Vec3): Vec3 {
-  // The common case, checked inline because this runs per vertex: seven finite numbers and a
-  // norm well inside the floating-point range (the arithmetic first, since a NaN or an infinity
-  // anywhere makes `t` NaN; the type checks after, which then cost nothing). Eq 21b is quadratic
-  // in q, so dividing by |q|² is the same as normalising q first, without a square root. Any
-  // other input — a wrong length, a non-number, NaN, ±Infinity, a zero or extreme norm — takes
-  // the full checks below, whose RangeError names the argument. (This path also reads typed
-  // arrays of the right lengths.)
+  // Runs per vertex, so the common case is one compact test, small enough for V8 to inline the
+  // whole function: seven numbers (a NaN or an infinity anywhere makes a sum NaN, failing the
+  // range tests), |q|² and |v|² well inside the floating-point range. Everything else goes to
+  // `quatRotateChecked`, out of line, whose checks throw the RangeErrors.
+  if (!q || !v || q.length !== 4 || v.length !== 3) return quatRotateChecked(q, v);
+  const w = q[0];
+  const x = q[1];
+  const y = q[2];
+  const z = q[3];
+  const a = v[0];
+  const b = v[1];
+  const c = v[2];
+  const n2 = w * w + x * x + y * y + z * z;
   if (
-    q !== null &&
-    q !== undefined &&
-    v !== null &&
-    v !== undefined &&
-    q.length === 4 &&
-    v.length === 3
-  ) {
-    const l = q[0];
-    const x = q[1];
-    const y = q[2];
-    const z = q[3];
-    const a = v[0];
-    const b = v[1];
-    const c = v[2];
-    const n2 = l * l + x * x + y * y + z * z;
-    // Finite (NaN or ±Infinity make it NaN) and small enough that no sum below overflows.
-    const m = a * a + b * b + c * c;
-    if (
-      m < 1e300 &&
-      n2 > 1e-150 &&
-      n2 < 1e150 &&
-      typeof l === 'number' &&
-      typeof x === 'number' &&
-      typeof y === 'number' &&
-      typeof z === 'number' &&
-      typeof a === 'number' &&
-      typeof b === 'number' &&
-      typeof c === 'number'
-    ) {
-      const s = 1 / n2;
-      const cosPsi = (l * l - (x * x + y * y + z * z)) * s;
-      const vDotA = 2 * (x * a + y * b + z * c) * s;
-      const l2 = 2 * l * s;
-      return [
-        cosPsi * a + vDotA * x + l2 * (y * c - z * b),
-        cosPsi * b + vDotA * y + l2 * (z * a - x * c),
-        cosPsi * c + vDotA * z + l2 * (x * b - y * a),
-      ];
-    }
-  }
+    !(n2 > 1e-150 && n2 < 1e150 && a * a + b * b + c * c < 1e300) ||
+    typeof w !== 'number' ||
+    typeof x !== 'number' ||
+    typeof y !== 'number' ||
+    typeof z !== 'number' ||
+    typeof a !== 'number' ||
+    typeof b !== 'number' ||
+    typeof c !== 'number'
+  )
+    return quatRotateChecked(q, v);
+  // Eq 21b rearranged (as three.js does) with t = 2(V × v)/|q|²: v' = v + λt + V × t, where
+  // dividing by |q|² is the same as normalising q first, Eq 21b being quadratic in q.
+  const s = 2 / n2;
+  const tx = s * (y * c - z * b);
+  const ty = s * (z * a - x * c);
+  const tz = s * (x * b - y * a);
+  return [a + w * tx + y * tz - z * ty, b + w * ty + z * tx - x * tz, c + w * tz + x * ty - y * tx];
+}
+
+/** quatRotate's full checks and its edge cases: extreme norms, vectors near overflow. */
+function quatRotateChecked(q: Quat, v: Vec3): Vec3 {
   checkNonZeroQuat(q, 'q');
   checkVec3(v, 'v');
   // A vector near the top of the floating-point range: turn it scaled down, then scale back (a
