@@ -241,6 +241,71 @@ async function rotationFrame(browser: Browser, base: string, cdp: CDPSession): P
   ];
 }
 
+/**
+ * From a pointer move on the t to the frame that shows it: the move's time is taken in a
+ * capture listener; two animation frames later the frame drawn after it has been produced (the
+ * view draws in the first). Moves come one after another, as fast as the page takes them, and
+ * the figure is the median, in frames of the bare cube.
+ */
+async function dragLatency(browser: Browser, base: string): Promise<Metric[]> {
+  const app = await open(browser, `${base}index.html?panel=rotation&preset=eq9`);
+  const view = await viewInfo(app, '.rotation-view canvas');
+  const cube = await open(
+    browser,
+    `${base}bench/cube.html?w=${view.w}&h=${view.h}&tris=${view.tris}`,
+  );
+  const cubeFrames: number[] = [];
+  const latencies: number[] = [];
+  const canvas = app.locator('perspective-lab .rotation-view canvas');
+  for (let r = 0; r < ROUNDS; r++) {
+    await cube.bringToFront();
+    await frames(cube, 'turn-cube', WARM_FRAMES);
+    cubeFrames.push(mean(await frames(cube, 'turn-cube', FRAMES)));
+    await app.bringToFront();
+    await canvas.scrollIntoViewIfNeeded();
+    const box = (await canvas.boundingBox())!;
+    await app.evaluate(() => {
+      const w = window as unknown as { __lat: number[] };
+      w.__lat = [];
+      const target = document
+        .querySelector('perspective-lab')!
+        .shadowRoot!.querySelector('.rotation-view canvas')!;
+      target.addEventListener(
+        'pointermove',
+        () => {
+          const t0 = performance.now();
+          requestAnimationFrame(() =>
+            requestAnimationFrame(() => w.__lat.push(performance.now() - t0)),
+          );
+        },
+        { capture: true },
+      );
+    });
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await app.mouse.move(cx, cy);
+    await app.mouse.down();
+    for (let i = 0; i < 120; i++)
+      await app.mouse.move(cx + 60 * Math.sin(i / 10), cy + 40 * Math.cos(i / 13));
+    await app.mouse.up();
+    await app.waitForTimeout(300);
+    const got = await app.evaluate(() => (window as unknown as { __lat: number[] }).__lat);
+    latencies.push(median(got.slice(20)));
+  }
+  await app.context().close();
+  await cube.context().close();
+  return [
+    metric(
+      'drag-latency',
+      median(latencies),
+      'ms',
+      median(cubeFrames),
+      1.5,
+      'dragging the t in the rotation panel: from a pointer move to the frame that shows it, in frames of the bare three.js cube',
+    ),
+  ];
+}
+
 async function pictureBench(browser: Browser, base: string): Promise<Metric[]> {
   const page = await open(browser, `${base}index.html?panel=picture&fov=150`);
   const setState = (p: Record<string, unknown>) =>
@@ -492,6 +557,7 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
     const steps: [string, () => Promise<Metric[]>][] = [
       ['bundle', () => bundle(browser, base)],
       ['rotation', () => rotationFrame(browser, base, cdp)],
+      ['drag', () => dragLatency(browser, base)],
       ['picture', () => pictureBench(browser, base)],
       ['panels', () => panelsOnePage(browser, base, cdp)],
     ];

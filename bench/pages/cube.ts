@@ -15,6 +15,7 @@ import {
   Vector3,
   WebGLRenderer,
 } from 'three';
+import { wantAntialias } from '../../src/render/viewContexts';
 
 const params = new URLSearchParams(location.search);
 const w = Number(params.get('w') ?? 563);
@@ -24,7 +25,8 @@ const canvas = document.getElementById('view') as HTMLCanvasElement;
 canvas.style.width = `${w}px`;
 canvas.style.height = `${h}px`;
 
-const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true });
+// Multisampled only where the app's views are (on a GPU, not on a software rasteriser).
+const renderer = new WebGLRenderer({ canvas, antialias: wantAntialias(), alpha: true });
 renderer.setPixelRatio(1);
 renderer.setSize(w, h, false);
 const scene = new Scene();

@@ -6,6 +6,7 @@
  */
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
 import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
+import { setContextMode } from '../render/contextMode';
 import { counters } from '../render/counters';
 import { setTimings, timings } from '../render/timing';
 import type { Derived } from '../state';
@@ -34,6 +35,7 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @attr {string} aspect - Width-to-height ratio of the panel's 3-D views, such as `16/9` or `1.5`.
  * @attr {auto|light|dark} theme - The colour scheme; `auto` (the default) follows `prefers-color-scheme`.
  * @attr {boolean} present - Presentation mode: large type and thick lines for a projector.
+ * @attr {own|shared} webgl - How the page's 3-D views draw: `own` (the default), each view on or near the screen through a WebGL context of its own (at most 8 on the page); `shared`, every view through one context, copied into the view (set on any element, it applies to the whole page). An addition.
  * @attr {string} preset - One of the article's worked examples (`eq9`, `table1`, `fig7`, …); applied first.
  * @attr {euler|axis|quat} mode - The representation being edited.
  * @attr {string} order - Euler sequence, one of the 12 orders (`ZYX`, `XYX`, …), letters in the order applied.
@@ -93,6 +95,9 @@ export class PerspectiveLabElement extends HTMLElement {
     panels: number;
     groups: number;
     contexts: number;
+    ownContexts: number;
+    maxOwnContexts: number;
+    software: boolean;
     lastDraw: { triangles: number; calls: number };
   } {
     return {
@@ -100,6 +105,9 @@ export class PerspectiveLabElement extends HTMLElement {
       panels: PerspectiveLabElement.#mounted,
       groups: groupCount(),
       contexts: counters.contexts,
+      ownContexts: counters.ownContexts,
+      maxOwnContexts: counters.maxOwnContexts,
+      software: counters.software,
       lastDraw: { ...counters.lastDraw },
     };
   }
@@ -186,6 +194,7 @@ export class PerspectiveLabElement extends HTMLElement {
 
   connectedCallback(): void {
     try {
+      if (this.getAttribute('webgl') === 'shared') setContextMode('shared');
       registerKatexFonts(this.ownerDocument);
       if (!this.shadowRoot) {
         const root = this.attachShadow({ mode: 'open' });

@@ -6,7 +6,7 @@
 import type { EulerFrame, EulerOrder } from '../core';
 import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
-import { h } from './panel';
+import { h, setAttr, setText } from './panel';
 
 let nextId = 0;
 const uid = (prefix: string): string => `${prefix}-${++nextId}`;
@@ -41,6 +41,9 @@ export interface NumberFieldOptions {
   readonly unit?: string;
 }
 
+/** The shortest time between two writes of a field while its value keeps changing. */
+export const FIELD_INTERVAL_MS = 100;
+
 /** A labelled number field, optionally with a slider, and a message line for bad input. */
 export function numberField(o: NumberFieldOptions): Control {
   const id = uid(o.name);
@@ -65,8 +68,8 @@ export function numberField(o: NumberFieldOptions): Control {
   const unitWords = o.unit === '°' ? 'degrees' : (o.unit ?? '');
   const valueText = (v: number): string => `${format(v)}${unitWords ? ` ${unitWords}` : ''}`;
   const show = (m: string | null): void => {
-    message.textContent = m ?? '';
-    input.setAttribute('aria-invalid', m ? 'true' : 'false');
+    setText(message, m ?? '');
+    setAttr(input, 'aria-invalid', m ? 'true' : 'false');
   };
   const label = h('label', { for: id }, o.label);
   const parts: Node[] = [label];
@@ -103,11 +106,27 @@ export function numberField(o: NumberFieldOptions): Control {
     attempt(() => o.set(o.get() + step), show);
     input.value = format(o.get());
   });
+  // While the value keeps changing (a drag), the field is written at most every
+  // FIELD_INTERVAL_MS, and once more, exactly, when the changes stop.
+  let written = -Infinity;
+  let trailing: ReturnType<typeof setTimeout> | 0 = 0;
   const control: Control = {
     element: row,
     update() {
+      const now = performance.now();
+      if (now - written < FIELD_INTERVAL_MS) {
+        trailing ||= setTimeout(
+          () => {
+            trailing = 0;
+            control.update();
+          },
+          FIELD_INTERVAL_MS - (now - written),
+        );
+        return;
+      }
+      written = now;
       const v = o.get();
-      slider?.setAttribute('aria-valuetext', valueText(v));
+      if (slider) setAttr(slider, 'aria-valuetext', valueText(v));
       if (slider && document.activeElement !== slider) slider.value = String(v);
       if (!isFocused(input)) {
         input.value = format(v);
@@ -189,7 +208,7 @@ export function segmented<T extends string>(o: SelectOptions<T>): Control {
     element: group,
     update() {
       const v = o.get();
-      for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.value === v));
+      for (const b of buttons) setAttr(b, 'aria-pressed', String(b.dataset.value === v));
     },
   };
 }

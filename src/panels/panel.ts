@@ -23,6 +23,19 @@ export interface Panel {
 
 export type PanelFactory = (context: PanelContext) => Panel;
 
+/**
+ * Sets an element's text only when it differs: a write of the same text still costs a style
+ * and layout pass, and readouts are written every frame of a drag.
+ */
+export function setText(el: Node, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets an attribute only when it differs (see `setText`). */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
 /** Creates an element with attributes and children. */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,

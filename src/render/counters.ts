@@ -8,6 +8,11 @@ export const counters = {
   views: 0,
   /** WebGL contexts created by the page's renderers and not yet released. */
   contexts: 0,
+  /** Of those, the views' own (at most MAX_CONTEXTS), and the most there ever were at once. */
+  ownContexts: 0,
+  maxOwnContexts: 0,
+  /** The views' contexts run on a software rasteriser (so without multisampling). */
+  software: false,
   /** What the last draw sent to WebGL (a benchmark baseline of the same triangle count). */
   lastDraw: { triangles: 0, calls: 0 },
 };

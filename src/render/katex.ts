@@ -12,6 +12,19 @@ import katex from 'katex';
  */
 export type Tex = string | readonly string[];
 
+/**
+ * The numbers of a typeset formula, found in KaTeX's HTML and MathML, so that a change of
+ * numbers alone is patched in place: no typesetting, no measuring, no layout read.
+ */
+interface Slots {
+  /** The formula with every digit a 0: equal for two formulas that differ only in digits. */
+  readonly skeleton: string;
+  readonly html: readonly Text[];
+  readonly mathml: readonly Element[];
+  readonly annotation: Element | null;
+  tokens: readonly string[];
+}
+
 interface Typeset {
   /** The forms, joined: what is shown when nothing changed. */
   key: string;
@@ -22,6 +35,75 @@ interface Typeset {
   width: number;
   /** When it was last typeset (performance.now()). */
   at: number;
+  /** Where its numbers are, when every number could be found (else null: typeset in full). */
+  slots: Slots | null;
+}
+
+/**
+ * The formula's numbers, as KaTeX prints them: runs of digits with an optional decimal part,
+ * not part of a name (A1.2) or a length (6pt, 0.5em).
+ */
+const NUMBER = /(?<![A-Za-z\d.])\d+(?:\.\d+)?(?![\d.]|pt|em|ex|mu|px|cm|mm)/g;
+const skeletonOf = (tex: string): string => tex.replace(/\d/g, '0');
+
+/** The TeX given to KaTeX: each number in a group that marks it (`\htmlData{n=i}`). */
+function withSlots(tex: string): string {
+  let i = 0;
+  return tex.replace(NUMBER, (m) => `{\\htmlData{n=${i++}}{${m}}}`);
+}
+
+/**
+ * Finds the formula's numbers in what KaTeX made of it: number i is the one text in the HTML's
+ * group marked n = i, and the i-th <mn> of the MathML; or there are no slots.
+ */
+function findSlots(element: HTMLElement, tex: string): Slots | null {
+  const tokens = tex.match(NUMBER) ?? [];
+  const html: Text[] = [];
+  for (const group of element.querySelectorAll('.katex-html [data-n]')) {
+    const texts: Text[] = [];
+    const walker = document.createTreeWalker(group, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode())
+      if (n.nodeValue && n.nodeValue.trim()) texts.push(n as Text);
+    const i = Number(group.getAttribute('data-n'));
+    if (texts.length !== 1 || texts[0]!.nodeValue !== tokens[i] || html[i]) return null;
+    html[i] = texts[0]!;
+  }
+  const mathml = [...element.querySelectorAll('.katex-mathml mn')];
+  if (html.length !== tokens.length || mathml.length !== tokens.length) return null;
+  for (let i = 0; i < tokens.length; i++)
+    if (!html[i] || mathml[i]!.textContent !== tokens[i]) return null;
+  return {
+    skeleton: skeletonOf(tex),
+    html,
+    mathml,
+    annotation: element.querySelector('.katex-mathml annotation'),
+    tokens,
+  };
+}
+
+/**
+ * Puts the numbers of `tex` into the formula shown, if it differs from it in digits alone (the
+ * same structure, signs and number of digits, so the same widths: KaTeX's digits are all one
+ * width). Returns false when it must be typeset in full.
+ */
+function patchNumbers(last: Typeset, forms: readonly string[]): boolean {
+  const slots = last.slots;
+  const tex = forms[last.form];
+  if (!slots || tex === undefined || forms.length !== last.forms.length) return false;
+  if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return false;
+  const tokens = tex.match(NUMBER) ?? [];
+  if (tokens.length !== slots.tokens.length) return false;
+  for (let i = 0; i < tokens.length; i++) {
+    if (tokens[i] === slots.tokens[i]) continue;
+    slots.html[i]!.nodeValue = tokens[i]!;
+    slots.mathml[i]!.textContent = tokens[i]!;
+  }
+  if (slots.annotation) slots.annotation.textContent = tex;
+  slots.tokens = tokens;
+  last.key = forms.join('\u0000');
+  last.forms = forms;
+  last.at = performance.now();
+  return true;
 }
 
 const typeset = new WeakMap<Element, Typeset>();
@@ -106,17 +188,14 @@ function typesetNow(
   forms: readonly string[],
   display: boolean,
   from: number,
+  patch = false,
 ): void {
   delete element.dataset.pending;
+  const last = typeset.get(element);
+  if (patch && last && last.display === display && patchNumbers(last, forms)) return;
   let form = Math.min(from, forms.length - 1);
   for (;;) {
-    katex.render(forms[form]!, element, {
-      displayMode: display,
-      throwOnError: false,
-      trust: false,
-      strict: 'ignore',
-      output: 'htmlAndMathml',
-    });
+    render(element, forms[form]!, display);
     if (form === forms.length - 1 || !element.isConnected || !overflows(element)) break;
     form++;
   }
@@ -128,6 +207,7 @@ function typesetNow(
     form,
     width,
     at: performance.now(),
+    slots: findSlots(element, forms[form]!),
   });
   if (forms.length > 1) {
     resizes?.observe(element);
@@ -139,6 +219,27 @@ function typesetNow(
     if (!element.isConnected || width === 0) resizes?.observe(element);
   }
   markScroller(element, element.isConnected && width > 0 && overflows(element));
+}
+
+/**
+ * KaTeX's typesetting of `tex` into `element`, its numbers marked as slots (the MathML's TeX
+ * source is the formula as given); unmarked if marking them made it an error.
+ */
+function render(element: HTMLElement, tex: string, display: boolean): void {
+  const options = {
+    displayMode: display,
+    throwOnError: false,
+    strict: 'ignore' as const,
+    output: 'htmlAndMathml' as const,
+  };
+  katex.render(withSlots(tex), element, {
+    ...options,
+    trust: (context: { command: string }) => context.command === '\\htmlData',
+  });
+  if (element.querySelector('.katex-error'))
+    katex.render(tex, element, { ...options, trust: false });
+  const annotation = element.querySelector('.katex-mathml annotation');
+  if (annotation) annotation.textContent = tex;
 }
 
 /** A formula wider than its box scrolls, inside a region the keyboard can reach. */
@@ -170,7 +271,7 @@ function flush(): void {
     if (start - last < MATH_INTERVAL_MS) continue;
     if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
     pending.delete(element);
-    typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
+    typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
     done++;
   }
   if (pending.size) flushFrame = requestAnimationFrame(flush);
@@ -200,11 +301,11 @@ export function renderMath(
   const from = last && last.forms.length === forms.length ? last.form : 0;
   if (!last || performance.now() - last.at >= MATH_INTERVAL_MS) {
     pending.delete(element);
-    typesetNow(element, forms, display, from);
+    typesetNow(element, forms, display, from, true);
     return;
   }
   pending.set(element, { forms, display });
-  element.dataset.pending = '';
+  if (element.dataset.pending === undefined) element.dataset.pending = '';
   if (!flushFrame) flushFrame = requestAnimationFrame(flush);
 }
 

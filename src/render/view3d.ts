@@ -1,12 +1,16 @@
 /**
- * A 3-D view: an on-screen 2-D canvas, a camera with orbit controls, and a scene drawn through
- * the page's shared renderer on demand. When WebGL is unavailable the view says why, and the
- * rest of the panel keeps working.
+ * A 3-D view: a canvas on screen, a camera with orbit controls, and a scene drawn on demand,
+ * into the canvas through a WebGL context of the view's own (viewContexts.ts) or, in the
+ * one-context mode and past the cap of contexts, through the page's shared renderer, copied
+ * into a 2-D canvas. When WebGL is unavailable the view says why, and the rest of the panel
+ * keeps working.
  */
 import { AmbientLight, Color, DirectionalLight, PerspectiveCamera, Scene, Vector3 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { getSharedRenderer, webglFailure } from './sharedRenderer';
 import { counters } from './counters';
+import type { ContextClient } from './viewContexts';
+import { contextFor, releaseContext } from './viewContexts';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -23,6 +27,12 @@ export interface View3DOptions {
 }
 
 let viewIds = 0;
+
+/** How long a view is still before what it shows is written out in words. */
+const DESCRIBE_DELAY_MS = 250;
+
+const PAUSED =
+  'The 3-D view paused: the graphics context was lost. It resumes when the browser restores it.';
 
 export class View3D {
   readonly element: HTMLDivElement;
@@ -42,6 +52,20 @@ export class View3D {
   #stopRestore: (() => void) | null = null;
   #message: HTMLElement;
   #now: HTMLElement;
+  /** The canvas has had a WebGL context of its own (so it can never take a 2-D one). */
+  #hadGl = false;
+  /** Where the shared renderer's picture goes once the canvas has had a WebGL context. */
+  #copy: HTMLCanvasElement | null = null;
+  readonly #client: ContextClient = {
+    visible: () => this.#visible,
+    lostChanged: (lost) => {
+      this.#message.textContent = lost ? PAUSED : '';
+      if (!lost) this.requestDraw();
+    },
+    released: () => this.requestDraw(),
+  };
+  #said = '';
+  #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
 
   constructor(options: View3DOptions) {
@@ -129,7 +153,13 @@ export class View3D {
 
   /** Says what the view now shows (its description, read with its name); call when a change settles. */
   describe(text: string): void {
-    if (this.#now.textContent !== text) this.#now.textContent = text;
+    // Written once the view is still for a moment: a screen reader reads it on demand, and a
+    // write every frame of a drag would cost a layout pass each.
+    this.#said = text;
+    clearTimeout(this.#describing);
+    this.#describing = setTimeout(() => {
+      if (this.#now.textContent !== this.#said) this.#now.textContent = this.#said;
+    }, DESCRIBE_DELAY_MS);
   }
 
   /** Schedules one draw on the next animation frame. */
@@ -145,22 +175,57 @@ export class View3D {
   /** Draws immediately. */
   drawNow(): void {
     if (!this.#visible || this.canvas.clientWidth === 0) return;
-    const shared = this.#ensureRenderer();
-    if (!shared) return;
+    const own = contextFor(this.#client, this.canvas);
+    if (own === 'pending') return; // drawn when the context is back
+    if (own?.lost) {
+      this.#message.textContent = PAUSED;
+      return;
+    }
     this.#dirty = false;
     const aspect = this.canvas.clientWidth / Math.max(1, this.canvas.clientHeight);
     if (Math.abs(this.camera.aspect - aspect) > 1e-9) {
       this.camera.aspect = aspect;
       this.camera.updateProjectionMatrix();
     }
-    this.beforeDraw?.();
-    if (shared.draw(this.scene, this.camera, this.canvas)) {
+    if (own) {
+      this.#hadGl = true;
+      const dpr = Math.min(window.devicePixelRatio || 1, 2);
+      const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+      const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+      if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
+      this.beforeDraw?.();
+      own.renderer.render(this.scene, this.camera);
+      counters.lastDraw.triangles = own.renderer.info.render.triangles;
+      counters.lastDraw.calls = own.renderer.info.render.calls;
+      if (this.#copy) this.#copy.hidden = true;
       this.draws++;
-      this.#message.textContent = '';
-    } else if (shared.lost) {
-      this.#message.textContent =
-        'The 3-D view paused: the graphics context was lost. It resumes when the browser restores it.';
+      if (this.#message.textContent) this.#message.textContent = '';
+      return;
     }
+    const shared = this.#ensureRenderer();
+    if (!shared) return;
+    this.beforeDraw?.();
+    if (shared.draw(this.scene, this.camera, this.#copyTarget())) {
+      this.draws++;
+      if (this.#message.textContent) this.#message.textContent = '';
+    } else if (shared.lost) {
+      this.#message.textContent = PAUSED;
+    }
+  }
+
+  /** The 2-D canvas the shared renderer's picture is copied into. */
+  #copyTarget(): HTMLCanvasElement {
+    if (!this.#hadGl) return this.canvas;
+    if (!this.#copy) {
+      // Under the view's own canvas (which keeps the pointer, the focus and the name).
+      this.#copy = document.createElement('canvas');
+      this.#copy.className = 'copy';
+      this.#copy.setAttribute('aria-hidden', 'true');
+      this.element.prepend(this.#copy);
+    }
+    this.#copy.hidden = false;
+    // The copy sizes itself from its CSS box, which is the view canvas's.
+    return this.#copy;
   }
 
   /**
@@ -238,10 +303,12 @@ export class View3D {
   destroy(): void {
     counters.views--;
     cancelAnimationFrame(this.#frame);
+    clearTimeout(this.#describing);
     this.#resize.disconnect();
     this.#visibility?.disconnect();
     this.canvas.removeEventListener('wheel', this.#wheel);
     this.#stopRestore?.();
+    releaseContext(this.#client);
     this.controls.dispose();
     this.element.remove();
   }

@@ -5,9 +5,10 @@
 import { describe, expect, it } from 'vitest';
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
-import type { Browser, Page } from 'playwright-core';
+import type { Browser, Locator, Page } from 'playwright-core';
+import { article } from './article';
 import { baseUrl, shot, useBrowser } from './browser';
-import { keepWebglContexts, webglContexts } from './helpers';
+import { keepWebglContexts, liveWebglContexts } from './helpers';
 import { findOverflow } from './overflow';
 import { findLowContrast } from './contrast';
 
@@ -36,10 +37,31 @@ async function demo(
   return { page, errors, close: () => context.close() };
 }
 
+/** Pixels of an element's screenshot that are not the view's pale background. */
+async function inkOf(page: Page, target: Locator): Promise<number> {
+  const png = await target.screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.min(d[i]!, d[i + 1]!, d[i + 2]!) < 180) ink++;
+    return ink;
+  }, png.toString('base64'));
+}
+
 const debug = (page: Page) =>
   page.evaluate(() =>
     (
-      customElements.get('perspective-lab') as unknown as { debug(): Record<string, number> }
+      customElements.get('perspective-lab') as unknown as {
+        debug(): Record<string, number> & { software: boolean };
+      }
     ).debug(),
   );
 
@@ -53,7 +75,7 @@ async function scrollThrough(page: Page): Promise<void> {
 }
 
 describe('the embed demo page', () => {
-  it('renders every panel under a strict CSP with one WebGL context for the page', async () => {
+  it('renders every panel under a strict CSP, with at most 8 WebGL contexts of the views’ own', async () => {
     const { page, errors, close } = await demo();
     const panels = await page.evaluate(() =>
       [...document.querySelectorAll('perspective-lab')].map((el) => ({
@@ -72,8 +94,14 @@ describe('the embed demo page', () => {
       expect(p.height, p.id).toBeGreaterThan(200);
     }
     await scrollThrough(page);
-    expect(await webglContexts(page)).toBe(1);
-    expect((await debug(page)).contexts).toBe(1);
+    // Each view on or near the screen draws through a context of its own, never more than 8 at
+    // once (the solid pictures' shared renderer besides); here, on a software rasteriser,
+    // without multisampling.
+    const counts = await debug(page);
+    expect(counts.maxOwnContexts).toBeGreaterThan(1);
+    expect(counts.maxOwnContexts).toBeLessThanOrEqual(8);
+    expect(counts.contexts).toBeLessThanOrEqual(9);
+    expect(counts.software).toBe(true);
     // KaTeX typeset inside shadow roots, with its fonts registered at document level.
     const fonts = await page.evaluate(async () => {
       await document.fonts.ready;
@@ -190,8 +218,12 @@ describe('the embed demo page', () => {
       }
     });
     const end = await debug(page);
-    expect(end).toEqual(start);
-    expect(await webglContexts(page)).toBe(1);
+    // The same views, panels, groups and contexts (what was drawn last aside).
+    const kept = ({ lastDraw: _, maxOwnContexts: __, ...rest }: typeof end) => rest;
+    expect(kept(end)).toEqual(kept(start));
+    expect(end.maxOwnContexts).toBeLessThanOrEqual(8);
+    // Every context given back is lost on purpose: no more are live than the views hold.
+    expect(await liveWebglContexts(page)).toBe(end.contexts);
     expect(errors).toEqual([]);
     await close();
   });
@@ -350,18 +382,51 @@ describe('other ways in', () => {
           .shadowRoot!.querySelector('[data-readout="matrix"] annotation')!.textContent,
     );
     expect(tex).toContain('0.612 & -0.612 & 0.500');
-    const drawn = await page.evaluate(async () => {
-      await new Promise((r) => setTimeout(r, 300));
-      const c = document
-        .querySelector('perspective-lab')!
-        .shadowRoot!.querySelector('.rotation-view canvas') as HTMLCanvasElement;
-      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      let ink = 0;
-      for (let i = 3; i < d.length; i += 4) if (d[i]! > 0) ink++;
-      return ink;
-    });
-    expect(drawn).toBeGreaterThan(1000);
+    await page.waitForTimeout(300);
+    expect(
+      await inkOf(page, page.locator('perspective-lab .rotation-view canvas')),
+    ).toBeGreaterThan(1000);
     expect(errors).toEqual([]);
     await context.close();
+  });
+});
+
+describe('WebGL contexts', () => {
+  it('sixteen views on screen at once: 8 draw through their own contexts, the rest through the shared one, and every one shows its t', async () => {
+    const body = `<style>.grid{display:grid;grid-template-columns:repeat(4,1fr);gap:4px}</style><div class="grid">${Array.from({ length: 16 }, (_, i) => `<perspective-lab panel="rotation" group="g${i}" angles="${i * 10},20,30"></perspective-lab>`).join('')}</div>`;
+    const a = await article(browser, { body, viewport: { width: 1600, height: 1200 } });
+    const views = a.page.locator('perspective-lab .rotation-view canvas:not(.copy)');
+    expect(await views.count()).toBe(16);
+    await a.page.waitForTimeout(800);
+    const counts = await debug(a.page);
+    expect(counts.ownContexts).toBe(8);
+    expect(counts.maxOwnContexts).toBe(8);
+    // Each view, drawn one way or the other, shows the t.
+    for (let i = 0; i < 16; i++) {
+      const box = (await views.nth(i).boundingBox())!;
+      if (box.y + box.height > 1200) continue; // below the window
+      expect(await inkOf(a.page, views.nth(i).locator('..')), `view ${i}`).toBeGreaterThan(200);
+    }
+    expect(a.errors).toEqual([]);
+    await a.close();
+  });
+
+  it('a page that asks for one context (webgl="shared") draws every view through it', async () => {
+    const body = Array.from(
+      { length: 4 },
+      (_, i) =>
+        `<perspective-lab panel="rotation" group="g${i}"${i === 0 ? ' webgl="shared"' : ''}></perspective-lab>`,
+    ).join('');
+    const a = await article(browser, { body });
+    await a.page.waitForTimeout(500);
+    await scrollThrough(a.page);
+    const counts = await debug(a.page);
+    expect(counts.maxOwnContexts).toBe(0);
+    expect(counts.contexts).toBe(1);
+    expect(
+      await inkOf(a.page, a.page.locator('perspective-lab .rotation-view').first()),
+    ).toBeGreaterThan(1000);
+    expect(a.errors).toEqual([]);
+    await a.close();
   });
 });

@@ -80,7 +80,15 @@ export const keepWebglContexts = (): void => {
   } as typeof original;
 };
 
-/** How many WebGL contexts the page has created (with `keepWebglContexts`). */
-export async function webglContexts(page: Page): Promise<number> {
-  return page.evaluate(() => (window as unknown as { __gl: unknown[] }).__gl.length);
+/**
+ * How many WebGL contexts the page has made (with `keepWebglContexts`) are live: not lost, by
+ * the browser or by the page's giving them back.
+ */
+export async function liveWebglContexts(page: Page): Promise<number> {
+  return page.evaluate(
+    () =>
+      (window as unknown as { __gl: WebGLRenderingContext[] }).__gl.filter(
+        (g) => !g.isContextLost(),
+      ).length,
+  );
 }

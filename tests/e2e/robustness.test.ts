@@ -10,7 +10,7 @@ import { STATE_KEYS } from '../../src/state';
 import type { LabState } from '../../src/state';
 import { rotationError } from '../state/support';
 import { baseUrl, whenLoaded, openPage, useBrowser } from './browser';
-import { keepWebglContexts, labState, webglContexts } from './helpers';
+import { keepWebglContexts, labState, liveWebglContexts } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -259,13 +259,32 @@ describe('exact singular cases through the UI', () => {
 });
 
 describe('WebGL context lost and restored', () => {
-  /** WEBGL_lose_context, taken while the context is alive (a lost context hands out none). */
-  const loseContext = (page: Page, how: 'loseContext' | 'restoreContext') =>
-    page.evaluate((h) => {
-      const w = window as unknown as { __gl: WebGLRenderingContext[]; __lose?: WEBGL_lose_context };
-      w.__lose ??= w.__gl[0]!.getExtension('WEBGL_lose_context')!;
-      w.__lose[h]();
-    }, how);
+  /**
+   * WEBGL_lose_context, taken while the context is alive (a lost context hands out none): of a
+   * view's own context (its canvas on the page), or of the shared renderer's (off the page).
+   */
+  const loseContext = (
+    page: Page,
+    how: 'loseContext' | 'restoreContext',
+    whose: 'view' | 'shared' = 'view',
+  ) =>
+    page.evaluate(
+      ([h, which]) => {
+        const w = window as unknown as {
+          __gl: WebGLRenderingContext[];
+          __lose?: WEBGL_lose_context;
+        };
+        w.__lose ??= w
+          .__gl!.find(
+            (g) =>
+              !g.isContextLost() &&
+              (g.canvas as HTMLCanvasElement).isConnected === (which === 'view'),
+          )!
+          .getExtension('WEBGL_lose_context')!;
+        w.__lose[h]();
+      },
+      [how, whose] as const,
+    );
 
   it('the views pause with a message, the state is kept and changes still apply, and drawing resumes', async () => {
     const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
@@ -277,7 +296,7 @@ describe('WebGL context lost and restored', () => {
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     const message = page.locator('perspective-lab .rotation-view .view-message');
     // The panel's code loads, then the view starts WebGL as it draws.
-    await expect.poll(() => webglContexts(page), { timeout: 15_000 }).toBe(1);
+    await expect.poll(() => liveWebglContexts(page), { timeout: 15_000 }).toBe(1);
     await page.waitForTimeout(300);
     const before = await canvas.screenshot();
 
@@ -332,9 +351,9 @@ describe('WebGL context lost and restored', () => {
 
     await page.goto(address);
     const before = await shoot(page);
-    await loseContext(page, 'loseContext');
+    await loseContext(page, 'loseContext', 'shared');
     await page.waitForTimeout(200);
-    await loseContext(page, 'restoreContext');
+    await loseContext(page, 'restoreContext', 'shared');
     await page.waitForTimeout(300);
     await page.evaluate(() =>
       (

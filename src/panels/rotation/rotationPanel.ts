@@ -8,7 +8,7 @@ import { PRESETS } from '../../state';
 import type { Control } from '../controls';
 import { numberField, segmented, orderAndFrame, attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
-import { h, liveSummary } from '../panel';
+import { h, liveSummary, setText } from '../panel';
 import { rotationWords, sentence } from '../words';
 import { createReadouts } from './readouts';
 import { createRotationView } from './rotationView';
@@ -185,11 +185,11 @@ export function createRotationPanel({ store, container, report }: PanelContext):
       for (const c of controls) c.update();
       angleFields.forEach((f, i) => {
         const label = f.element.querySelector('label');
-        if (label) label.textContent = eulerLabel(s.order, s.frame, i);
+        if (label) setText(label, eulerLabel(s.order, s.frame, i));
       });
       for (const box of [eulerBox, axisBox, quatBox])
         box.classList.toggle('editing', box.dataset.rep === s.mode);
-      quatNorm.textContent = Math.hypot(...s.quat).toFixed(digits);
+      setText(quatNorm, Math.hypot(...s.quat).toFixed(digits));
       readouts.update(s, store.derived, digits);
       const words = rotationWords(store.derived);
       view3d.view.describe(words);
