@@ -27,7 +27,10 @@ const mid = (a: Vec3, b: Vec3): Vec3 => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (
  * The images of a polyline (points in the viewer's frame) as 2-D polylines, broken where the
  * line leaves the picture (behind the eye). `tolerance` is in picture units: for Airy, segments
  * are split until the image of each midpoint is within it of the chord (at most 2¹² pieces a
- * segment). For linear perspective, segments are clipped at z = near.
+ * segment; a segment whose image is shorter than 8 tolerances and whose midpoint is within it
+ * is not split at all). Given `box`, the part of the picture that will be shown, a piece whose
+ * image lies well outside it is not split further (it is clipped away after). For linear
+ * perspective, segments are clipped at z = near.
  */
 export function projectPolyline(
   points: readonly Vec3[],
@@ -35,6 +38,7 @@ export function projectPolyline(
   project: Projector,
   tolerance: number,
   near = 1e-3,
+  box?: PictureBox,
 ): Vec2[][] {
   const out: Vec2[][] = [];
   let current: Vec2[] = [];
@@ -91,7 +95,21 @@ export function projectPolyline(
     const cu = (pa[0] + pb[0]) / 2;
     const cv = (pa[1] + pb[1]) / 2;
     const off = Math.hypot(pm[0] - cu, pm[1] - cv);
-    if ((off <= tolerance && depth >= 1) || depth >= 12) {
+    const chord = Math.hypot(pb[0] - pa[0], pb[1] - pa[1]);
+    if (box && depth >= 1) {
+      // Off the picture, with room for the curve's bulge: clipped away later, so not refined.
+      const grow = 2 * off + tolerance;
+      if (
+        Math.max(pa[0], pb[0], pm[0]) + grow < box.minX ||
+        Math.min(pa[0], pb[0], pm[0]) - grow > box.maxX ||
+        Math.max(pa[1], pb[1], pm[1]) + grow < box.minY ||
+        Math.min(pa[1], pb[1], pm[1]) - grow > box.maxY
+      ) {
+        push(pb);
+        return;
+      }
+    }
+    if ((off <= tolerance && (depth >= 1 || chord < 8 * tolerance)) || depth >= 12) {
       if (depth >= 12 && off > 50 * tolerance) {
         // A jump (the line passes close behind the eye): break the curve here.
         flush();

@@ -72,11 +72,17 @@ float airyDr(float t) {
 void main() {
   vec2 p = (vUv * 2.0 - 1.0) * vec2(halfWidth, halfWidth / aspect);
   vec3 dir;
+  // The map's rim, blended over about a pixel (fwidth), so its circle has a smooth edge.
+  vec3 paper = vec3(0.96, 0.95, 0.92);
+  float outside = 0.0;
   if (airy == 0) {
     dir = normalize(vec3(p, 1.0));
   } else {
     float r = length(p);
-    if (r > rMax) { gl_FragColor = vec4(0.96, 0.95, 0.92, 1.0); return; }
+    float edge = fwidth(r);
+    outside = smoothstep(rMax - edge, rMax + edge, r);
+    if (outside >= 1.0) { gl_FragColor = vec4(paper, 1.0); return; }
+    r = min(r, rMax);
     // Invert r(θ): Newton's method from θ = r, kept inside (0, π).
     float t = clamp(r, 1e-4, 3.0);
     for (int i = 0; i < 12; i++) {
@@ -87,7 +93,8 @@ void main() {
   }
   vec3 w = viewToWorld * dir;
   vec4 seen = textureCube(envMap, vec3(w.x, w.y, -w.z));
-  gl_FragColor = vec4(mix(groundAndSky(normalize(w)), seen.rgb, clamp(seen.a, 0.0, 1.0)), 1.0);
+  vec3 colour = mix(groundAndSky(normalize(w)), seen.rgb, clamp(seen.a, 0.0, 1.0));
+  gl_FragColor = vec4(mix(colour, paper, outside), 1.0);
 }`;
 
 /** The ground's height in the article's frame: the arches' floor, below every box. */

@@ -28,6 +28,9 @@ export interface View3DOptions {
 
 let viewIds = 0;
 
+/** How long a view is still before it is drawn again at twice the resolution. */
+const FINE_DELAY_MS = 200;
+
 /** How long a view is still before what it shows is written out in words. */
 const DESCRIBE_DELAY_MS = 250;
 
@@ -64,6 +67,8 @@ export class View3D {
     },
     released: () => this.requestDraw(),
   };
+  #fineNext = false;
+  #fineTimer: ReturnType<typeof setTimeout> | undefined;
   #said = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
@@ -157,6 +162,7 @@ export class View3D {
     // write every frame of a drag would cost a layout pass each.
     this.#said = text;
     clearTimeout(this.#describing);
+    clearTimeout(this.#fineTimer);
     this.#describing = setTimeout(() => {
       if (this.#now.textContent !== this.#said) this.#now.textContent = this.#said;
     }, DESCRIBE_DELAY_MS);
@@ -189,7 +195,18 @@ export class View3D {
     }
     if (own) {
       this.#hadGl = true;
-      const dpr = Math.min(window.devicePixelRatio || 1, 2);
+      // Without multisampling (a software rasteriser), a view that has been still for a moment
+      // is drawn once more at twice the resolution, which the browser scales down: smooth
+      // edges at rest, at no cost to the frames of a drag.
+      const fine = this.#fineNext;
+      this.#fineNext = false;
+      clearTimeout(this.#fineTimer);
+      if (counters.software && !fine)
+        this.#fineTimer = setTimeout(() => {
+          this.#fineNext = true;
+          this.requestDraw();
+        }, FINE_DELAY_MS);
+      const dpr = Math.min(window.devicePixelRatio || 1, 2) * (fine ? 2 : 1);
       const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
       const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
       if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
@@ -198,6 +215,8 @@ export class View3D {
       counters.lastDraw.triangles = own.renderer.info.render.triangles;
       counters.lastDraw.calls = own.renderer.info.render.calls;
       if (this.#copy) this.#copy.hidden = true;
+      if (fine) this.canvas.dataset.detail = 'fine';
+      else delete this.canvas.dataset.detail;
       this.draws++;
       if (this.#message.textContent) this.#message.textContent = '';
       return;
@@ -304,6 +323,7 @@ export class View3D {
     counters.views--;
     cancelAnimationFrame(this.#frame);
     clearTimeout(this.#describing);
+    clearTimeout(this.#fineTimer);
     this.#resize.disconnect();
     this.#visibility?.disconnect();
     this.canvas.removeEventListener('wheel', this.#wheel);

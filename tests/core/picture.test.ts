@@ -113,6 +113,63 @@ describe('projectPolyline', () => {
   });
 });
 
+describe('projectPolyline with the picture’s box: refined only where it shows', () => {
+  /** The distance from a point to a polyline. */
+  const distance = (p: Vec2, lines: readonly (readonly Vec2[])[]): number => {
+    let best = Infinity;
+    for (const line of lines)
+      for (let i = 0; i + 1 < line.length; i++) {
+        const [a, b] = [line[i]!, line[i + 1]!];
+        const dx = b[0] - a[0];
+        const dy = b[1] - a[1];
+        const t = Math.max(
+          0,
+          Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy || 1)),
+        );
+        best = Math.min(best, Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy));
+      }
+    return best;
+  };
+  it('inside the box, the same curve as without it, to the tolerance; fewer points', () => {
+    const project = projector('airy', 1, 0);
+    const box = { minX: -0.8, maxX: 0.8, minY: -0.6, maxY: 0.6 };
+    const tol = 1e-3;
+    const point = fc.tuple(
+      fc.double({ min: -20, max: 20, noNaN: true }),
+      fc.double({ min: -20, max: 20, noNaN: true }),
+      fc.double({ min: -20, max: 20, noNaN: true }),
+    );
+    let fewer = 0;
+    fc.assert(
+      fc.property(point, point, (a, b) => {
+        // Away from the eye (a line through it breaks, and where is a matter of rounding).
+        const d: Vec3 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        const t = Math.max(
+          0,
+          Math.min(
+            1,
+            -(a[0] * d[0] + a[1] * d[1] + a[2] * d[2]) / (d[0] ** 2 + d[1] ** 2 + d[2] ** 2 || 1),
+          ),
+        );
+        fc.pre(Math.hypot(a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2]) > 0.3);
+        const full = projectPolyline([a, b], 'airy', project, tol);
+        const boxed = projectPolyline([a, b], 'airy', project, tol, undefined, box);
+        const shown = clipPolylines(boxed, box);
+        const truth = clipPolylines(full, box);
+        for (const line of shown)
+          for (const p of line) expect(distance(p, full)).toBeLessThan(2 * tol);
+        for (const line of truth)
+          for (const p of line) expect(distance(p, boxed)).toBeLessThan(2 * tol);
+        const count = (x: Vec2[][]) => x.reduce((n, l) => n + l.length, 0);
+        expect(count(boxed)).toBeLessThanOrEqual(count(full));
+        if (count(boxed) < count(full)) fewer++;
+      }),
+      { numRuns: 300, seed: 7 },
+    );
+    expect(fewer).toBeGreaterThan(30);
+  });
+});
+
 describe('clipPolylines: what the picture draws stays inside it', () => {
   const box = { minX: -1, minY: -0.75, maxX: 1, maxY: 0.75 };
   const coord = fc.double({ min: -5, max: 5, noNaN: true });

@@ -297,7 +297,10 @@ describe('WebGL context lost and restored', () => {
     const message = page.locator('perspective-lab .rotation-view .view-message');
     // The panel's code loads, then the view starts WebGL as it draws.
     await expect.poll(() => liveWebglContexts(page), { timeout: 15_000 }).toBe(1);
-    await page.waitForTimeout(300);
+    // Views at rest are drawn once more at twice the resolution (software rendering, no MSAA).
+    const fine = (p: Page) =>
+      p.locator('perspective-lab .rotation-view canvas[data-detail="fine"]').waitFor();
+    await fine(page);
     const before = await canvas.screenshot();
 
     await loseContext(page, 'loseContext');
@@ -316,7 +319,11 @@ describe('WebGL context lost and restored', () => {
 
     await loseContext(page, 'restoreContext');
     await expect.poll(() => message.textContent(), { timeout: 5000 }).toBe('');
-    await page.waitForTimeout(300);
+    // A new picture first (drawn at once, then finely a moment later).
+    await expect
+      .poll(async () => (await canvas.screenshot()).equals(before), { timeout: 5000 })
+      .toBe(false);
+    await fine(page);
     const after = await canvas.screenshot();
     expect(after.equals(before)).toBe(false);
 
@@ -324,7 +331,7 @@ describe('WebGL context lost and restored', () => {
     await expect.poll(() => new URL(page.url()).searchParams.get('angles')).toBe('10,20,30');
     const fresh = await context.newPage();
     await fresh.goto(page.url());
-    await fresh.waitForTimeout(600);
+    await fine(fresh);
     const expected = await fresh.locator('perspective-lab .rotation-view canvas').screenshot();
     expect(after.equals(expected)).toBe(true);
     expect(errors).toEqual([]);

@@ -103,7 +103,9 @@ export function scenePaths(
   }
   const lines = [];
   for (const line of world.lines) {
-    const d = pathOf(projectPolyline(line.points.map(toView), s.projection, project, tol));
+    const d = pathOf(
+      projectPolyline(line.points.map(toView), s.projection, project, tol, undefined, box),
+    );
     if (d)
       lines.push({
         d,
@@ -112,5 +114,8 @@ export function scenePaths(
         ...(line.id ? { id: line.id } : {}),
       });
   }
-  return { horizon: pathOf(projectPolyline(dirs, s.projection, project, tol)), lines };
+  return {
+    horizon: pathOf(projectPolyline(dirs, s.projection, project, tol, undefined, box)),
+    lines,
+  };
 }
