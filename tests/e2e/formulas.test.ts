@@ -89,6 +89,9 @@ describe('formulas', () => {
       await other.close();
       return got;
     };
+    // Once KaTeX's fonts are in (their arrival typesets every formula again, to measure it).
+    await page.evaluate(() => document.fonts.ready.then(() => undefined));
+    await page.waitForTimeout(400);
     await mark();
     // 18° → 19° about x: the same signs and digit counts, so the numbers are patched.
     await set('45,30,19');

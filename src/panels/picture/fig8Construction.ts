@@ -285,9 +285,9 @@ export function createFig8Construction(onStep: (step: number) => void): Fig8Cons
   const fields = (
     [
       ['r', 'r (radius)'],
-      ['y0', 'y₀ (height from the eye)'],
-      ['z0', 'z₀ (distance ahead)'],
-      ['d', 'd (picture plane)'],
+      ['y0', 'y₀ (height)'],
+      ['z0', 'z₀ (ahead)'],
+      ['d', 'd (picture)'],
     ] as const
   ).map(([key, label]) =>
     numberField({
