@@ -41,6 +41,17 @@ export interface NumberFieldOptions {
   readonly unit?: string;
 }
 
+/**
+ * A field's input as a finite number (a slider's number, or text): a RangeError naming the
+ * field for an empty or unreadable one.
+ */
+export function numberInput(x: number | string, label: string): number {
+  const value = typeof x === 'number' ? x : Number(String(x).trim());
+  if (String(x).trim() === '' || !Number.isFinite(value))
+    throw new RangeError(`${label}: expected a number`);
+  return value;
+}
+
 /** The shortest time between two writes of a field while its value keeps changing. */
 export const FIELD_INTERVAL_MS = 100;
 

@@ -5,10 +5,10 @@
 import { describe, expect, it } from 'vitest';
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
-import type { Browser, Locator, Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { baseUrl, shot, useBrowser } from './browser';
-import { keepWebglContexts, liveWebglContexts } from './helpers';
+import { keepWebglContexts, liveWebglContexts, pixelCounts } from './helpers';
 import { findOverflow } from './overflow';
 import { findLowContrast } from './contrast';
 
@@ -35,25 +35,6 @@ async function demo(
     ),
   );
   return { page, errors, close: () => context.close() };
-}
-
-/** Pixels of an element's screenshot that are not the view's pale background. */
-async function inkOf(page: Page, target: Locator): Promise<number> {
-  const png = await target.screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let ink = 0;
-    for (let i = 0; i < d.length; i += 4) if (Math.min(d[i]!, d[i + 1]!, d[i + 2]!) < 180) ink++;
-    return ink;
-  }, png.toString('base64'));
 }
 
 const debug = (page: Page) =>
@@ -384,7 +365,7 @@ describe('other ways in', () => {
     expect(tex).toContain('0.612 & -0.612 & 0.500');
     await page.waitForTimeout(300);
     expect(
-      await inkOf(page, page.locator('perspective-lab .rotation-view canvas')),
+      (await pixelCounts(page, page.locator('perspective-lab .rotation-view canvas'))).ink,
     ).toBeGreaterThan(1000);
     expect(errors).toEqual([]);
     await context.close();
@@ -405,7 +386,10 @@ describe('WebGL contexts', () => {
     for (let i = 0; i < 16; i++) {
       const box = (await views.nth(i).boundingBox())!;
       if (box.y + box.height > 1200) continue; // below the window
-      expect(await inkOf(a.page, views.nth(i).locator('..')), `view ${i}`).toBeGreaterThan(200);
+      expect(
+        (await pixelCounts(a.page, views.nth(i).locator('..'))).ink,
+        `view ${i}`,
+      ).toBeGreaterThan(200);
     }
     expect(a.errors).toEqual([]);
     await a.close();
@@ -424,7 +408,7 @@ describe('WebGL contexts', () => {
     expect(counts.maxOwnContexts).toBe(0);
     expect(counts.contexts).toBe(1);
     expect(
-      await inkOf(a.page, a.page.locator('perspective-lab .rotation-view').first()),
+      (await pixelCounts(a.page, a.page.locator('perspective-lab .rotation-view').first())).ink,
     ).toBeGreaterThan(1000);
     expect(a.errors).toEqual([]);
     await a.close();

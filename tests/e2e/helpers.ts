@@ -92,3 +92,33 @@ export async function liveWebglContexts(page: Page): Promise<number> {
       ).length,
   );
 }
+
+/**
+ * Counts of an element's screenshot's pixels: `ink` (anything darker than the views' pale
+ * backgrounds), strongly `red` only and `cyan` only (an anaglyph's two eyes).
+ */
+export async function pixelCounts(
+  page: Page,
+  target: Locator,
+): Promise<{ ink: number; red: number; cyan: number }> {
+  const png = await target.screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    const counts = { ink: 0, red: 0, cyan: 0 };
+    for (let i = 0; i < d.length; i += 4) {
+      const [r, g, b] = [d[i]!, d[i + 1]!, d[i + 2]!];
+      if (Math.min(r, g, b) < 180) counts.ink++;
+      if (r > 170 && g < 90 && b < 90) counts.red++;
+      if (r < 90 && g > 150 && b > 150) counts.cyan++;
+    }
+    return counts;
+  }, png.toString('base64'));
+}

@@ -4,38 +4,13 @@
  * depth recovered from disparity, and bad values reported with the state kept.
  */
 import { describe, expect, it } from 'vitest';
-import type { Locator, Page } from 'playwright-core';
 import type { Browser } from 'playwright-core';
 import { directionFromViewer } from '../../src/core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
-import { labState, setLabState, waitForDraw } from './helpers';
+import { labState, pixelCounts, setLabState, waitForDraw } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
-
-/** Counts of strongly red-only and cyan-only pixels in an element's screenshot. */
-async function redAndCyan(page: Page, target: Locator): Promise<{ red: number; cyan: number }> {
-  const png = await target.screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let red = 0;
-    let cyan = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      const [r, g, bl] = [d[i]!, d[i + 1]!, d[i + 2]!];
-      if (r > 170 && g < 90 && bl < 90) red++;
-      if (r < 90 && g > 150 && bl > 150) cyan++;
-    }
-    return { red, cyan };
-  }, png.toString('base64'));
-}
 
 describe('two eyes', () => {
   it('derived.stereo puts the eyes at eye ∓ (separation/2)·r, r the viewer’s right', async () => {
@@ -80,7 +55,7 @@ describe('two eyes', () => {
     expect(await svg.evaluate((s) => getComputedStyle(s).backgroundColor)).toBe(
       'rgb(255, 255, 255)',
     );
-    const drawn = await redAndCyan(page, svg);
+    const drawn = await pixelCounts(page, svg);
     expect(drawn.red).toBeGreaterThan(200);
     expect(drawn.cyan).toBeGreaterThan(200);
     // The solid linear view: cyan fringes appear only with two eyes (the scene has no cyan).
@@ -88,11 +63,11 @@ describe('two eyes', () => {
     await solid.scrollIntoViewIfNeeded();
     await waitForDraw(page);
     await page.waitForTimeout(500);
-    const two = await redAndCyan(page, solid);
+    const two = await pixelCounts(page, solid);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
     await page.waitForTimeout(500);
-    const one = await redAndCyan(page, solid);
+    const one = await pixelCounts(page, solid);
     expect(two.cyan).toBeGreaterThan(100);
     expect(one.cyan).toBeLessThan(10);
     expect(two.red).toBeGreaterThan(one.red);
@@ -159,11 +134,11 @@ describe('two eyes', () => {
     );
     const canvas = lab.locator('.scene-panel canvas');
     await waitForDraw(page);
-    const two = await redAndCyan(page, canvas);
+    const two = await pixelCounts(page, canvas);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
     await page.waitForTimeout(300);
-    const one = await redAndCyan(page, canvas);
+    const one = await pixelCounts(page, canvas);
     expect(two.cyan).toBeGreaterThan(one.cyan + 20);
     await context.close();
   });

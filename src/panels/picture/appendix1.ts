@@ -7,7 +7,7 @@
 import { ellipticalCone } from '../../core';
 import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
-import { numberField } from '../controls';
+import { numberField, numberInput } from '../controls';
 import { h } from '../panel';
 
 export function createAppendix1(): HTMLElement {
@@ -56,9 +56,7 @@ export function createAppendix1(): HTMLElement {
       name: `appendix1-${key}`,
       get: () => v[key],
       set: (x) => {
-        const value = typeof x === 'number' ? x : Number(String(x).trim());
-        if (String(x).trim() === '' || !Number.isFinite(value))
-          throw new RangeError(`${label}: expected a number`);
+        const value = numberInput(x, label);
         if ((key === 'a' || key === 'b') && !(value > 0))
           throw new RangeError(`${label}: expected a number greater than 0`);
         if (key === 'z0' && !(value > v.b))

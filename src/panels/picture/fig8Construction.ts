@@ -9,7 +9,7 @@ import type { CircleImage } from '../../core';
 import { circleImage } from '../../core';
 import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
-import { numberField } from '../controls';
+import { numberField, numberInput } from '../controls';
 import { h, svgEl } from '../panel';
 import { FIG8_CAPTIONS } from './fig8';
 
@@ -295,9 +295,7 @@ export function createFig8Construction(onStep: (step: number) => void): Fig8Cons
       name: `fig8-${key}`,
       get: () => v[key],
       set: (x) => {
-        const value = typeof x === 'number' ? x : Number(String(x).trim());
-        if (String(x).trim() === '' || !Number.isFinite(value))
-          throw new RangeError(`${label}: expected a number`);
+        const value = numberInput(x, label);
         if ((key === 'r' || key === 'd') && !(value > 0))
           throw new RangeError(`${label}: expected a number greater than 0`);
         if (key === 'y0' && value === 0)
