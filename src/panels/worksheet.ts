@@ -1,10 +1,8 @@
 /**
  * Worksheets: what a teacher takes away from a panel. Tables as CSV (RFC 4180) and as a LaTeX
  * `tabular`, pictures as a standalone SVG (the panel's styles written into it) or a PNG, each
- * offered as a download made in the browser.
+ * offered as a download made in the browser. The buttons that offer them: ./downloads.ts.
  */
-import { h } from './panel';
-
 /** A table: a header row, then the body's rows, all as text. */
 export interface TableText {
   readonly caption: string;
@@ -55,7 +53,9 @@ export function tableToLatex(t: TableText): string {
 /** Offers `data` to the learner as a file called `name`. */
 export function download(name: string, data: Blob | string, type = 'text/plain'): void {
   const blob = typeof data === 'string' ? new Blob([data], { type }) : data;
-  const a = h('a', { href: URL.createObjectURL(blob), download: name });
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 2000);
 }
@@ -140,24 +140,4 @@ export async function svgToPng(
   } finally {
     URL.revokeObjectURL(url);
   }
-}
-
-/** A row of download buttons; each runs its action and reports a failure instead of throwing. */
-export function downloadButtons(
-  label: string,
-  actions: readonly (readonly [string, string, () => void | Promise<void>])[],
-  report: (m: string | null) => void,
-): HTMLElement {
-  const row = h('div', { class: 'buttons downloads', role: 'group', 'aria-label': label });
-  for (const [text, name, run] of actions) {
-    const b = h('button', { type: 'button', 'data-download': name }, text);
-    b.addEventListener('click', () => {
-      Promise.resolve()
-        .then(run)
-        .then(() => report(null))
-        .catch((e: unknown) => report(e instanceof Error ? e.message : String(e)));
-    });
-    row.append(b);
-  }
-  return row;
 }

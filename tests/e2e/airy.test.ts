@@ -2,6 +2,7 @@
  * The airy panel in a real browser: Table 2 and note 7 reproduced through the panel, the
  * perturbation shaped with the mouse, and the plots drawn wide and on a phone.
  */
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
@@ -47,6 +48,36 @@ describe('Table 2 and note 7 through the panel', () => {
       expect(value.toPrecision(digits), name).toBe(printed);
       expect(await readoutTex(page, 'misrepresentation')).toContain(value.toPrecision(6));
     }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('Table 2 downloads as CSV and as LaTeX, its worksheet code loaded only when asked for', async () => {
+    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const lab = page.locator('perspective-lab');
+    const worksheets = () =>
+      page.evaluate(
+        () =>
+          performance.getEntriesByType('resource').filter((e) => /worksheet-/.test(e.name)).length,
+      );
+    expect(await worksheets()).toBe(0);
+    const [csv] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-download="table2-csv"]').click(),
+    ]);
+    expect(csv.suggestedFilename()).toBe('table2.csv');
+    expect(await worksheets()).toBe(1);
+    const text = readFileSync((await csv.path())!, 'utf8');
+    expect(text).toContain('0.007260');
+    expect(text).toContain('3.0601');
+    expect(text.split('\r\n').length).toBeGreaterThan(8);
+    const [tex] = await Promise.all([
+      page.waitForEvent('download'),
+      lab.locator('[data-download="table2-latex"]').click(),
+    ]);
+    const latex = readFileSync((await tex.path())!, 'utf8');
+    expect(latex).toContain('\\begin{tabular}');
+    expect(latex).toContain('0.13325');
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -8,7 +8,7 @@ import type { StateInput } from '../../state';
 import { attempt } from '../controls';
 import { h } from '../panel';
 import type { TableText } from '../worksheet';
-import { download, downloadButtons, tableToCsv, tableToLatex } from '../worksheet';
+import { downloadButtons } from '../downloads';
 
 const DEG = Math.PI / 180;
 
@@ -120,12 +120,19 @@ export function createTable2(
         [
           'Table 2 as CSV',
           'table2-csv',
-          () => download('table2.csv', tableToCsv(table2Text()), 'text/csv'),
+          async () => {
+            // The worksheet code is loaded when it is first asked for (the airy panel is light).
+            const w = await import('../worksheet');
+            w.download('table2.csv', w.tableToCsv(table2Text()), 'text/csv');
+          },
         ],
         [
           'as LaTeX',
           'table2-latex',
-          () => download('table2.tex', tableToLatex(table2Text()), 'application/x-tex'),
+          async () => {
+            const w = await import('../worksheet');
+            w.download('table2.tex', w.tableToLatex(table2Text()), 'application/x-tex');
+          },
         ],
       ],
       report,

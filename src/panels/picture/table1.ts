@@ -7,7 +7,8 @@ import type { LabStore } from '../../state';
 import { textNumber } from '../../render/tex';
 import { h } from '../panel';
 import type { TableText } from '../worksheet';
-import { download, downloadButtons, tableToCsv, tableToLatex } from '../worksheet';
+import { downloadButtons } from '../downloads';
+import { download, tableToCsv, tableToLatex } from '../worksheet';
 import type { PictureFrame } from './svg';
 import { svgEl } from './svg';
 
