@@ -124,7 +124,7 @@ export class PerspectiveLabElement extends HTMLElement {
   }
 
   static get observedAttributes(): string[] {
-    return ['panel', 'group', 'aspect', 'theme', 'present', ...STATE_ATTRIBUTES];
+    return ['panel', 'group', 'aspect', 'theme', 'present', 'webgl', ...STATE_ATTRIBUTES];
   }
 
   #store: LabStore | null = null;
@@ -232,6 +232,11 @@ export class PerspectiveLabElement extends HTMLElement {
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
+    if (name === 'webgl') {
+      // One context for the page from now on (the views give theirs back); `own` is the default.
+      if (value === 'shared') setContextMode('shared');
+      return;
+    }
     if (!this.isConnected || !this.#store) return;
     try {
       if (name === 'present') {

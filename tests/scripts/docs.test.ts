@@ -17,7 +17,7 @@ describe('the Custom Elements Manifest', () => {
     expect(element.tagName).toBe('perspective-lab');
     const names = element.attributes.map((a) => a.name).sort();
     expect(names).toEqual(
-      ['panel', 'group', 'aspect', 'theme', 'present', 'preset', ...STATE_KEYS].sort(),
+      ['panel', 'group', 'aspect', 'theme', 'present', 'webgl', 'preset', ...STATE_KEYS].sort(),
     );
     const panel = element.attributes.find((a) => a.name === 'panel')!;
     for (const p of PANEL_NAMES) expect(panel.type!.text).toContain(`'${p}'`);
