@@ -3,10 +3,13 @@
  * also carries its letter, so colour is never the only cue.
  */
 import {
+  BufferAttribute,
   CanvasTexture,
+  Color,
   ConeGeometry,
   CylinderGeometry,
   Group,
+  Matrix4,
   Mesh,
   MeshBasicMaterial,
   Quaternion,
@@ -15,6 +18,7 @@ import {
   Vector3,
 } from 'three';
 import type { Material, Texture, BufferGeometry } from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 
 export const AXIS_COLORS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
 
@@ -76,6 +80,36 @@ export function label(
   return sprite;
 }
 
+/** The turn that takes +y to `dir`. */
+const towards = (dir: Vector3): Quaternion =>
+  new Quaternion().setFromUnitVectors(new Vector3(0, 1, 0), dir.clone().normalize());
+
+/**
+ * An arrow's shaft and head as one geometry, from the origin along `dir`, every vertex of the
+ * colour given (a `color` attribute), so that several arrows can be merged into one draw.
+ */
+function arrowGeometry(
+  dir: Vector3,
+  length: number,
+  radius: number,
+  color: string,
+): BufferGeometry {
+  const shaft = new CylinderGeometry(radius, radius, length * 0.88, 12);
+  shaft.translate(0, (length * 0.88) / 2, 0);
+  const head = new ConeGeometry(radius * 3.2, length * 0.12, 16);
+  head.translate(0, length * 0.94, 0);
+  const merged = mergeGeometries([shaft, head])!;
+  shaft.dispose();
+  head.dispose();
+  merged.applyMatrix4(new Matrix4().makeRotationFromQuaternion(towards(dir)));
+  const rgb = new Color(color);
+  const count = merged.getAttribute('position').count;
+  const colors = new Float32Array(count * 3);
+  for (let i = 0; i < count; i++) rgb.toArray(colors, i * 3);
+  merged.setAttribute('color', new BufferAttribute(colors, 3));
+  return merged;
+}
+
 /** An arrow from the origin along `dir` with a label at its tip. */
 export function arrow(
   dir: Vector3,
@@ -101,13 +135,14 @@ export function arrow(
   const tag = label(text, color, disposer);
   tag.position.y = length + 0.16;
   g.add(shaft, head, tag);
-  g.quaternion.copy(
-    new Quaternion().setFromUnitVectors(new Vector3(0, 1, 0), dir.clone().normalize()),
-  );
+  g.quaternion.copy(towards(dir));
   return g;
 }
 
-/** Three labelled axes. */
+/**
+ * Three labelled axes: the three arrows are one mesh (one draw; without a GPU every draw costs),
+ * each letter a sprite at its tip.
+ */
 export function axisTriad(
   letters: readonly [string, string, string],
   length: number,
@@ -118,8 +153,17 @@ export function axisTriad(
   const g = new Group();
   const colors = [AXIS_COLORS.x, AXIS_COLORS.y, AXIS_COLORS.z];
   const dirs = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)];
-  dirs.forEach((d, i) =>
-    g.add(arrow(d, length, colors[i]!, letters[i]!, disposer, radius, opacity)),
+  const parts = dirs.map((d, i) => arrowGeometry(d, length, radius, colors[i]!));
+  const geometry = disposer.add(mergeGeometries(parts)!);
+  for (const part of parts) part.dispose();
+  const material = disposer.add(
+    new MeshBasicMaterial({ vertexColors: true, transparent: opacity < 1, opacity }),
   );
+  g.add(new Mesh(geometry, material));
+  dirs.forEach((d, i) => {
+    const tag = label(letters[i]!, colors[i]!, disposer);
+    tag.position.copy(d).multiplyScalar(length + 0.16);
+    g.add(tag);
+  });
   return g;
 }

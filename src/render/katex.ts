@@ -17,7 +17,7 @@ export type Tex = string | readonly string[];
  * numbers alone is patched in place: no typesetting, no measuring, no layout read.
  */
 interface Slots {
-  /** The formula with every digit a 0: equal for two formulas that differ only in digits. */
+  /** The formula with every number a #: equal for two formulas that differ only in numbers. */
   readonly skeleton: string;
   readonly html: readonly Text[];
   readonly mathml: readonly Element[];
@@ -37,6 +37,13 @@ interface Typeset {
   at: number;
   /** Where its numbers are, when every number could be found (else null: typeset in full). */
   slots: Slots | null;
+  /**
+   * How much wider (px) it may grow and still fit its box, as last measured, less the most that
+   * patches may have added since; NaN until measured. Past it, it is measured after the frame.
+   */
+  room: number;
+  /** The type size (px) of its numbers' characters, as last measured (NaN until then). */
+  em: number;
 }
 
 /**
@@ -44,7 +51,12 @@ interface Typeset {
  * not part of a name (A1.2) or a length (6pt, 0.5em).
  */
 const NUMBER = /(?<![A-Za-z\d.])\d+(?:\.\d+)?(?![\d.]|pt|em|ex|mu|px|cm|mm)/g;
-const skeletonOf = (tex: string): string => tex.replace(/\d/g, '0');
+const skeletonOf = (tex: string): string => tex.replace(NUMBER, '#');
+/**
+ * The most a number's character can take, in em: KaTeX's digits are 0.5 em wide (0.575 bold), a
+ * point less; an upper bound, so that a patch is never wider than this says.
+ */
+const CHAR_EM = 0.6;
 
 /** The TeX given to KaTeX: each number in a group that marks it (`\htmlData{n=i}`). */
 function withSlots(tex: string): string {
@@ -82,17 +94,24 @@ function findSlots(element: HTMLElement, tex: string): Slots | null {
 }
 
 /**
- * Puts the numbers of `tex` into the formula shown, if it differs from it in digits alone (the
- * same structure, signs and number of digits, so the same widths: KaTeX's digits are all one
- * width). Returns false when it must be typeset in full.
+ * Puts the numbers of `tex` into the formula shown, if it differs from it in numbers alone (the
+ * same structure and signs): numbers are laid out in the flow of KaTeX's HTML, so other digits,
+ * or more or fewer of them, move what follows as a fresh typesetting would. If it may have grown
+ * past its box, it is measured after the frame. Returns false when it must be typeset in full.
  */
-function patchNumbers(last: Typeset, forms: readonly string[]): boolean {
+function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly string[]): boolean {
   const slots = last.slots;
   const tex = forms[last.form];
   if (!slots || tex === undefined || forms.length !== last.forms.length) return false;
   if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return false;
   const tokens = tex.match(NUMBER) ?? [];
   if (tokens.length !== slots.tokens.length) return false;
+  let grows = 0;
+  for (let i = 0; i < tokens.length; i++)
+    grows += Math.max(0, tokens[i]!.length - slots.tokens[i]!.length);
+  const wider = grows * CHAR_EM * last.em;
+  last.room -= wider;
+  if (wider > 0 && !(last.room >= 0)) measureAfterFrame(element);
   for (let i = 0; i < tokens.length; i++) {
     if (tokens[i] === slots.tokens[i]) continue;
     slots.html[i]!.nodeValue = tokens[i]!;
@@ -181,25 +200,56 @@ const overflows = (element: HTMLElement): boolean => element.scrollWidth > eleme
 
 /**
  * Typesets the first of `forms`, from `from` on, that fits the element's width (measured after
- * each); marks the element as a keyboard scroller when even the last does not fit.
+ * each); marks the element as a keyboard scroller when even the last does not fit. `live`: the
+ * value keeps changing (a drag), so a change of numbers alone is patched in place, and anything
+ * else keeps the form shown and is measured after the frame, when reading its width makes the
+ * browser lay out nothing more; a form that no longer fits gives way to the next one then.
  */
 function typesetNow(
   element: HTMLElement,
   forms: readonly string[],
   display: boolean,
   from: number,
-  patch = false,
+  live = false,
 ): void {
   delete element.dataset.pending;
   const last = typeset.get(element);
-  if (patch && last && last.display === display && patchNumbers(last, forms)) return;
+  const same =
+    live &&
+    last !== undefined &&
+    last.display === display &&
+    last.forms.length === forms.length &&
+    last.width > 0 &&
+    element.isConnected;
+  if (same && patchNumbers(element, last, forms)) return;
   let form = Math.min(from, forms.length - 1);
+  if (same) {
+    render(element, forms[form]!, display);
+    remember(element, forms, display, form, last.width, NaN, last.em);
+    measureAfterFrame(element);
+    return;
+  }
   for (;;) {
     render(element, forms[form]!, display);
     if (form === forms.length - 1 || !element.isConnected || !overflows(element)) break;
     form++;
   }
   const width = element.clientWidth;
+  const shown = element.isConnected && width > 0;
+  const scroll = shown ? element.scrollWidth : 0;
+  remember(element, forms, display, form, width, shown ? width - scroll : NaN, NaN);
+  markScroller(element, shown && scroll > width + 1);
+}
+
+function remember(
+  element: HTMLElement,
+  forms: readonly string[],
+  display: boolean,
+  form: number,
+  width: number,
+  room: number,
+  em: number,
+): void {
   typeset.set(element, {
     key: forms.join('\u0000'),
     forms,
@@ -208,6 +258,8 @@ function typesetNow(
     width,
     at: performance.now(),
     slots: findSlots(element, forms[form]!),
+    room,
+    em,
   });
   if (forms.length > 1) {
     resizes?.observe(element);
@@ -218,7 +270,45 @@ function typesetNow(
     // A formula typeset before it is on the page is measured when it gets its size.
     if (!element.isConnected || width === 0) resizes?.observe(element);
   }
-  markScroller(element, element.isConnected && width > 0 && overflows(element));
+}
+
+/** Formulas to measure once the frame is drawn, and whether that is arranged. */
+const unmeasured = new Set<HTMLElement>();
+let measuring = false;
+
+/**
+ * Measures `element` just after the next frame is drawn (a task queued from an animation
+ * frame runs after that frame's layout and paint), so that reading its width lays out nothing.
+ */
+function measureAfterFrame(element: HTMLElement): void {
+  unmeasured.add(element);
+  if (measuring) return;
+  measuring = true;
+  requestAnimationFrame(() => setTimeout(measureWaiting, 0));
+}
+
+/** Reads every waiting formula's width first, then acts on what it read. */
+function measureWaiting(): void {
+  measuring = false;
+  const read = [...unmeasured]
+    .filter((element) => element.isConnected)
+    .map((element) => ({
+      element,
+      width: element.clientWidth,
+      scroll: element.scrollWidth,
+      em: parseFloat(getComputedStyle(element.querySelector('.katex') ?? element).fontSize),
+    }));
+  unmeasured.clear();
+  for (const { element, width, scroll, em } of read) {
+    const last = typeset.get(element);
+    if (!last || width === 0) continue;
+    last.room = width - scroll;
+    last.em = em;
+    const over = scroll > width + 1;
+    if (over && last.form < last.forms.length - 1)
+      typesetNow(element, last.forms, last.display, last.form + 1);
+    else markScroller(element, over);
+  }
 }
 
 /**

@@ -6,8 +6,10 @@ import {
   BufferGeometry,
   CylinderGeometry,
   Group,
+  Euler,
   LineBasicMaterial,
-  LineLoop,
+  LineSegments,
+  Matrix4,
   Mesh,
   MeshBasicMaterial,
   Quaternion,
@@ -43,12 +45,29 @@ export function createRotationScene(
   body.add(t.group);
   if (options.bodyAxes ?? true) body.add(axisTriad(['u', 'v', 'w'], 1.25, disposer, 0.024, 0.85));
   // The sphere as a few circles (the equator, three meridians, two parallels) rather than a
-  // wireframe mesh: as readable, and a tenth of the lines — they cost dearly without a GPU.
-  const circle = (n: number): Vector3[] =>
-    Array.from({ length: n + 1 }, (_, i) => {
-      const a = (i / n) * 2 * Math.PI;
-      return new Vector3(Math.cos(a), 0, Math.sin(a));
-    });
+  // wireframe mesh: as readable, and a tenth of the lines — they cost dearly without a GPU. All
+  // six are one set of line segments: one draw.
+  const N = 48;
+  const rings: Matrix4[] = [new Matrix4()]; // the equator, in the x–z plane
+  for (const turn of [0, Math.PI / 3, (2 * Math.PI) / 3])
+    // meridians through ±y
+    rings.push(new Matrix4().makeRotationFromEuler(new Euler(Math.PI / 2, turn, 0, 'YXZ')));
+  for (const y of [-Math.SQRT1_2, Math.SQRT1_2])
+    // latitude ±45°
+    rings.push(
+      new Matrix4().compose(
+        new Vector3(0, y, 0),
+        new Quaternion(),
+        new Vector3(Math.SQRT1_2, 1, Math.SQRT1_2),
+      ),
+    );
+  const points: Vector3[] = [];
+  for (const m of rings)
+    for (let i = 0; i < N; i++)
+      for (const k of [i, i + 1]) {
+        const a = (k / N) * 2 * Math.PI;
+        points.push(new Vector3(Math.cos(a), 0, Math.sin(a)).applyMatrix4(m));
+      }
   const sphereMaterial = disposer.add(
     new LineBasicMaterial({
       color: '#7a8fb8',
@@ -58,20 +77,9 @@ export function createRotationScene(
     }),
   );
   const sphere = new Group();
-  const ringGeometry = disposer.add(new BufferGeometry().setFromPoints(circle(48)));
-  const ring = (): LineLoop => {
-    const loop = new LineLoop(ringGeometry, sphereMaterial);
-    sphere.add(loop);
-    return loop;
-  };
-  ring(); // the equator, in the x–z plane
-  for (const turn of [0, Math.PI / 3, (2 * Math.PI) / 3])
-    ring().rotation.set(Math.PI / 2, turn, 0, 'YXZ'); // meridians through ±y
-  for (const y of [-Math.SQRT1_2, Math.SQRT1_2]) {
-    const parallel = ring(); // latitude ±45°
-    parallel.position.y = y;
-    parallel.scale.set(Math.SQRT1_2, 1, Math.SQRT1_2);
-  }
+  sphere.add(
+    new LineSegments(disposer.add(new BufferGeometry().setFromPoints(points)), sphereMaterial),
+  );
   const axisGroup = new Group();
   const axisLine = new Mesh(
     disposer.add(new CylinderGeometry(0.008, 0.008, 3.2, 8)),

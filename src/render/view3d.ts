@@ -11,6 +11,7 @@ import { getSharedRenderer, webglFailure } from './sharedRenderer';
 import { counters } from './counters';
 import type { ContextClient } from './viewContexts';
 import { contextFor, releaseContext } from './viewContexts';
+import { contextMode } from './contextMode';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -57,6 +58,8 @@ export class View3D {
   #now: HTMLElement;
   /** The canvas has had a WebGL context of its own (so it can never take a 2-D one). */
   #hadGl = false;
+  /** The canvas has had a 2-D context (the one-context mode), so it can never take WebGL. */
+  #had2d = false;
   /** Where the shared renderer's picture goes once the canvas has had a WebGL context. */
   #copy: HTMLCanvasElement | null = null;
   readonly #client: ContextClient = {
@@ -67,8 +70,17 @@ export class View3D {
     },
     released: () => this.requestDraw(),
   };
+  /**
+   * The canvas's size on the page (CSS px), from the resize observer: reading it from the
+   * canvas in a frame whose readouts have just changed would make the browser lay out early.
+   */
+  #width = 0;
+  #height = 0;
+  #sized = false;
   #fineNext = false;
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
+  /** When the view last drew at its everyday resolution (performance.now()). */
+  #lastDraw = 0;
   #said = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
@@ -130,7 +142,13 @@ export class View3D {
     this.controls.maxDistance = 20;
     this.controls.addEventListener('change', () => this.requestDraw());
 
-    this.#resize = new ResizeObserver(() => this.requestDraw());
+    this.#resize = new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1]!.contentRect;
+      this.#width = Math.round(box.width);
+      this.#height = Math.round(box.height);
+      this.#sized = true;
+      this.requestDraw();
+    });
     this.#resize.observe(this.canvas);
 
     // WebGL starts lazily, when a view first nears the viewport; views off screen do not draw.
@@ -162,7 +180,6 @@ export class View3D {
     // write every frame of a drag would cost a layout pass each.
     this.#said = text;
     clearTimeout(this.#describing);
-    clearTimeout(this.#fineTimer);
     this.#describing = setTimeout(() => {
       if (this.#now.textContent !== this.#said) this.#now.textContent = this.#said;
     }, DESCRIBE_DELAY_MS);
@@ -178,17 +195,40 @@ export class View3D {
     });
   }
 
+  /**
+   * Asks for the fine redraw once the view has not drawn for FINE_DELAY_MS: one timer, which
+   * a drag's frames move on by writing the time of their draw, not by setting it again.
+   */
+  #armFine(ms: number): void {
+    this.#fineTimer = setTimeout(() => {
+      const still = performance.now() - this.#lastDraw;
+      if (still < FINE_DELAY_MS) {
+        this.#armFine(FINE_DELAY_MS - still);
+        return;
+      }
+      this.#fineTimer = undefined;
+      this.#fineNext = true;
+      this.requestDraw();
+    }, ms);
+  }
+
   /** Draws immediately. */
   drawNow(): void {
-    if (!this.#visible || this.canvas.clientWidth === 0) return;
-    const own = contextFor(this.#client, this.canvas);
+    if (!this.#visible) return;
+    if (!this.#sized) {
+      // Before the resize observer's first report (read once, not in every frame).
+      this.#width = this.canvas.clientWidth;
+      this.#height = this.canvas.clientHeight;
+    }
+    if (this.#width === 0) return;
+    const own = this.#had2d ? null : contextFor(this.#client, this.canvas);
     if (own === 'pending') return; // drawn when the context is back
     if (own?.lost) {
       this.#message.textContent = PAUSED;
       return;
     }
     this.#dirty = false;
-    const aspect = this.canvas.clientWidth / Math.max(1, this.canvas.clientHeight);
+    const aspect = this.#width / Math.max(1, this.#height);
     if (Math.abs(this.camera.aspect - aspect) > 1e-9) {
       this.camera.aspect = aspect;
       this.camera.updateProjectionMatrix();
@@ -200,15 +240,13 @@ export class View3D {
       // edges at rest, at no cost to the frames of a drag.
       const fine = this.#fineNext;
       this.#fineNext = false;
-      clearTimeout(this.#fineTimer);
-      if (counters.software && !fine)
-        this.#fineTimer = setTimeout(() => {
-          this.#fineNext = true;
-          this.requestDraw();
-        }, FINE_DELAY_MS);
+      if (counters.software && !fine) {
+        this.#lastDraw = performance.now();
+        if (this.#fineTimer === undefined) this.#armFine(FINE_DELAY_MS);
+      }
       const dpr = Math.min(window.devicePixelRatio || 1, 2) * (fine ? 2 : 1);
-      const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
-      const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+      const w = Math.max(1, Math.round(this.#width * dpr));
+      const h = Math.max(1, Math.round(this.#height * dpr));
       if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
       this.beforeDraw?.();
       own.renderer.render(this.scene, this.camera);
@@ -224,7 +262,9 @@ export class View3D {
     const shared = this.#ensureRenderer();
     if (!shared) return;
     this.beforeDraw?.();
-    if (shared.draw(this.scene, this.camera, this.#copyTarget())) {
+    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    const size = { width: this.#width * dpr, height: this.#height * dpr };
+    if (shared.draw(this.scene, this.camera, this.#copyTarget(), size)) {
       this.draws++;
       if (this.#message.textContent) this.#message.textContent = '';
     } else if (shared.lost) {
@@ -234,7 +274,12 @@ export class View3D {
 
   /** The 2-D canvas the shared renderer's picture is copied into. */
   #copyTarget(): HTMLCanvasElement {
-    if (!this.#hadGl) return this.canvas;
+    // The view's canvas itself only in the one-context mode; otherwise a copy under it, so that
+    // the canvas can still take a context of its own when one is free.
+    if (!this.#hadGl && (this.#had2d || contextMode() === 'shared')) {
+      this.#had2d = true;
+      return this.canvas;
+    }
     if (!this.#copy) {
       // Under the view's own canvas (which keeps the pointer, the focus and the name).
       this.#copy = document.createElement('canvas');
@@ -324,6 +369,7 @@ export class View3D {
     cancelAnimationFrame(this.#frame);
     clearTimeout(this.#describing);
     clearTimeout(this.#fineTimer);
+    this.#fineTimer = undefined;
     this.#resize.disconnect();
     this.#visibility?.disconnect();
     this.canvas.removeEventListener('wheel', this.#wheel);

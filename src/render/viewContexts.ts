@@ -100,14 +100,21 @@ function evictOne(): boolean {
     if (pair[1].status === 'live' && pair[1].lose && !pair[0].visible())
       if (!oldest || pair[1].used < oldest[1].used) oldest = pair;
   if (!oldest) return false;
-  const [client, entry] = oldest;
+  takeBack(...oldest);
+  return true;
+}
+
+/**
+ * Takes a live context back from its holder (lost on purpose, so the browser can give it to
+ * another canvas, and restored when the holder draws again); the holder draws anew.
+ */
+function takeBack(client: ContextClient, entry: Entry): void {
   entry.status = 'evicting';
   entry.renderer?.dispose();
   entry.renderer = null;
   entry.lose!.loseContext();
   count(-1);
   client.released();
-  return true;
 }
 
 /**
@@ -187,14 +194,6 @@ export function releaseContext(client: ContextClient): void {
 // The page asked for one context: every view gives its own back and draws through the shared one.
 onContextMode((m) => {
   if (m !== 'shared') return;
-  for (const [client, entry] of [...entries]) {
-    if (entry.status === 'live' && entry.lose) {
-      entry.status = 'evicting';
-      entry.renderer?.dispose();
-      entry.renderer = null;
-      entry.lose.loseContext();
-      count(-1);
-      client.released();
-    }
-  }
+  for (const [client, entry] of [...entries])
+    if (entry.status === 'live' && entry.lose) takeBack(client, entry);
 });

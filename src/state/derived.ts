@@ -131,6 +131,8 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
   const toDeg = (v: Vec3): Triple => Object.freeze([v[0] / DEG, v[1] / DEG, v[2] / DEG]) as Triple;
   let misrepresentation: number | undefined;
   let camera: CameraDerived | undefined;
+  let q8: Q8Derived | undefined;
+  let stereo: ReturnType<typeof eyesOf> | undefined;
   const out = {
     matrix: freezeMatrix(matrix),
     quat: Object.freeze([...q]) as unknown as Quat,
@@ -150,9 +152,17 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
     viewer: Object.freeze({ eye: state.eye, yaw: state.yaw, pitch: state.pitch, d: state.d }),
     projection: state.projection,
     balance: state.balance,
-    q8: q8Of(state),
-    stereo: eyesOf(state),
   };
+  // Worked out when a panel first reads them: a drag changes the state every frame, and most
+  // panels read only a few of these.
+  Object.defineProperty(out, 'q8', {
+    enumerable: true,
+    get: () => (q8 ??= q8Of(state)),
+  });
+  Object.defineProperty(out, 'stereo', {
+    enumerable: true,
+    get: () => (stereo ??= eyesOf(state)),
+  });
   Object.defineProperty(out, 'misrepresentation', {
     enumerable: true,
     get: () => (misrepresentation ??= misrepresentationOf(state)),

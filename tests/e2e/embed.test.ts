@@ -395,6 +395,43 @@ describe('WebGL contexts', () => {
     await a.close();
   });
 
+  it('views that drew through the shared renderer take their own contexts when some are freed', async () => {
+    // A window tall enough for all sixteen: eight hold contexts, eight draw through the shared one.
+    const body = `<style>.grid{display:grid;grid-template-columns:repeat(4,1fr);gap:4px}</style><div class="grid">${Array.from({ length: 16 }, (_, i) => `<perspective-lab panel="rotation" group="g${i}" angles="${i * 10},20,30"></perspective-lab>`).join('')}</div>`;
+    const a = await article(browser, { body, viewport: { width: 1600, height: 8000 } });
+    const views = a.page.locator('perspective-lab .rotation-view canvas:not(.copy)');
+    const onScreen = () =>
+      a.page.evaluate(
+        () =>
+          [...document.querySelectorAll('perspective-lab')].filter(
+            (el) => el.getBoundingClientRect().bottom <= innerHeight,
+          ).length,
+      );
+    await expect.poll(onScreen).toBe(16);
+    await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
+    await a.page.waitForTimeout(500);
+    expect(
+      await a.page.locator('perspective-lab .rotation-view canvas.copy').count(),
+    ).toBeGreaterThanOrEqual(8);
+    // The first eight go; the others' next draw takes the contexts freed, on their own canvases.
+    await a.page.evaluate(() => {
+      const all = [...document.querySelectorAll('perspective-lab')];
+      all.slice(0, 8).forEach((el) => el.remove());
+      for (const el of all.slice(8))
+        (el as unknown as { setState(p: unknown): void }).setState({ angles: '5,25,35' });
+    });
+    await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
+    await a.page.waitForTimeout(500);
+    expect(await views.count()).toBe(8);
+    for (let i = 0; i < 8; i++)
+      expect(
+        (await pixelCounts(a.page, views.nth(i).locator('..'))).ink,
+        `view ${i + 8}, now with a context of its own`,
+      ).toBeGreaterThan(200);
+    expect(a.errors).toEqual([]);
+    await a.close();
+  });
+
   it('a page that asks for one context (webgl="shared") draws every view through it', async () => {
     const body = Array.from(
       { length: 4 },

@@ -56,6 +56,15 @@ describe('formulas', () => {
           marked: !!k?.__mark,
           pending: r.hasAttribute('data-pending'),
           html: r.querySelector('.katex-html')?.textContent ?? '',
+          // Where each number is, from the formula's left edge (to the half pixel).
+          places: (() => {
+            const html = r.querySelector('.katex-html');
+            const left = html?.getBoundingClientRect().left ?? 0;
+            return [...(html?.querySelectorAll('[data-n]') ?? [])].map((n) => {
+              const box = n.getBoundingClientRect();
+              return `${Math.round((box.left - left) * 2) / 2},${Math.round(box.top * 2) / 2}`;
+            });
+          })(),
           mathml: r.querySelector('.katex-mathml math')?.textContent ?? '',
         };
       });
@@ -104,12 +113,86 @@ describe('formulas', () => {
     const expected = await fresh('45,30,19');
     expect(patched.html).toBe(expected.html);
     expect(patched.mathml).toBe(expected.mathml);
+    // 19° → 19.5°: more digits, the same structure: patched too, and laid out as a fresh page.
+    await set('45,30,19.5');
+    await expect.poll(async () => (await read(page)).pending).toBe(false);
+    const longer = await read(page);
+    expect(longer.marked).toBe(true);
+    expect(longer.html).toContain('19.5');
+    const expectedLonger = await fresh('45,30,19.5');
+    expect(longer.html).toBe(expectedLonger.html);
+    expect(longer.mathml).toBe(expectedLonger.mathml);
+    // Every number where a fresh typesetting puts it: the longer angle moved what follows it.
+    expect(longer.places.length).toBeGreaterThan(20);
+    expect(longer.places).toEqual(expectedLonger.places);
+    expect(longer.places).not.toEqual(patched.places);
     // −45° about z: signs change, the spacing of a minus with them: typeset again.
     await set('-45,30,19');
     await expect.poll(async () => (await read(page)).pending).toBe(false);
     const again = await read(page);
     expect(again.marked).toBe(false);
     expect(again.html).toBe((await fresh('-45,30,19')).html);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+  it('a formula that grows past its box while values change takes its next form after the frame, as a fresh typesetting would', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=rotation&angles=10,20,30',
+    );
+    await page.evaluate(() => document.fonts.ready.then(() => undefined));
+    // The form's structure: the TeX with its numbers and signs left out.
+    const structure = (tex: string): string => tex.replace(/-?\d+(\.\d+)?/g, '#');
+    const read = () =>
+      page.evaluate(() => {
+        const r = document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.querySelector('[data-readout="matrix"]') as HTMLElement;
+        return {
+          tex: r.querySelector('.katex-mathml annotation')?.textContent ?? '',
+          overflows: r.scrollWidth > r.clientWidth + 1,
+          pending: r.hasAttribute('data-pending'),
+        };
+      });
+    const set = (angles: string) =>
+      page.evaluate(
+        (a) =>
+          (
+            document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+          ).setState({ angles: a }),
+        angles,
+      );
+    // Typeset, and measured after the frame that shows it (two frames and a task later).
+    const settle = async () => {
+      await expect.poll(async () => (await read()).pending).toBe(false);
+      await page.evaluate(
+        () =>
+          new Promise<void>((done) =>
+            requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 50))),
+          ),
+      );
+    };
+    let switched = 0;
+    for (const width of [680, 690, 700, 710, 720, 730]) {
+      await set('10,20,30');
+      await page.setViewportSize({ width, height: 900 });
+      await settle();
+      const short = await read();
+      // Signs change (typeset again, in the form shown) and the angles take more digits.
+      await set('-123.457,-67.891,-45.678');
+      await settle();
+      const live = await read();
+      // A change of width chooses from the widest form again: what a fresh page shows.
+      await page.setViewportSize({ width: width + 1, height: 900 });
+      await settle();
+      const chosen = await read();
+      expect(live.tex).toContain('-123.457');
+      expect(structure(live.tex), `at ${width} px`).toBe(structure(chosen.tex));
+      expect(live.overflows, `at ${width} px`).toBe(chosen.overflows);
+      if (structure(live.tex) !== structure(short.tex)) switched++;
+    }
+    // At one width at least, the short angles fit the wide form and the long ones did not.
+    expect(switched).toBeGreaterThan(0);
     expect(errors).toEqual([]);
     await context.close();
   });
