@@ -3,12 +3,22 @@
  * `.katex-error` (red source text). Open every panel with every preset and find none.
  */
 import { describe, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { openPage, useBrowser } from './browser';
 import { PRESET_NAMES } from '../../src/state';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
+
+/** Sets the Euler angles of the page's first panel, as the element's API does. */
+const setAngles = (page: Page, angles: string): Promise<void> =>
+  page.evaluate(
+    (a) =>
+      (
+        document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+      ).setState({ angles: a }),
+    angles,
+  );
 
 describe('formulas', () => {
   it('no panel shows a KaTeX error for any preset', async () => {
@@ -77,14 +87,7 @@ describe('formulas', () => {
         };
         k.__mark = true;
       });
-    const set = (angles: string) =>
-      page.evaluate(
-        (a) =>
-          (
-            document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
-          ).setState({ angles: a }),
-        angles,
-      );
+    const set = (angles: string) => setAngles(page, angles);
     const fresh = async (angles: string) => {
       const other = await context.newPage();
       await other.goto(page.url().replace(/angles=[^&]*/, `angles=${angles}`));
@@ -154,14 +157,7 @@ describe('formulas', () => {
           pending: r.hasAttribute('data-pending'),
         };
       });
-    const set = (angles: string) =>
-      page.evaluate(
-        (a) =>
-          (
-            document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
-          ).setState({ angles: a }),
-        angles,
-      );
+    const set = (angles: string) => setAngles(page, angles);
     // Typeset, and measured after the frame that shows it (two frames and a task later).
     const settle = async () => {
       await expect.poll(async () => (await read()).pending).toBe(false);
