@@ -17,7 +17,7 @@ import {
   SpriteMaterial,
   Vector3,
 } from 'three';
-import type { Material, Texture, BufferGeometry } from 'three';
+import type { Texture, BufferGeometry } from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 
 export const AXIS_COLORS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
@@ -121,22 +121,28 @@ export function arrow(
   opacity = 1,
 ): Group {
   const g = new Group();
-  const material: Material = disposer.add(
-    new MeshBasicMaterial({ color, transparent: opacity < 1, opacity }),
+  const material = disposer.add(
+    new MeshBasicMaterial({ vertexColors: true, transparent: opacity < 1, opacity }),
   );
-  const shaftGeo: BufferGeometry = disposer.add(
-    new CylinderGeometry(radius, radius, length * 0.88, 12),
-  );
-  const headGeo: BufferGeometry = disposer.add(new ConeGeometry(radius * 3.2, length * 0.12, 16));
-  const shaft = new Mesh(shaftGeo, material);
-  shaft.position.y = (length * 0.88) / 2;
-  const head = new Mesh(headGeo, material);
-  head.position.y = length * 0.94;
-  const tag = label(text, color, disposer);
-  tag.position.y = length + 0.16;
-  g.add(shaft, head, tag);
-  g.quaternion.copy(towards(dir));
+  g.add(new Mesh(disposer.add(arrowGeometry(dir, length, radius, color)), material));
+  g.add(tagAt(dir, length, text, color, disposer));
   return g;
+}
+
+/** An arrow's letter, just beyond its tip. */
+function tagAt(
+  dir: Vector3,
+  length: number,
+  text: string,
+  color: string,
+  disposer: Disposer,
+): Sprite {
+  const tag = label(text, color, disposer);
+  tag.position
+    .copy(dir)
+    .normalize()
+    .multiplyScalar(length + 0.16);
+  return tag;
 }
 
 /**
@@ -160,10 +166,6 @@ export function axisTriad(
     new MeshBasicMaterial({ vertexColors: true, transparent: opacity < 1, opacity }),
   );
   g.add(new Mesh(geometry, material));
-  dirs.forEach((d, i) => {
-    const tag = label(letters[i]!, colors[i]!, disposer);
-    tag.position.copy(d).multiplyScalar(length + 0.16);
-    g.add(tag);
-  });
+  dirs.forEach((d, i) => g.add(tagAt(d, length, letters[i]!, colors[i]!, disposer)));
   return g;
 }

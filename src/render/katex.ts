@@ -37,13 +37,6 @@ interface Typeset {
   at: number;
   /** Where its numbers are, when every number could be found (else null: typeset in full). */
   slots: Slots | null;
-  /**
-   * How much wider (px) it may grow and still fit its box, as last measured, less the most that
-   * patches may have added since; NaN until measured. Past it, it is measured after the frame.
-   */
-  room: number;
-  /** The type size (px) of its numbers' characters, as last measured (NaN until then). */
-  em: number;
 }
 
 /**
@@ -52,11 +45,6 @@ interface Typeset {
  */
 const NUMBER = /(?<![A-Za-z\d.])\d+(?:\.\d+)?(?![\d.]|pt|em|ex|mu|px|cm|mm)/g;
 const skeletonOf = (tex: string): string => tex.replace(NUMBER, '#');
-/**
- * The most a number's character can take, in em: KaTeX's digits are 0.5 em wide (0.575 bold), a
- * point less; an upper bound, so that a patch is never wider than this says.
- */
-const CHAR_EM = 0.6;
 
 /** The TeX given to KaTeX: each number in a group that marks it (`\htmlData{n=i}`). */
 function withSlots(tex: string): string {
@@ -96,8 +84,8 @@ function findSlots(element: HTMLElement, tex: string): Slots | null {
 /**
  * Puts the numbers of `tex` into the formula shown, if it differs from it in numbers alone (the
  * same structure and signs): numbers are laid out in the flow of KaTeX's HTML, so other digits,
- * or more or fewer of them, move what follows as a fresh typesetting would. If it may have grown
- * past its box, it is measured after the frame. Returns false when it must be typeset in full.
+ * or more or fewer of them, move what follows as a fresh typesetting would. A number that got
+ * longer has it measured after the frame. Returns false when it must be typeset in full.
  */
 function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly string[]): boolean {
   const slots = last.slots;
@@ -106,12 +94,7 @@ function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly strin
   if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return false;
   const tokens = tex.match(NUMBER) ?? [];
   if (tokens.length !== slots.tokens.length) return false;
-  let grows = 0;
-  for (let i = 0; i < tokens.length; i++)
-    grows += Math.max(0, tokens[i]!.length - slots.tokens[i]!.length);
-  const wider = grows * CHAR_EM * last.em;
-  last.room -= wider;
-  if (wider > 0 && !(last.room >= 0)) measureAfterFrame(element);
+  if (tokens.some((t, i) => t.length > slots.tokens[i]!.length)) measureAfterFrame(element);
   for (let i = 0; i < tokens.length; i++) {
     if (tokens[i] === slots.tokens[i]) continue;
     slots.html[i]!.nodeValue = tokens[i]!;
@@ -225,7 +208,7 @@ function typesetNow(
   let form = Math.min(from, forms.length - 1);
   if (same) {
     render(element, forms[form]!, display);
-    remember(element, forms, display, form, last.width, NaN, last.em);
+    remember(element, forms, display, form, last.width);
     measureAfterFrame(element);
     return;
   }
@@ -237,7 +220,7 @@ function typesetNow(
   const width = element.clientWidth;
   const shown = element.isConnected && width > 0;
   const scroll = shown ? element.scrollWidth : 0;
-  remember(element, forms, display, form, width, shown ? width - scroll : NaN, NaN);
+  remember(element, forms, display, form, width);
   markScroller(element, shown && scroll > width + 1);
 }
 
@@ -247,8 +230,6 @@ function remember(
   display: boolean,
   form: number,
   width: number,
-  room: number,
-  em: number,
 ): void {
   typeset.set(element, {
     key: forms.join('\u0000'),
@@ -258,8 +239,6 @@ function remember(
     width,
     at: performance.now(),
     slots: findSlots(element, forms[form]!),
-    room,
-    em,
   });
   if (forms.length > 1) {
     resizes?.observe(element);
@@ -296,14 +275,11 @@ function measureWaiting(): void {
       element,
       width: element.clientWidth,
       scroll: element.scrollWidth,
-      em: parseFloat(getComputedStyle(element.querySelector('.katex') ?? element).fontSize),
     }));
   unmeasured.clear();
-  for (const { element, width, scroll, em } of read) {
+  for (const { element, width, scroll } of read) {
     const last = typeset.get(element);
     if (!last || width === 0) continue;
-    last.room = width - scroll;
-    last.em = em;
     const over = scroll > width + 1;
     if (over && last.form < last.forms.length - 1)
       typesetNow(element, last.forms, last.display, last.form + 1);

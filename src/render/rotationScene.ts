@@ -48,12 +48,11 @@ export function createRotationScene(
   // wireframe mesh: as readable, and a tenth of the lines — they cost dearly without a GPU. All
   // six are one set of line segments: one draw.
   const N = 48;
-  const rings: Matrix4[] = [new Matrix4()]; // the equator, in the x–z plane
+  // The equator in the x–z plane, three meridians through ±y, the parallels at ±45°.
+  const rings: Matrix4[] = [new Matrix4()];
   for (const turn of [0, Math.PI / 3, (2 * Math.PI) / 3])
-    // meridians through ±y
     rings.push(new Matrix4().makeRotationFromEuler(new Euler(Math.PI / 2, turn, 0, 'YXZ')));
   for (const y of [-Math.SQRT1_2, Math.SQRT1_2])
-    // latitude ±45°
     rings.push(
       new Matrix4().compose(
         new Vector3(0, y, 0),
