@@ -11,6 +11,7 @@ export default defineConfig({
             'tests/state/**/*.test.ts',
             'tests/scripts/**/*.test.ts',
             'tests/panels/**/*.test.ts',
+            'tests/render/**/*.test.ts',
           ],
           environment: 'node',
         },

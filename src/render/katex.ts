@@ -95,17 +95,50 @@ function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly strin
   const tokens = tex.match(NUMBER) ?? [];
   if (tokens.length !== slots.tokens.length) return false;
   if (tokens.some((t, i) => t.length > slots.tokens[i]!.length)) measureAfterFrame(element);
-  for (let i = 0; i < tokens.length; i++) {
-    if (tokens[i] === slots.tokens[i]) continue;
-    slots.html[i]!.nodeValue = tokens[i]!;
-    slots.mathml[i]!.textContent = tokens[i]!;
-  }
+  for (let i = 0; i < tokens.length; i++)
+    if (tokens[i] !== slots.tokens[i]) slots.html[i]!.nodeValue = tokens[i]!;
   if (slots.annotation) slots.annotation.textContent = tex;
   slots.tokens = tokens;
+  mathmlLater(slots);
   last.key = forms.join('\u0000');
   last.forms = forms;
   last.at = performance.now();
   return true;
+}
+
+/**
+ * Formulas whose MathML still shows older numbers than their HTML. Chromium lays MathML out
+ * (KaTeX's is clipped to a pixel, for screen readers), and while a value keeps changing that
+ * layout cost as much as the rest of the frame's; it is written once the numbers have been
+ * still for `MATHML_STILL_MS`, or before printing. A screen reader reads the readout when the
+ * drag is over.
+ */
+const staleMathml = new Set<Slots>();
+const MATHML_STILL_MS = 250;
+let mathmlTimer: ReturnType<typeof setTimeout> | 0 = 0;
+
+function mathmlLater(slots: Slots): void {
+  staleMathml.add(slots);
+  if (mathmlTimer) clearTimeout(mathmlTimer);
+  mathmlTimer = setTimeout(writeMathml, MATHML_STILL_MS);
+}
+
+/** Puts every formula's latest numbers into its MathML (text nodes kept: only their text). */
+function writeMathml(): void {
+  if (mathmlTimer) clearTimeout(mathmlTimer);
+  mathmlTimer = 0;
+  for (const slots of staleMathml) {
+    if (!slots.mathml[0]?.isConnected) continue;
+    for (let i = 0; i < slots.tokens.length; i++) {
+      const mn = slots.mathml[i]!;
+      const text = mn.firstChild;
+      if (mn.textContent === slots.tokens[i]) continue;
+      if (text?.nodeType === Node.TEXT_NODE && mn.childNodes.length === 1)
+        text.nodeValue = slots.tokens[i]!;
+      else mn.textContent = slots.tokens[i]!;
+    }
+  }
+  staleMathml.clear();
 }
 
 const typeset = new WeakMap<Element, Typeset>();
@@ -382,6 +415,7 @@ export function flushMath(): void {
     if (element.isConnected)
       typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
   }
+  writeMathml();
 }
 
 /** The same, strict: throws on any TeX error (for tests of authored formulas). */

@@ -12,6 +12,7 @@ import { counters } from './counters';
 import type { ContextClient } from './viewContexts';
 import { contextFor, releaseContext } from './viewContexts';
 import { contextMode } from './contextMode';
+import { CornerMask } from './cornerMask';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -77,6 +78,9 @@ export class View3D {
   #width = 0;
   #height = 0;
   #sized = false;
+  /** The radius of the canvas's corners (CSS px): the box's, inside its border. */
+  #radius = 0;
+  #corners: CornerMask | null = null;
   #fineNext = false;
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
@@ -147,6 +151,12 @@ export class View3D {
       this.#width = Math.round(box.width);
       this.#height = Math.round(box.height);
       this.#sized = true;
+      // After layout, so the style is current and reading it costs nothing.
+      const style = getComputedStyle(this.element);
+      this.#radius = Math.max(
+        0,
+        (parseFloat(style.borderTopLeftRadius) || 0) - (parseFloat(style.borderTopWidth) || 0),
+      );
       this.requestDraw();
     });
     this.#resize.observe(this.canvas);
@@ -252,6 +262,12 @@ export class View3D {
       own.renderer.render(this.scene, this.camera);
       counters.lastDraw.triangles = own.renderer.info.render.triangles;
       counters.lastDraw.calls = own.renderer.info.render.calls;
+      (this.#corners ??= new CornerMask()).apply(
+        own.renderer,
+        this.#width,
+        this.#height,
+        this.#radius,
+      );
       if (this.#copy) this.#copy.hidden = true;
       if (fine) this.canvas.dataset.detail = 'fine';
       else delete this.canvas.dataset.detail;
@@ -263,7 +279,11 @@ export class View3D {
     if (!shared) return;
     this.beforeDraw?.();
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    const size = { width: this.#width * dpr, height: this.#height * dpr };
+    const size = {
+      width: this.#width * dpr,
+      height: this.#height * dpr,
+      radius: this.#radius * dpr,
+    };
     if (shared.draw(this.scene, this.camera, this.#copyTarget(), size)) {
       this.draws++;
       if (this.#message.textContent) this.#message.textContent = '';
@@ -375,6 +395,7 @@ export class View3D {
     this.canvas.removeEventListener('wheel', this.#wheel);
     this.#stopRestore?.();
     releaseContext(this.#client);
+    this.#corners?.dispose();
     this.controls.dispose();
     this.element.remove();
   }

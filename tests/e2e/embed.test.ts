@@ -8,7 +8,7 @@ import { resolve } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { baseUrl, shot, useBrowser } from './browser';
-import { keepWebglContexts, liveWebglContexts, pixelCounts } from './helpers';
+import { colourAt, keepWebglContexts, liveWebglContexts, pixelCounts } from './helpers';
 import { findOverflow } from './overflow';
 import { findLowContrast } from './contrast';
 
@@ -430,6 +430,37 @@ describe('WebGL contexts', () => {
       ).toBeGreaterThan(200);
     expect(a.errors).toEqual([]);
     await a.close();
+  });
+
+  it('a view rounds its own corners, through its own context and through the shared one', async () => {
+    // The scene's ground fills the bottom of its view: at the very corner, outside the rounded
+    // border, the page must show through (the box does not clip its canvas: cornerMask.ts).
+    for (const shared of [false, true]) {
+      const a = await article(browser, {
+        body: `<perspective-lab panel="scene"${shared ? ' webgl="shared"' : ''}></perspective-lab>`,
+        scheme: 'light',
+      });
+      const view = a.page.locator('perspective-lab .scene-panel .view3d');
+      await view.scrollIntoViewIfNeeded();
+      await a.page.waitForTimeout(400);
+      const box = (await view.boundingBox())!;
+      const bottom = box.y + box.height;
+      const outside = await colourAt(a.page, box.x - 3, bottom - 2);
+      const corners = [
+        await colourAt(a.page, box.x + 0.5, bottom - 1.5),
+        await colourAt(a.page, box.x + box.width - 1.5, bottom - 1.5),
+      ];
+      const ground = await colourAt(a.page, box.x + 16, bottom - 16);
+      const far = (p: readonly number[], q: readonly number[]) =>
+        Math.max(...p.map((v, i) => Math.abs(v - q[i]!)));
+      expect(far(ground, outside), `the ground is drawn (shared: ${shared})`).toBeGreaterThan(16);
+      for (const corner of corners)
+        expect(far(corner, outside), `a corner shows the page (shared: ${shared})`).toBeLessThan(4);
+      const counts = await debug(a.page);
+      expect(counts.maxOwnContexts > 0).toBe(!shared);
+      expect(a.errors).toEqual([]);
+      await a.close();
+    }
   });
 
   it('a page that asks for one context (webgl="shared") draws every view through it', async () => {

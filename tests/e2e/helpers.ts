@@ -122,3 +122,25 @@ export async function pixelCounts(
     return counts;
   }, png.toString('base64'));
 }
+
+/** The colour [r, g, b] of the page's pixel at (x, y), from a screenshot of that pixel alone. */
+export async function colourAt(
+  page: Page,
+  x: number,
+  y: number,
+): Promise<[number, number, number]> {
+  const png = await page.screenshot({
+    clip: { x: Math.floor(x), y: Math.floor(y), width: 1, height: 1 },
+  });
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = c.height = 1;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+    return [r!, g!, b!] as [number, number, number];
+  }, png.toString('base64'));
+}
