@@ -111,11 +111,12 @@ describe('formulas', () => {
     const patched = await read(page);
     expect(patched.marked).toBe(true);
     expect(patched.html).toContain('19');
-    expect(patched.mathml).toContain('0.326'); // sin 19°
     await expect.poll(() => new URL(page.url()).searchParams.get('angles')).toBe('45,30,19');
     const expected = await fresh('45,30,19');
     expect(patched.html).toBe(expected.html);
-    expect(patched.mathml).toBe(expected.mathml);
+    // The MathML (for screen readers) follows once the numbers are still.
+    await expect.poll(async () => (await read(page)).mathml).toContain('0.326'); // sin 19°
+    expect((await read(page)).mathml).toBe(expected.mathml);
     // 19° → 19.5°: more digits, the same structure: patched too, and laid out as a fresh page.
     await set('45,30,19.5');
     await expect.poll(async () => (await read(page)).pending).toBe(false);
@@ -124,11 +125,20 @@ describe('formulas', () => {
     expect(longer.html).toContain('19.5');
     const expectedLonger = await fresh('45,30,19.5');
     expect(longer.html).toBe(expectedLonger.html);
-    expect(longer.mathml).toBe(expectedLonger.mathml);
+    await expect.poll(async () => (await read(page)).mathml).toBe(expectedLonger.mathml);
     // Every number where a fresh typesetting puts it: the longer angle moved what follows it.
     expect(longer.places.length).toBeGreaterThan(20);
     expect(longer.places).toEqual(expectedLonger.places);
     expect(longer.places).not.toEqual(patched.places);
+    // Values one after another, as in a drag: patched each time, and once they are still the
+    // MathML a screen reader reads is a fresh page's.
+    for (let k = 1; k <= 8; k++) await set(`45,30,${(20 + k / 10).toFixed(1)}`);
+    await expect.poll(async () => (await read(page)).pending).toBe(false);
+    const dragged = await fresh('45,30,20.8');
+    await expect.poll(async () => (await read(page)).mathml).toBe(dragged.mathml);
+    const still = await read(page);
+    expect(still.marked).toBe(true);
+    expect(still.html).toBe(dragged.html);
     // −45° about z: signs change, the spacing of a minus with them: typeset again.
     await set('-45,30,19');
     await expect.poll(async () => (await read(page)).pending).toBe(false);
