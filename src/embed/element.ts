@@ -99,6 +99,7 @@ export class PerspectiveLabElement extends HTMLElement {
     maxOwnContexts: number;
     software: boolean;
     lastDraw: { triangles: number; calls: number };
+    typeset: { full: number; patched: number };
   } {
     return {
       views: counters.views,
@@ -109,6 +110,7 @@ export class PerspectiveLabElement extends HTMLElement {
       maxOwnContexts: counters.maxOwnContexts,
       software: counters.software,
       lastDraw: { ...counters.lastDraw },
+      typeset: { ...counters.typeset },
     };
   }
 

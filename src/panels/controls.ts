@@ -6,6 +6,7 @@
 import type { EulerFrame, EulerOrder } from '../core';
 import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
+import { waitToWrite } from '../render/pace';
 import { h, setAttr, setText } from './panel';
 
 let nextId = 0;
@@ -52,7 +53,10 @@ export function numberInput(x: number | string, label: string): number {
   return value;
 }
 
-/** The shortest time between two writes of a field while its value keeps changing. */
+/**
+ * The shortest time between two writes of a field while its value keeps changing; it is
+ * written on the readouts' beat (render/pace.ts), in the same frames as they are.
+ */
 export const FIELD_INTERVAL_MS = 100;
 
 /** A labelled number field, optionally with a slider, and a message line for bad input. */
@@ -125,14 +129,12 @@ export function numberField(o: NumberFieldOptions): Control {
     element: row,
     update() {
       const now = performance.now();
-      if (now - written < FIELD_INTERVAL_MS) {
-        trailing ||= setTimeout(
-          () => {
-            trailing = 0;
-            control.update();
-          },
-          FIELD_INTERVAL_MS - (now - written),
-        );
+      const wait = waitToWrite(written, now, FIELD_INTERVAL_MS);
+      if (wait > 0) {
+        trailing ||= setTimeout(() => {
+          trailing = 0;
+          control.update();
+        }, wait);
         return;
       }
       written = now;

@@ -121,8 +121,11 @@ export const SUMMARY_QUIET_MS = 500;
 export interface LiveSummary {
   /** A visually hidden, polite live region: the panel's one voice for screen readers. */
   readonly element: HTMLElement;
-  /** Says `text` once the panel has been still for SUMMARY_QUIET_MS, if focus is in `within`. */
-  say(text: string): void;
+  /**
+   * Says `text` once the panel has been still for SUMMARY_QUIET_MS, if focus is in `within`;
+   * given a function, calls it only then.
+   */
+  say(text: string | (() => string)): void;
   destroy(): void;
 }
 
@@ -135,7 +138,7 @@ export interface LiveSummary {
 export function liveSummary(within: () => Element | null): LiveSummary {
   const element = h('p', { class: 'visually-hidden live-summary', 'aria-live': 'polite' });
   let timer: ReturnType<typeof setTimeout> | null = null;
-  let pending: string | null = null;
+  let pending: string | (() => string) | null = null;
   const focusInside = (): boolean => {
     const root = within();
     if (!root) return false;
@@ -150,8 +153,10 @@ export function liveSummary(within: () => Element | null): LiveSummary {
       if (timer) clearTimeout(timer);
       timer = setTimeout(() => {
         timer = null;
-        if (pending !== null && pending !== element.textContent && focusInside())
-          element.textContent = pending;
+        if (pending !== null && focusInside()) {
+          const text = typeof pending === 'string' ? pending : pending();
+          if (text !== element.textContent) element.textContent = text;
+        }
         pending = null;
       }, SUMMARY_QUIET_MS);
     },

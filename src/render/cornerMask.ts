@@ -2,21 +2,20 @@
  * The rounded corners of a 3-D view, drawn in WebGL. A view's box has rounded corners; clipping
  * its canvas to them with CSS (`overflow: hidden` and `border-radius`, or a radius on the canvas)
  * makes the browser's compositor draw the canvas through an offscreen pass and a mask every
- * frame, which without a GPU cost about as much as drawing the canvas itself. Instead the view
- * draws its scene, then makes the four corners outside the rounded rectangle transparent: a few
- * triangles, one draw call, and the box's own rounded background shows there.
+ * frame, which without a GPU cost about as much as drawing the canvas itself. Instead the view's
+ * scene ends with the four corners outside the rounded rectangle made transparent: a few
+ * triangles placed on the canvas itself, whatever the camera, drawn last in the scene's own
+ * draw (one draw call more), and the box's own rounded background shows there.
  */
 import {
   BufferGeometry,
   DoubleSide,
   Float32BufferAttribute,
   Mesh,
-  MeshBasicMaterial,
   NoBlending,
-  OrthographicCamera,
-  Scene,
+  ShaderMaterial,
+  Vector2,
 } from 'three';
-import type { WebGLRenderer } from 'three';
 
 /** Segments of each quarter circle: at a radius of 7 px, closer than a pixel to the arc. */
 const SEGMENTS = 8;
@@ -52,58 +51,56 @@ export function cornerTriangles(width: number, height: number, radius: number): 
   return out;
 }
 
+/**
+ * The corners as an object of the scene: `resize` gives it the canvas's size and the radius
+ * (CSS px). It is drawn after everything else, ignores depth, writes transparent black (what a
+ * cleared canvas holds) and is never hit by a ray.
+ */
 export class CornerMask {
-  readonly #scene = new Scene();
-  readonly #camera = new OrthographicCamera(0, 1, 0, 1, -1, 1);
-  readonly #geometry = new BufferGeometry();
-  readonly #material = new MeshBasicMaterial({
-    // Written as is, not blended: transparent black, what a cleared canvas holds.
-    color: '#000000',
-    transparent: true,
-    opacity: 0,
-    blending: NoBlending,
-    depthTest: false,
-    depthWrite: false,
-    // The camera's y runs down the page, which turns the triangles over.
-    side: DoubleSide,
-  });
+  readonly mesh: Mesh<BufferGeometry, ShaderMaterial>;
+  readonly #size = new Vector2(1, 1);
   #key = '';
 
   constructor() {
-    const mesh = new Mesh(this.#geometry, this.#material);
-    mesh.frustumCulled = false;
-    this.#scene.add(mesh);
+    const material = new ShaderMaterial({
+      uniforms: { size: { value: this.#size } },
+      // From CSS px on the canvas (y down) to clip space, whatever the camera.
+      vertexShader: `uniform vec2 size;
+void main() {
+  vec2 p = position.xy / size * 2.0 - 1.0;
+  gl_Position = vec4(p.x, -p.y, 0.0, 1.0);
+}`,
+      fragmentShader: 'void main() { gl_FragColor = vec4(0.0); }',
+      // Written as is, not blended.
+      transparent: true,
+      blending: NoBlending,
+      depthTest: false,
+      depthWrite: false,
+      // Turning y over turns the triangles over.
+      side: DoubleSide,
+    });
+    this.mesh = new Mesh(new BufferGeometry(), material);
+    this.mesh.name = 'corner mask';
+    this.mesh.frustumCulled = false;
+    this.mesh.renderOrder = Number.MAX_SAFE_INTEGER;
+    this.mesh.raycast = () => {};
+    this.mesh.visible = false;
   }
 
-  /**
-   * Makes the corners of what `renderer` has just drawn transparent outside a rounded rectangle
-   * of `radius` CSS px, on a canvas `width` × `height` CSS px (whatever its resolution). Nothing
-   * is drawn for a radius of 0.
-   */
-  apply(renderer: WebGLRenderer, width: number, height: number, radius: number): void {
+  /** The canvas's size and its corners' radius, CSS px; no corners for a radius of 0. */
+  resize(width: number, height: number, radius: number): void {
     const key = `${width}×${height}×${radius}`;
-    if (key !== this.#key) {
-      this.#key = key;
-      this.#geometry.setAttribute(
-        'position',
-        new Float32BufferAttribute(cornerTriangles(width, height, radius), 3),
-      );
-      this.#camera.left = 0;
-      this.#camera.right = width;
-      // y down, as on the page.
-      this.#camera.top = 0;
-      this.#camera.bottom = height;
-      this.#camera.updateProjectionMatrix();
-    }
-    if (this.#geometry.getAttribute('position').count === 0) return;
-    const autoClear = renderer.autoClear;
-    renderer.autoClear = false;
-    renderer.render(this.#scene, this.#camera);
-    renderer.autoClear = autoClear;
+    if (key === this.#key) return;
+    this.#key = key;
+    const triangles = cornerTriangles(width, height, radius);
+    this.mesh.geometry.setAttribute('position', new Float32BufferAttribute(triangles, 3));
+    this.mesh.geometry.computeBoundingSphere();
+    this.#size.set(Math.max(1, width), Math.max(1, height));
+    this.mesh.visible = triangles.length > 0;
   }
 
   dispose(): void {
-    this.#geometry.dispose();
-    this.#material.dispose();
+    this.mesh.geometry.dispose();
+    this.mesh.material.dispose();
   }
 }

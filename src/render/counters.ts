@@ -15,4 +15,6 @@ export const counters = {
   software: false,
   /** What the last draw sent to WebGL (a benchmark baseline of the same triangle count). */
   lastDraw: { triangles: 0, calls: 0 },
+  /** Readouts typeset in full, and patched in place (numbers, signs), since the page opened. */
+  typeset: { full: 0, patched: 0 },
 };

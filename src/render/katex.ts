@@ -3,6 +3,8 @@
  * keep changing are typeset on a throttle, within a time budget per frame.
  */
 import katex from 'katex';
+import { counters } from './counters';
+import { waitToWrite } from './pace';
 
 /**
  * A formula, or the same formula in forms from the widest to the narrowest (a product of
@@ -100,6 +102,7 @@ function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly strin
   if (slots.annotation) slots.annotation.textContent = tex;
   slots.tokens = tokens;
   mathmlLater(slots);
+  counters.typeset.patched++;
   last.key = forms.join('\u0000');
   last.forms = forms;
   last.at = performance.now();
@@ -107,26 +110,39 @@ function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly strin
 }
 
 /**
+ * How long values must be still before what waits for stillness is done: the MathML of
+ * patched formulas, and readouts off the screen.
+ */
+const STILL_MS = 250;
+let stillTimer: ReturnType<typeof setTimeout> | 0 = 0;
+
+/** Does what waits for stillness once nothing has changed for `STILL_MS`. */
+function armStill(): void {
+  if (stillTimer) clearTimeout(stillTimer);
+  stillTimer = setTimeout(whenStill, STILL_MS);
+}
+
+function whenStill(): void {
+  stillTimer = 0;
+  typesetHidden();
+  writeMathml();
+}
+
+/**
  * Formulas whose MathML still shows older numbers than their HTML. Chromium lays MathML out
  * (KaTeX's is clipped to a pixel, for screen readers), and while a value keeps changing that
- * layout cost as much as the rest of the frame's; it is written once the numbers have been
- * still for `MATHML_STILL_MS`, or before printing. A screen reader reads the readout when the
- * drag is over.
+ * layout cost as much as the rest of the frame's; it is written once the numbers are still,
+ * or before printing. A screen reader reads the readout when the drag is over.
  */
 const staleMathml = new Set<Slots>();
-const MATHML_STILL_MS = 250;
-let mathmlTimer: ReturnType<typeof setTimeout> | 0 = 0;
 
 function mathmlLater(slots: Slots): void {
   staleMathml.add(slots);
-  if (mathmlTimer) clearTimeout(mathmlTimer);
-  mathmlTimer = setTimeout(writeMathml, MATHML_STILL_MS);
+  armStill();
 }
 
 /** Puts every formula's latest numbers into its MathML (text nodes kept: only their text). */
 function writeMathml(): void {
-  if (mathmlTimer) clearTimeout(mathmlTimer);
-  mathmlTimer = 0;
   for (const slots of staleMathml) {
     if (!slots.mathml[0]?.isConnected) continue;
     for (let i = 0; i < slots.tokens.length; i++) {
@@ -141,16 +157,52 @@ function writeMathml(): void {
   staleMathml.clear();
 }
 
+/**
+ * Readouts off the screen wait, marked `data-pending`, while their values keep changing: laying
+ * out and painting what nobody sees cost a drag's frames more than the view. Each is typeset
+ * when it nears the screen, or once the values are still (so that a screen reader, or a search
+ * in the page, finds the latest numbers a moment after a drag).
+ */
+const hidden = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
+/** Whether a typeset readout is near the screen, from the observer below (unknown: near). */
+const near = new WeakMap<Element, boolean>();
+const nearness =
+  typeof IntersectionObserver === 'undefined'
+    ? null
+    : new IntersectionObserver(
+        (entries) => {
+          for (const entry of entries) {
+            const element = entry.target as HTMLElement;
+            near.set(element, entry.isIntersecting);
+            const job = hidden.get(element);
+            if (!entry.isIntersecting || !job) continue;
+            hidden.delete(element);
+            typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
+          }
+        },
+        { rootMargin: '100px' },
+      );
+
+function typesetHidden(): void {
+  for (const [element, job] of [...hidden]) {
+    hidden.delete(element);
+    if (element.isConnected)
+      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
+    else delete element.dataset.pending;
+  }
+}
+
 const typeset = new WeakMap<Element, Typeset>();
 const pending = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
 let flushFrame = 0;
 
 /**
- * The shortest time between two typesettings of one readout while its value keeps changing
- * (a drag, an animation): about seven a second, which the eye can still read. The 3-D view
- * beside it follows every frame.
+ * The shortest time between two typesettings of one readout while its value keeps changing (a
+ * drag, an animation); they are typeset at the start of each beat of the pace the fields keep
+ * too (pace.ts): about seven a second, which the eye can still read. The 3-D view beside them
+ * follows every frame.
  */
-const MATH_INTERVAL_MS = 150;
+const MATH_INTERVAL_MS = 100;
 /** Time per animation frame spent on typesetting readouts that are waiting. */
 const FRAME_BUDGET_MS = 4;
 
@@ -273,6 +325,7 @@ function remember(
     at: performance.now(),
     slots: findSlots(element, forms[form]!),
   });
+  nearness?.observe(element);
   if (forms.length > 1) {
     resizes?.observe(element);
     measured.add(element);
@@ -325,6 +378,7 @@ function measureWaiting(): void {
  * source is the formula as given); unmarked if marking them made it an error.
  */
 function render(element: HTMLElement, tex: string, display: boolean): void {
+  counters.typeset.full++;
   const options = {
     displayMode: display,
     throwOnError: false,
@@ -367,7 +421,7 @@ function flush(): void {
       continue;
     }
     const last = typeset.get(element)?.at ?? -Infinity;
-    if (start - last < MATH_INTERVAL_MS) continue;
+    if (waitToWrite(last, start, MATH_INTERVAL_MS) > 0) continue;
     if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
     pending.delete(element);
     typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
@@ -378,9 +432,11 @@ function flush(): void {
 
 /**
  * Typesets `tex` into `element`, only when it differs from what is already there. A readout
- * that changes again within `MATH_INTERVAL_MS` of its last typesetting waits (marked
- * `data-pending`) and is typeset with its latest value a moment later, within a time budget per
- * frame, so a drag stays fluid; the first change after a pause is typeset at once. Errors show
+ * that changes again soon after its last typesetting (within `MATH_INTERVAL_MS`, or in the same
+ * beat of the pace) waits (marked `data-pending`) and is typeset with its latest value at the
+ * next beat, within a time budget per frame, so a drag stays fluid; the first change after a
+ * pause is typeset at once. A readout off the screen waits until it nears it, or until the
+ * values are still. Errors show
  * as KaTeX's red source text rather than throwing (throwOnError: false); no \href or \url.
  * Given several forms (`Tex`), it shows the widest that fits.
  */
@@ -393,12 +449,20 @@ export function renderMath(
   const forms = typeof tex === 'string' ? [tex] : tex;
   const last = typeset.get(element);
   if (last?.key === forms.join('\u0000')) {
-    if (pending.delete(element)) delete element.dataset.pending;
+    if (pending.delete(element) || hidden.delete(element)) delete element.dataset.pending;
     return;
   }
+  if (last && near.get(element) === false && element.isConnected) {
+    pending.delete(element);
+    hidden.set(element, { forms, display });
+    if (element.dataset.pending === undefined) element.dataset.pending = '';
+    armStill();
+    return;
+  }
+  hidden.delete(element);
   // While a value changes, keep the form chosen last (a narrower one only if it must).
   const from = last && last.forms.length === forms.length ? last.form : 0;
-  if (!last || performance.now() - last.at >= MATH_INTERVAL_MS) {
+  if (!last || waitToWrite(last.at, performance.now(), MATH_INTERVAL_MS) === 0) {
     pending.delete(element);
     typesetNow(element, forms, display, from, true);
     return;
@@ -415,6 +479,7 @@ export function flushMath(): void {
     if (element.isConnected)
       typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
   }
+  typesetHidden();
   writeMathml();
 }
 

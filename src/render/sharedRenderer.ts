@@ -11,14 +11,13 @@ import { counters } from './counters';
 export interface SharedRenderer {
   /**
    * Draws `scene` through `camera` into `target`, sized to its CSS box × devicePixelRatio, or to
-   * `size` in device pixels (for a canvas off the page, such as one eye of a stereo pair),
-   * with its corners rounded to `size.radius` device pixels when that is given.
+   * `size` in device pixels (for a canvas off the page, such as one eye of a stereo pair).
    */
   draw(
     scene: Scene,
     camera: Camera,
     target: HTMLCanvasElement,
-    size?: { readonly width: number; readonly height: number; readonly radius?: number },
+    size?: { readonly width: number; readonly height: number },
   ): boolean;
   /** True while the WebGL context is lost (views then keep their last picture). */
   readonly lost: boolean;
@@ -88,17 +87,8 @@ export function getSharedRenderer(): SharedRenderer | null {
         const ctx = target.getContext('2d');
         if (!ctx) return false;
         ctx.clearRect(0, 0, w, h);
-        // Rounded corners, when asked, are clipped here rather than by the page (cornerMask.ts).
-        const radius = Math.min(size?.radius ?? 0, w / 2, h / 2);
-        if (radius > 0) {
-          ctx.save();
-          ctx.beginPath();
-          ctx.roundRect(0, 0, w, h, radius);
-          ctx.clip();
-        }
         // The drawing is at the bottom-left of the (possibly larger) shared canvas.
         ctx.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
-        if (radius > 0) ctx.restore();
         return true;
       },
     };

@@ -80,12 +80,12 @@ export class View3D {
   #sized = false;
   /** The radius of the canvas's corners (CSS px): the box's, inside its border. */
   #radius = 0;
-  #corners: CornerMask | null = null;
+  readonly #corners = new CornerMask();
   #fineNext = false;
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
   #lastDraw = 0;
-  #said = '';
+  #said: string | (() => string) = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
 
@@ -130,6 +130,7 @@ export class View3D {
     const fill = new DirectionalLight('#ffffff', 0.8);
     fill.position.set(-4, -2, -3);
     this.scene.add(fill);
+    this.scene.add(this.#corners.mesh);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.target.set(0, 0, 0);
@@ -157,6 +158,7 @@ export class View3D {
         0,
         (parseFloat(style.borderTopLeftRadius) || 0) - (parseFloat(style.borderTopWidth) || 0),
       );
+      this.#corners.resize(this.#width, this.#height, this.#radius);
       this.requestDraw();
     });
     this.#resize.observe(this.canvas);
@@ -184,14 +186,18 @@ export class View3D {
     return shared;
   }
 
-  /** Says what the view now shows (its description, read with its name); call when a change settles. */
-  describe(text: string): void {
+  /**
+   * Says what the view now shows (its description, read with its name): the words, or a
+   * function that makes them, called only once the view is still.
+   */
+  describe(text: string | (() => string)): void {
     // Written once the view is still for a moment: a screen reader reads it on demand, and a
-    // write every frame of a drag would cost a layout pass each.
+    // write every frame of a drag would cost a layout pass each (and wording it, a little).
     this.#said = text;
     clearTimeout(this.#describing);
     this.#describing = setTimeout(() => {
-      if (this.#now.textContent !== this.#said) this.#now.textContent = this.#said;
+      const said = typeof this.#said === 'string' ? this.#said : this.#said();
+      if (this.#now.textContent !== said) this.#now.textContent = said;
     }, DESCRIBE_DELAY_MS);
   }
 
@@ -262,12 +268,6 @@ export class View3D {
       own.renderer.render(this.scene, this.camera);
       counters.lastDraw.triangles = own.renderer.info.render.triangles;
       counters.lastDraw.calls = own.renderer.info.render.calls;
-      (this.#corners ??= new CornerMask()).apply(
-        own.renderer,
-        this.#width,
-        this.#height,
-        this.#radius,
-      );
       if (this.#copy) this.#copy.hidden = true;
       if (fine) this.canvas.dataset.detail = 'fine';
       else delete this.canvas.dataset.detail;
@@ -279,11 +279,7 @@ export class View3D {
     if (!shared) return;
     this.beforeDraw?.();
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    const size = {
-      width: this.#width * dpr,
-      height: this.#height * dpr,
-      radius: this.#radius * dpr,
-    };
+    const size = { width: this.#width * dpr, height: this.#height * dpr };
     if (shared.draw(this.scene, this.camera, this.#copyTarget(), size)) {
       this.draws++;
       if (this.#message.textContent) this.#message.textContent = '';
@@ -395,7 +391,7 @@ export class View3D {
     this.canvas.removeEventListener('wheel', this.#wheel);
     this.#stopRestore?.();
     releaseContext(this.#client);
-    this.#corners?.dispose();
+    this.#corners.dispose();
     this.controls.dispose();
     this.element.remove();
   }

@@ -457,7 +457,7 @@ describe('WebGL contexts', () => {
       for (const corner of corners)
         expect(far(corner, outside), `a corner shows the page (shared: ${shared})`).toBeLessThan(4);
       const counts = await debug(a.page);
-      expect(counts.maxOwnContexts > 0).toBe(!shared);
+      expect((counts.maxOwnContexts ?? 0) > 0).toBe(!shared);
       expect(a.errors).toEqual([]);
       await a.close();
     }

@@ -165,7 +165,7 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
       diagram.show(q8Permutation(s.element), `${unit(s.element)} (${article(s.element)})`);
       const r = d.rotation;
       const words = `${unit(s.element)} times ${unit(s.times)} is ${unit(d.product)}; ${unit(s.element)} has order ${d.order}`;
-      view.view.describe(rotationWords(store.derived));
+      view.view.describe(() => rotationWords(store.derived));
       summary.say(`${words.replace(/−/g, 'minus ')}.`);
       turn.textContent =
         s.element === '1' || s.element === '-1'

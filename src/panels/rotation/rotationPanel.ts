@@ -191,9 +191,11 @@ export function createRotationPanel({ store, container, report }: PanelContext):
         box.classList.toggle('editing', box.dataset.rep === s.mode);
       setText(quatNorm, Math.hypot(...s.quat).toFixed(digits));
       readouts.update(s, store.derived, digits);
-      const words = rotationWords(store.derived);
+      // Worded only when they are read, once the state is still.
+      let said: string | undefined;
+      const words = (): string => (said ??= rotationWords(store.derived));
       view3d.view.describe(words);
-      summary.say(sentence(words));
+      summary.say(() => sentence(words()));
       view3d.update();
       figures.update();
     },
