@@ -19,12 +19,17 @@ export type Tex = string | readonly string[];
  * numbers alone is patched in place: no typesetting, no measuring, no layout read.
  */
 interface Slots {
-  /** The formula with every number a #: equal for two formulas that differ only in numbers. */
+  readonly element: HTMLElement;
+  /** The formula with every number a # (±# where its sign can change): equal for two formulas that differ only in numbers. */
   readonly skeleton: string;
+  /** Each number's digits, and its minus sign where it has one (a unary minus, in its group). */
   readonly html: readonly Text[];
+  readonly signs: (HTMLElement | null)[];
   readonly mathml: readonly Element[];
   readonly annotation: Element | null;
   tokens: readonly string[];
+  /** A sign changed since the MathML was made: it is made again (the formula typeset) once still. */
+  resigned: boolean;
 }
 
 interface Typeset {
@@ -46,40 +51,105 @@ interface Typeset {
  * not part of a name (A1.2) or a length (6pt, 0.5em).
  */
 const NUMBER = /(?<![A-Za-z\d.])\d+(?:\.\d+)?(?![\d.]|pt|em|ex|mu|px|cm|mm)/g;
-const skeletonOf = (tex: string): string => tex.replace(NUMBER, '#');
 
-/** The TeX given to KaTeX: each number in a group that marks it (`\htmlData{n=i}`). */
+/**
+ * TeX after which a minus is unary (KaTeX sets it as an ordinary symbol, with no space around
+ * it): the start, an opening bracket or brace, the start of an environment, a column or row
+ * break, a comma, = or :, and any spacing commands after them. A number there may change sign in place: its minus is part of
+ * its slot. Anything else (after a letter, a closing bracket) keeps its sign in the skeleton.
+ */
+const UNARY_BEFORE =
+  /(?:^|(?<!\\)[([{&,=:]|\\\\|\\begin\{[A-Za-z*]+\}(?:\{[^{}]*\})?)(?:\s|\\[ ,;:!]|\\q?quad(?![A-Za-z]))*$/;
+
+interface NumberAt {
+  /** Where the number starts in the TeX (at its minus, if that is part of it) and ends. */
+  readonly start: number;
+  readonly end: number;
+  /** As written: "-0.326" (a unary minus with it), "0.326". */
+  readonly token: string;
+  /** Its sign may change in place (it stands where a minus is unary). */
+  readonly signed: boolean;
+}
+
+function numbersOf(tex: string): NumberAt[] {
+  const out: NumberAt[] = [];
+  for (const m of tex.matchAll(NUMBER)) {
+    const at = m.index;
+    const end = at + m[0].length;
+    if (tex[at - 1] === '-' && UNARY_BEFORE.test(tex.slice(0, at - 1)))
+      out.push({ start: at - 1, end, token: tex.slice(at - 1, end), signed: true });
+    else out.push({ start: at, end, token: m[0], signed: UNARY_BEFORE.test(tex.slice(0, at)) });
+  }
+  return out;
+}
+
+/** Replaces each number of `tex` (with its unary minus) by what `f` makes of it. */
+function mapNumbers(tex: string, f: (n: NumberAt, i: number) => string): string {
+  let out = '';
+  let from = 0;
+  numbersOf(tex).forEach((n, i) => {
+    out += tex.slice(from, n.start) + f(n, i);
+    from = n.end;
+  });
+  return out + tex.slice(from);
+}
+
+const skeletonOf = (tex: string): string => mapNumbers(tex, (n) => (n.signed ? '±#' : '#'));
+const tokensOf = (tex: string): string[] => numbersOf(tex).map((n) => n.token);
+const digitsOf = (token: string): string => (token.startsWith('-') ? token.slice(1) : token);
+
+/**
+ * The TeX given to KaTeX: each number (with a unary minus) in a group that marks it
+ * (`\htmlData{n=i}`). A unary minus inside the group is set as it is outside it.
+ */
 function withSlots(tex: string): string {
-  let i = 0;
-  return tex.replace(NUMBER, (m) => `{\\htmlData{n=${i++}}{${m}}}`);
+  return mapNumbers(tex, (n, i) => `{\\htmlData{n=${i}}{${n.token}}}`);
 }
 
 /**
- * Finds the formula's numbers in what KaTeX made of it: number i is the one text in the HTML's
- * group marked n = i, and the i-th <mn> of the MathML; or there are no slots.
+ * Finds the formula's numbers in what KaTeX made of it: number i is the text in the HTML's
+ * group marked n = i (after a minus sign of its own, when it has one), and the i-th <mn> of the
+ * MathML; or there are no slots.
  */
 function findSlots(element: HTMLElement, tex: string): Slots | null {
-  const tokens = tex.match(NUMBER) ?? [];
+  const numbers = numbersOf(tex);
   const html: Text[] = [];
+  const signs: (HTMLElement | null)[] = [];
   for (const group of element.querySelectorAll('.katex-html [data-n]')) {
     const texts: Text[] = [];
     const walker = document.createTreeWalker(group, NodeFilter.SHOW_TEXT);
     for (let n = walker.nextNode(); n; n = walker.nextNode())
       if (n.nodeValue && n.nodeValue.trim()) texts.push(n as Text);
     const i = Number(group.getAttribute('data-n'));
-    if (texts.length !== 1 || texts[0]!.nodeValue !== tokens[i] || html[i]) return null;
-    html[i] = texts[0]!;
+    const number = numbers[i];
+    if (!number || html[i]) return null;
+    const negative = number.signed && number.token.startsWith('-');
+    const digits = texts[negative ? 1 : 0];
+    if (texts.length !== (negative ? 2 : 1) || digits?.nodeValue !== digitsOf(number.token))
+      return null;
+    if (number.signed) {
+      // The minus (when there is one) and the digits side by side in the group: a sign is put
+      // in, or taken out, just before the digits.
+      if (digits.parentElement?.parentElement !== group) return null;
+      const sign = negative ? texts[0]!.parentElement : null;
+      if (negative && (texts[0]!.nodeValue !== '−' || sign?.parentElement !== group)) return null;
+      signs[i] = sign;
+    } else signs[i] = null;
+    html[i] = digits;
   }
   const mathml = [...element.querySelectorAll('.katex-mathml mn')];
-  if (html.length !== tokens.length || mathml.length !== tokens.length) return null;
-  for (let i = 0; i < tokens.length; i++)
-    if (!html[i] || mathml[i]!.textContent !== tokens[i]) return null;
+  if (html.length !== numbers.length || mathml.length !== numbers.length) return null;
+  for (let i = 0; i < numbers.length; i++)
+    if (!html[i] || mathml[i]!.textContent !== digitsOf(numbers[i]!.token)) return null;
   return {
+    element,
     skeleton: skeletonOf(tex),
     html,
+    signs,
     mathml,
     annotation: element.querySelector('.katex-mathml annotation'),
-    tokens,
+    tokens: numbers.map((n) => n.token),
+    resigned: false,
   };
 }
 
@@ -94,11 +164,31 @@ function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly strin
   const tex = forms[last.form];
   if (!slots || tex === undefined || forms.length !== last.forms.length) return false;
   if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return false;
-  const tokens = tex.match(NUMBER) ?? [];
+  const tokens = tokensOf(tex);
   if (tokens.length !== slots.tokens.length) return false;
   if (tokens.some((t, i) => t.length > slots.tokens[i]!.length)) measureAfterFrame(element);
-  for (let i = 0; i < tokens.length; i++)
-    if (tokens[i] !== slots.tokens[i]) slots.html[i]!.nodeValue = tokens[i]!;
+  for (let i = 0; i < tokens.length; i++) {
+    const token = tokens[i]!;
+    if (token === slots.tokens[i]) continue;
+    const digits = digitsOf(token);
+    const text = slots.html[i]!;
+    if (text.nodeValue !== digits) text.nodeValue = digits;
+    const negative = token.startsWith('-');
+    if (negative === slots.tokens[i]!.startsWith('-')) continue;
+    // A unary minus: the ordinary symbol KaTeX makes of it, just before the digits.
+    const sign = slots.signs[i];
+    if (sign) {
+      sign.remove();
+      slots.signs[i] = null;
+    } else {
+      const minus = document.createElement('span');
+      minus.className = 'mord';
+      minus.textContent = '−';
+      text.parentElement!.before(minus);
+      slots.signs[i] = minus;
+    }
+    slots.resigned = true;
+  }
   if (slots.annotation) slots.annotation.textContent = tex;
   slots.tokens = tokens;
   mathmlLater(slots);
@@ -143,15 +233,22 @@ function mathmlLater(slots: Slots): void {
 
 /** Puts every formula's latest numbers into its MathML (text nodes kept: only their text). */
 function writeMathml(): void {
-  for (const slots of staleMathml) {
+  for (const slots of [...staleMathml]) {
     if (!slots.mathml[0]?.isConnected) continue;
+    if (slots.resigned) {
+      // A sign in the MathML is a structure of its own (an <mo> beside the <mn>, in a row):
+      // typeset again, once.
+      const last = typeset.get(slots.element);
+      if (last?.slots === slots) typesetNow(slots.element, last.forms, last.display, last.form);
+      continue;
+    }
     for (let i = 0; i < slots.tokens.length; i++) {
       const mn = slots.mathml[i]!;
+      const digits = digitsOf(slots.tokens[i]!);
       const text = mn.firstChild;
-      if (mn.textContent === slots.tokens[i]) continue;
-      if (text?.nodeType === Node.TEXT_NODE && mn.childNodes.length === 1)
-        text.nodeValue = slots.tokens[i]!;
-      else mn.textContent = slots.tokens[i]!;
+      if (mn.textContent === digits) continue;
+      if (text?.nodeType === Node.TEXT_NODE && mn.childNodes.length === 1) text.nodeValue = digits;
+      else mn.textContent = digits;
     }
   }
   staleMathml.clear();
@@ -221,9 +318,25 @@ const resizes =
             continue;
           }
           if (Math.abs(element.clientWidth - last.width) < 1) continue;
-          typesetNow(element, last.forms, last.display, 0);
+          const now = latest(element, last);
+          typesetNow(element, now.forms, now.display, 0);
         }
       });
+
+/**
+ * What a readout should show now: the value waiting to be typeset, if one is (taken from the
+ * queue, as it is typeset now), else what it shows.
+ */
+function latest(
+  element: HTMLElement,
+  last: Typeset,
+): { forms: readonly string[]; display: boolean } {
+  const job = pending.get(element) ?? hidden.get(element);
+  if (!job) return last;
+  pending.delete(element);
+  hidden.delete(element);
+  return job;
+}
 
 /**
  * Elements whose form was chosen by measuring. KaTeX's fonts arrive after the first typesetting,
@@ -240,7 +353,8 @@ function refitAll(): void {
       measured.delete(element);
       continue;
     }
-    typesetNow(element, last.forms, last.display, 0);
+    const now = latest(element, last);
+    typesetNow(element, now.forms, now.display, 0);
   }
 }
 /**

@@ -51,16 +51,22 @@ describe('formulas', () => {
     await context.close();
   });
 
-  it('a change of numbers alone is patched in place, a change of sign is typeset again, and either shows what a fresh page typesets', async () => {
+  it('a change of numbers, or of a unary sign, is patched in place and shows what a fresh page typesets', async () => {
     const { page, context, errors } = await openPage(
       browser,
       'index.html?panel=rotation&preset=eq9',
     );
-    const read = (p: typeof page) =>
-      p.evaluate(() => {
-        const r = document
-          .querySelector('perspective-lab')!
-          .shadowRoot!.querySelector('[data-readout="matrix"]')!;
+    // What the matrix readout shows; given angles, just after they are set and typeset (before
+    // the values have been still for long).
+    const read = (p: typeof page, angles?: string) =>
+      p.evaluate(async (angles) => {
+        const lab = document.querySelector('perspective-lab')!;
+        const r = lab.shadowRoot!.querySelector('[data-readout="matrix"]')!;
+        if (angles) {
+          (lab as unknown as { setState(x: unknown): void }).setState({ angles });
+          for (let i = 0; i < 60 && (i < 2 || r.hasAttribute('data-pending')); i++)
+            await new Promise(requestAnimationFrame);
+        }
         const k = r.querySelector('.katex') as (Element & { __mark?: boolean }) | null;
         return {
           marked: !!k?.__mark,
@@ -77,7 +83,7 @@ describe('formulas', () => {
           })(),
           mathml: r.querySelector('.katex-mathml math')?.textContent ?? '',
         };
-      });
+      }, angles);
     const mark = () =>
       page.evaluate(() => {
         const k = document
@@ -139,12 +145,21 @@ describe('formulas', () => {
     const still = await read(page);
     expect(still.marked).toBe(true);
     expect(still.html).toBe(dragged.html);
-    // −45° about z: signs change, the spacing of a minus with them: typeset again.
-    await set('-45,30,19');
-    await expect.poll(async () => (await read(page)).pending).toBe(false);
-    const again = await read(page);
-    expect(again.marked).toBe(false);
-    expect(again.html).toBe((await fresh('-45,30,19')).html);
+    // −45° about z: signs change. Where a minus is unary (a matrix entry, an angle after a
+    // bracket) it is put in or taken out in place, and what follows moves as a fresh page has it.
+    await page.waitForTimeout(400);
+    const signed = await read(page, '-45,30,20.8');
+    expect(signed.marked).toBe(true);
+    const expectedSigned = await fresh('-45,30,20.8');
+    expect(signed.html).toContain('−45');
+    expect(signed.html).toBe(expectedSigned.html);
+    expect(signed.places).toEqual(expectedSigned.places);
+    // The MathML writes a sign as a structure of its own: once still, typeset again.
+    await expect.poll(async () => (await read(page)).marked).toBe(false);
+    const resigned = await read(page);
+    expect(resigned.mathml).toBe(expectedSigned.mathml);
+    expect(resigned.html).toBe(expectedSigned.html);
+    expect(resigned.places).toEqual(expectedSigned.places);
     expect(errors).toEqual([]);
     await context.close();
   });

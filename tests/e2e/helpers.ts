@@ -144,3 +144,43 @@ export async function colourAt(
     return [r!, g!, b!] as [number, number, number];
   }, png.toString('base64'));
 }
+
+/**
+ * How two screenshots of the same size differ: the number of pixels with any channel more than
+ * `tolerance` apart (antialiased edges over a gradient may differ by a level or two between
+ * pages), and the largest difference.
+ */
+export async function imageDifference(
+  page: Page,
+  a: Buffer,
+  b: Buffer,
+  tolerance = 0,
+): Promise<{ pixels: number; max: number }> {
+  return page.evaluate(
+    async ([a, b, tolerance]) => {
+      const load = async (png: string) => {
+        const img = new Image();
+        img.src = `data:image/png;base64,${png}`;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width;
+        c.height = img.height;
+        const ctx = c.getContext('2d')!;
+        ctx.drawImage(img, 0, 0);
+        return ctx.getImageData(0, 0, c.width, c.height);
+      };
+      const [x, y] = [await load(a), await load(b)];
+      if (x.width !== y.width || x.height !== y.height) return { pixels: Infinity, max: 255 };
+      let pixels = 0;
+      let max = 0;
+      for (let i = 0; i < x.data.length; i += 4) {
+        let d = 0;
+        for (let k = 0; k < 4; k++) d = Math.max(d, Math.abs(x.data[i + k]! - y.data[i + k]!));
+        if (d > tolerance) pixels++;
+        max = Math.max(max, d);
+      }
+      return { pixels, max };
+    },
+    [a.toString('base64'), b.toString('base64'), tolerance] as const,
+  );
+}

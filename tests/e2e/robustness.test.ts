@@ -10,7 +10,7 @@ import { STATE_KEYS } from '../../src/state';
 import type { LabState } from '../../src/state';
 import { rotationError } from '../state/support';
 import { baseUrl, whenLoaded, openPage, useBrowser } from './browser';
-import { keepWebglContexts, labState, liveWebglContexts } from './helpers';
+import { imageDifference, keepWebglContexts, labState, liveWebglContexts } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -333,7 +333,11 @@ describe('WebGL context lost and restored', () => {
     await fresh.goto(page.url());
     await fine(fresh);
     const expected = await fresh.locator('perspective-lab .rotation-view canvas').screenshot();
-    expect(after.equals(expected)).toBe(true);
+    // The same picture: only the rounded corners' few antialiased pixels over the box's
+    // gradient may differ, by a level or two.
+    const difference = await imageDifference(page, after, expected, 3);
+    expect(difference.pixels).toBe(0);
+    expect(difference.max).toBeLessThanOrEqual(3);
     expect(errors).toEqual([]);
     await context.close();
   });
