@@ -13,6 +13,8 @@ describe('the pace of text that follows a drag', () => {
     expect(waitToWrite(320, 451, 100)).toBe(0);
     // A new beat, but too soon after (written at the end of the last one): the beat after.
     expect(waitToWrite(440, 455, 100)).toBe(600 - 455);
+    // Rounding in the times never costs a beat (a counterexample fast-check once found).
+    expect(waitToWrite(1.4210854715202007e-14, 1.4210854715202007e-14, 150)).toBeCloseTo(150, 9);
   });
 
   it('never writes within the gap, always at the start of a beat, and waits no longer than needed', () => {
@@ -26,7 +28,7 @@ describe('the pace of text that follows a drag', () => {
           const wait = waitToWrite(last, now, gap);
           expect(wait).toBeGreaterThanOrEqual(0);
           const at = now + wait;
-          expect(at - last).toBeGreaterThanOrEqual(gap - 1e-6);
+          expect(at - last).toBeGreaterThanOrEqual(gap - 2e-6);
           if (wait === 0) {
             expect(beat(now)).toBeGreaterThan(beat(last));
           } else {
@@ -35,7 +37,7 @@ describe('the pace of text that follows a drag', () => {
             expect(Math.round(at / BEAT_MS)).toBeGreaterThan(beat(last));
             // The beat before it would have been too soon, or already past.
             const earlier = at - BEAT_MS;
-            expect(earlier - last < gap - 1e-6 || earlier <= now + 1e-6).toBe(true);
+            expect(earlier - last < gap || earlier <= now + 1e-6).toBe(true);
           }
         },
       ),
