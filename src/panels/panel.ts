@@ -78,37 +78,79 @@ export function changeGate(select: () => readonly unknown[]): () => boolean {
   };
 }
 
+/** How far beyond the window a panel counts as near: it is brought up to date before it shows. */
+export const NEAR_MARGIN = '400px 0px';
+
+/** How long the state must be still before a panel that is near the screen, not on it, catches up. */
+export const NEAR_STILL_MS = 200;
+
 /**
- * A panel that draws only while it is on (or near) the screen: an article may hold twenty
- * panels of one group, and a change made in one should cost what the visible ones need. A
- * panel off screen remembers that it is behind and catches up as it nears the viewport (or
- * before the page is printed). Until the first visibility report arrives it counts as visible.
+ * A panel that draws only while it is on the screen: an article may hold twenty panels of one
+ * group, and a change made in one should cost what the visible ones need. A panel off screen
+ * remembers that it is behind. It catches up at once when it comes onto the screen or within
+ * `NEAR_MARGIN` of it (someone is scrolling to it), before the page is printed, and, while it
+ * is near, once the state has been still for `NEAR_STILL_MS`: a drag in the panel above it costs
+ * it nothing until the drag pauses, and it is current before it is scrolled into view. Until the
+ * first visibility reports arrive it counts as on the screen.
  */
 export function whileVisible(panel: Panel, root: Element): Panel {
   if (typeof IntersectionObserver === 'undefined') return panel;
-  let visible = true;
+  let onScreen = true;
+  let near = true;
   let behind = false;
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  const stopWaiting = (): void => {
+    if (timer === null) return;
+    clearTimeout(timer);
+    timer = null;
+  };
   const catchUp = (): void => {
+    stopWaiting();
     if (!behind) return;
     behind = false;
     panel.update();
   };
-  const observer = new IntersectionObserver(
+  const whenStill = (): void => {
+    stopWaiting();
+    timer = setTimeout(() => {
+      timer = null;
+      if (near) catchUp();
+    }, NEAR_STILL_MS);
+  };
+  // The last report for the one element observed is the current one.
+  const intersecting = (entries: IntersectionObserverEntry[]): boolean =>
+    entries[entries.length - 1]?.isIntersecting ?? false;
+  const nearby = new IntersectionObserver(
     (entries) => {
-      visible = entries.some((e) => e.isIntersecting);
-      if (visible) catchUp();
+      const was = near;
+      near = intersecting(entries);
+      if (near && !was) catchUp();
+      if (!near) stopWaiting();
     },
-    { rootMargin: '400px 0px' },
+    { rootMargin: NEAR_MARGIN },
   );
-  observer.observe(root);
+  const shown = new IntersectionObserver((entries) => {
+    onScreen = intersecting(entries);
+    if (onScreen) catchUp();
+  });
+  nearby.observe(root);
+  shown.observe(root);
   window.addEventListener('beforeprint', catchUp);
   return {
     update() {
-      if (visible) panel.update();
-      else behind = true;
+      if (onScreen) {
+        stopWaiting();
+        behind = false;
+        panel.update();
+        return;
+      }
+      behind = true;
+      if (near) whenStill();
     },
     destroy() {
-      observer.disconnect();
+      stopWaiting();
+      nearby.disconnect();
+      shown.disconnect();
       window.removeEventListener('beforeprint', catchUp);
       panel.destroy();
     },

@@ -482,3 +482,77 @@ describe('WebGL contexts', () => {
     await a.close();
   });
 });
+
+describe('panels of a group off the screen', () => {
+  it('one just below the window waits for the drag above it to pause, one far below until it nears', async () => {
+    const body = `<perspective-lab id="a" panel="rotation" group="g"></perspective-lab>
+<div id="gap"></div>
+<perspective-lab id="b" panel="gimbal" group="g"></perspective-lab>
+<div style="height: 3000px"></div>`;
+    // A window tall enough for the whole rotation panel above.
+    const a = await article(browser, { body, viewport: { width: 1100, height: 1600 } });
+    const { page } = a;
+    // Put the gimbal panel's top `below` px under the window's bottom edge; count what changes in it.
+    const place = (below: number) =>
+      page.evaluate(async (by) => {
+        window.scrollTo(0, 0);
+        const gap = document.getElementById('gap')!;
+        const b = document.getElementById('b')!;
+        gap.style.height = `${Math.max(0, gap.offsetHeight + innerHeight + by - b.getBoundingClientRect().top)}px`;
+        await new Promise((r) => setTimeout(r, 300)); // the visibility reports
+        const w = window as unknown as { changes: number[] };
+        w.changes = [];
+        new MutationObserver(() => w.changes.push(performance.now())).observe(b.shadowRoot!, {
+          subtree: true,
+          childList: true,
+          characterData: true,
+          attributes: true,
+        });
+        return Math.round(b.getBoundingClientRect().top - innerHeight);
+      }, below);
+    // A drag's worth of changes made in panel a: a new angle every 30 ms for about a second.
+    const drag = (from: number) =>
+      page.evaluate(async (x0) => {
+        const el = document.getElementById('a') as unknown as { setState(s: unknown): void };
+        for (let i = 0; i <= 30; i++) {
+          el.setState({ angles: [x0 + i, 20, 30] });
+          await new Promise((r) => setTimeout(r, 30));
+        }
+        return performance.now();
+      }, from);
+    const changes = () => page.evaluate(() => (window as unknown as { changes: number[] }).changes);
+    const firstAngle = () =>
+      page.evaluate(
+        () =>
+          document
+            .getElementById('b')!
+            .shadowRoot!.querySelector<HTMLInputElement>('.controls input')!.value,
+      );
+
+    // Near (150 px below): nothing changes in it while the drag goes on; it is current once still.
+    expect(await place(150)).toBe(150);
+    const end = await drag(10);
+    expect(await changes()).toEqual([]);
+    await page.waitForTimeout(600);
+    const after = await changes();
+    expect(after.length).toBeGreaterThan(0);
+    expect(Math.min(...after)).toBeGreaterThanOrEqual(end);
+    expect(await firstAngle()).toBe('40');
+
+    // Far (1500 px below): it stays behind, even when still, until it is scrolled near.
+    expect(await place(1500)).toBe(1500);
+    await drag(60);
+    await page.waitForTimeout(600);
+    expect(await changes()).toEqual([]);
+    expect(await firstAngle()).toBe('40');
+    await page.evaluate(() => window.scrollBy(0, 1200)); // now 300 px below the window
+    await page.waitForFunction(
+      () =>
+        document
+          .getElementById('b')!
+          .shadowRoot!.querySelector<HTMLInputElement>('.controls input')!.value === '90',
+    );
+    expect(a.errors).toEqual([]);
+    await a.close();
+  });
+});
