@@ -2,7 +2,8 @@
  * `core-rotate`, run in Node on a production build of the core (vite build --ssr, so that calls
  * are plain function calls as in the app): Eq 21b through the checked `quatRotate` on 10⁶
  * vectors against three.js `Vector3.applyQuaternion`, and the batch `quatRotateAll` over the same
- * vectors packed in a Float64Array, alternating, the median of several rounds.
+ * vectors packed in a Float64Array, alternating, the median of several rounds; the ratios are
+ * the medians of each round's own ratios, so that a slow stretch of the machine counts for both.
  * Prints one JSON line.
  */
 import { Quaternion, Vector3 } from 'three';
@@ -10,7 +11,7 @@ import type { Quat, Vec3 } from '../src/core';
 import { quatNormalize, quatRotate, quatRotateAll } from '../src/core';
 
 const N = 1_000_000;
-const ROUNDS = 9;
+const ROUNDS = 15;
 const vectors: Vec3[] = Array.from({ length: N }, (_, i) => [
   Math.sin(i),
   Math.cos(i * 0.7),
@@ -49,6 +50,7 @@ for (let r = 0; r < ROUNDS; r++) {
   times.batch.push(batch());
 }
 const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
+const ratio = (xs: number[]): number => median(xs.map((x, r) => x / times.three[r]!));
 process.stdout.write(
-  `${JSON.stringify({ n: N, core: median(times.core), batch: median(times.batch), three: median(times.three), finite: Number.isFinite(sink) })}\n`,
+  `${JSON.stringify({ n: N, core: median(times.core), batch: median(times.batch), three: median(times.three), coreRatio: ratio(times.core), batchRatio: ratio(times.batch), finite: Number.isFinite(sink) })}\n`,
 );

@@ -33,6 +33,14 @@ const VIEWPORT = { width: 1200, height: 900 };
 const WARM_FRAMES = 40;
 const FRAMES = 200;
 const ROUNDS = 3;
+/**
+ * Rounds of the frame rows that compare two pages (rotation-frame, panels-one-page): short and
+ * many, each page's round right after the other's, so that a change in the machine's load
+ * (a busy neighbour on a shared host) falls on both pages of a round alike.
+ */
+const PAIRED_ROUNDS = 9;
+const PAIRED_WARM_FRAMES = 20;
+const PAIRED_FRAMES = 100;
 
 function run(command: string, args: string[]): void {
   const r = spawnSync(command, args, { stdio: 'inherit' });
@@ -141,26 +149,42 @@ interface FrameFigures {
   readonly frame: number;
   /** CPU per frame, all processes, ms (median over rounds). */
   readonly cpu: number;
+  /** Median over rounds of this round's frame against the last page's frame in the same round. */
+  readonly frameRatio: number;
+  /** The same for the CPU per frame. */
+  readonly cpuRatio: number;
 }
 
-/** Measures a page's frames in rounds, interleaved with the other pages' rounds. */
+/**
+ * Measures pages' frames in rounds, each page's round right after the other pages' rounds; the
+ * ratios are taken round by round against the last page (the baseline), and their median is
+ * the figure, so that a slow stretch of the machine counts against neither page.
+ */
 async function frameRounds(
   cdp: CDPSession,
   pages: readonly { page: Page; step: Step }[],
 ): Promise<FrameFigures[]> {
   const results = pages.map(() => ({ frame: [] as number[], cpu: [] as number[] }));
-  for (let r = 0; r < ROUNDS; r++) {
+  for (let r = 0; r < PAIRED_ROUNDS; r++) {
     for (const [k, { page, step }] of pages.entries()) {
       await page.bringToFront();
-      await frames(page, step, WARM_FRAMES);
+      await frames(page, step, PAIRED_WARM_FRAMES);
       const before = await cpuSeconds(cdp);
-      const intervals = await frames(page, step, FRAMES);
+      const intervals = await frames(page, step, PAIRED_FRAMES);
       const after = await cpuSeconds(cdp);
       results[k]!.frame.push(mean(intervals));
-      results[k]!.cpu.push(((after - before) * 1000) / (FRAMES + 1));
+      results[k]!.cpu.push(((after - before) * 1000) / (PAIRED_FRAMES + 1));
     }
   }
-  return results.map((r) => ({ frame: median(r.frame), cpu: median(r.cpu) }));
+  const base = results[results.length - 1]!;
+  const ratios = (xs: readonly number[], ys: readonly number[]): number =>
+    median(xs.map((x, i) => x / ys[i]!));
+  return results.map((r) => ({
+    frame: median(r.frame),
+    cpu: median(r.cpu),
+    frameRatio: ratios(r.frame, base.frame),
+    cpuRatio: ratios(r.cpu, base.cpu),
+  }));
 }
 
 async function open(browser: Browser, url: string): Promise<Page> {
@@ -200,8 +224,10 @@ function metric(
   baseline: number,
   goal: number,
   note: string,
+  /** The ratio, when it is not value / baseline (the median of rounds' ratios). */
+  ratio = value / baseline,
 ): Metric {
-  return { name, value, unit, baseline, ratio: value / baseline, goal, note };
+  return { name, value, unit, baseline, ratio, goal, note };
 }
 
 async function rotationFrame(browser: Browser, base: string, cdp: CDPSession): Promise<Metric[]> {
@@ -228,7 +254,8 @@ async function rotationFrame(browser: Browser, base: string, cdp: CDPSession): P
       'ms/frame',
       c!.frame,
       1.3,
-      `the rotation panel (app, ?panel=rotation) with the t turned 1° a frame, against a bare three.js cube; ${size}`,
+      `the rotation panel (app, ?panel=rotation) with the t turned 1° a frame, against a bare three.js cube; ${size}; ratio: the median of ${PAIRED_ROUNDS} rounds' ratios`,
+      a!.frameRatio,
     ),
     metric(
       'rotation-frame-cpu',
@@ -237,6 +264,7 @@ async function rotationFrame(browser: Browser, base: string, cdp: CDPSession): P
       c!.cpu,
       1.3,
       'the same frames: CPU of every Chromium process (page, software GPU, browser)',
+      a!.cpuRatio,
     ),
   ];
 }
@@ -459,7 +487,10 @@ async function bundle(browser: Browser, base: string): Promise<Metric[]> {
 function coreRotate(): Metric[] {
   const r = spawnSync('node', ['dist/bench/node/coreRotate.js'], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`core-rotate failed: ${r.stderr}`);
-  const { n, core, batch, three } = JSON.parse(r.stdout) as Record<string, number>;
+  const { n, core, batch, three, coreRatio, batchRatio } = JSON.parse(r.stdout) as Record<
+    string,
+    number
+  >;
   return [
     metric(
       'core-rotate',
@@ -467,7 +498,8 @@ function coreRotate(): Metric[] {
       'ms',
       three!,
       1.5,
-      `quatRotate (checked, a new tuple each) over ${n} vectors in Node against three.js Vector3.applyQuaternion (in place)`,
+      `quatRotate (checked, a new tuple each) over ${n} vectors in Node against three.js Vector3.applyQuaternion (in place); ratio: the median of the rounds' ratios`,
+      coreRatio,
     ),
     metric(
       'core-rotate-batch',
@@ -476,6 +508,7 @@ function coreRotate(): Metric[] {
       three!,
       1.5,
       'quatRotateAll over the same vectors packed in a Float64Array (checked once), against the same baseline',
+      batchRatio,
     ),
   ];
 }
@@ -503,7 +536,8 @@ async function panelsOnePage(browser: Browser, base: string, cdp: CDPSession): P
       'ms/frame',
       b!.frame,
       1.3,
-      `20 panels of all six kinds in one group (${visible} on screen), the t turned every frame, against 1 panel`,
+      `20 panels of all six kinds in one group (${visible} on screen), the t turned every frame, against 1 panel; ratio: the median of ${PAIRED_ROUNDS} rounds' ratios`,
+      a!.frameRatio,
     ),
     metric(
       'panels-one-page-cpu',
@@ -512,6 +546,7 @@ async function panelsOnePage(browser: Browser, base: string, cdp: CDPSession): P
       b!.cpu,
       1.3,
       'the same frames: CPU of every Chromium process',
+      a!.cpuRatio,
     ),
   ];
 }

@@ -139,12 +139,16 @@ export function numberField(o: NumberFieldOptions): Control {
       }
       written = now;
       const v = o.get();
+      // Values are written only when they differ (see selectField).
+      const text = format(v);
+      const position = String(v);
       if (slider) setAttr(slider, 'aria-valuetext', valueText(v));
-      if (slider && document.activeElement !== slider) slider.value = String(v);
+      if (slider && document.activeElement !== slider && slider.value !== position)
+        slider.value = position;
       if (!isFocused(input)) {
-        input.value = format(v);
+        if (input.value !== text) input.value = text;
         show(null);
-      } else if (slider) slider.value = String(v);
+      } else if (slider && slider.value !== position) slider.value = position;
     },
   };
   return control;
@@ -199,7 +203,10 @@ export function selectField<T extends string>(o: SelectOptions<T>): Control {
   return {
     element: row,
     update() {
-      select.value = o.get();
+      // Only a change is written: setting a form control's value, even to the same value, makes
+      // Chromium's autofill look over the page's form controls in a task of its own.
+      const v = o.get();
+      if (select.value !== v) select.value = v;
     },
   };
 }

@@ -556,3 +556,73 @@ describe('panels of a group off the screen', () => {
     await a.close();
   });
 });
+
+describe('form controls', () => {
+  it('each panel’s controls are a form of their own, never submitted; turning the t makes Chromium’s autofill do nothing', async () => {
+    const body = ['rotation', 'gimbal', 'compose']
+      .map((p) => `<perspective-lab panel="${p}" group="g"></perspective-lab>`)
+      .join('');
+    const a = await article(browser, { body });
+    const { page } = a;
+    // Every control belongs to its panel's own form.
+    const owners = await page.evaluate(() =>
+      [...document.querySelectorAll('perspective-lab')].map((el) => {
+        const form = el.shadowRoot!.querySelector('form.part');
+        const controls = [...el.shadowRoot!.querySelectorAll('input, select, button, output')];
+        return {
+          controls: controls.length,
+          own: controls.filter((c) => (c as HTMLInputElement).form === form).length,
+          submit: controls.filter((c) => (c as HTMLButtonElement).type === 'submit').length,
+        };
+      }),
+    );
+    for (const o of owners) {
+      expect(o.controls).toBeGreaterThan(5);
+      expect(o.own).toBe(o.controls);
+      expect(o.submit).toBe(0);
+    }
+    // Enter in a field applies it and submits nothing: the page stays.
+    const url = page.url();
+    const field = page.locator('perspective-lab').first().locator('input[data-field="angles-0"]');
+    await field.fill('25');
+    await field.press('Enter');
+    await page.waitForTimeout(300);
+    expect(page.url()).toBe(url);
+    const state = await page.evaluate(
+      () =>
+        (document.querySelector('perspective-lab') as unknown as { state: { angles: number[] } })
+          .state.angles,
+    );
+    expect(state[0]).toBe(25);
+    // Turning the t, the fields and selects are written on their beat, and only when they
+    // change; autofill posts no task to look over the form controls (it did one a frame when a
+    // select was written with its own value, and each cost more the more panels a page had).
+    const cdp = await page.context().newCDPSession(page);
+    const events: { name: string; args?: { src_func?: string } }[] = [];
+    cdp.on('Tracing.dataCollected', (e) => events.push(...(e.value as unknown as typeof events)));
+    await cdp.send('Tracing.start', { categories: 'toplevel', transferMode: 'ReportEvents' });
+    await page.evaluate(
+      () =>
+        new Promise<void>((done) => {
+          const el = document.querySelector('perspective-lab') as unknown as {
+            setState(s: unknown): void;
+          };
+          let i = 0;
+          const tick = (): void => {
+            const t = (++i * Math.PI) / 360;
+            el.setState({ quat: [Math.cos(t), 0.6 * Math.sin(t), 0.8 * Math.sin(t), 0] });
+            if (i < 60) requestAnimationFrame(tick);
+            else done();
+          };
+          requestAnimationFrame(tick);
+        }),
+    );
+    const complete = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
+    await cdp.send('Tracing.end');
+    await complete;
+    expect(events.length).toBeGreaterThan(100); // the trace did record the frames
+    expect(events.filter((e) => e.args?.src_func === 'FormControlDidChange')).toEqual([]);
+    expect(a.errors).toEqual([]);
+    await a.close();
+  });
+});
