@@ -82,7 +82,7 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
     worldAxes.add(
       arrow(
         UNIT[letter]!.clone(),
-        RADII[0]! + 0.85,
+        RADII[0]! + 0.5,
         colour,
         letter.toLowerCase(),
         disposer,

@@ -156,7 +156,24 @@ function armStill(): void {
 function whenStill(): void {
   stillTimer = 0;
   typesetHidden();
+  widenNarrowed();
   writeMathml();
+}
+
+/**
+ * Formulas shown in a narrower form while values changed: a drag keeps the form chosen last,
+ * taking a narrower one only when the numbers grow past the box. Once the values are still each
+ * chooses from the widest form again, as a fresh page would for the same values.
+ */
+const narrowed = new Set<HTMLElement>();
+
+function widenNarrowed(): void {
+  for (const element of [...narrowed]) {
+    narrowed.delete(element);
+    const last = typeset.get(element);
+    if (!last || last.form === 0 || !element.isConnected || hidden.has(element)) continue;
+    typesetNow(element, last.forms, last.display, 0);
+  }
 }
 
 /**
@@ -337,6 +354,10 @@ function typesetNow(
 ): void {
   delete element.dataset.pending;
   const last = typeset.get(element);
+  if (live && from > 0) {
+    narrowed.add(element);
+    armStill();
+  }
   const same =
     live &&
     last !== undefined &&
@@ -422,9 +443,11 @@ function measureWaiting(): void {
     const last = typeset.get(element);
     if (!last || width === 0) continue;
     const over = scroll > width + 1;
-    if (over && last.form < last.forms.length - 1)
+    if (over && last.form < last.forms.length - 1) {
       typesetNow(element, last.forms, last.display, last.form + 1);
-    else markScroller(element, over);
+      narrowed.add(element);
+      armStill();
+    } else markScroller(element, over);
   }
 }
 

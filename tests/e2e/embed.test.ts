@@ -365,7 +365,7 @@ describe('other ways in', () => {
     expect(tex).toContain('0.612 & -0.612 & 0.500');
     await page.waitForTimeout(300);
     expect(
-      (await pixelCounts(page, page.locator('perspective-lab .rotation-view canvas'))).ink,
+      (await pixelCounts(page.locator('perspective-lab .rotation-view canvas'))).ink,
     ).toBeGreaterThan(1000);
     expect(errors).toEqual([]);
     await context.close();
@@ -386,10 +386,7 @@ describe('WebGL contexts', () => {
     for (let i = 0; i < 16; i++) {
       const box = (await views.nth(i).boundingBox())!;
       if (box.y + box.height > 1200) continue; // below the window
-      expect(
-        (await pixelCounts(a.page, views.nth(i).locator('..'))).ink,
-        `view ${i}`,
-      ).toBeGreaterThan(200);
+      expect((await pixelCounts(views.nth(i).locator('..'))).ink, `view ${i}`).toBeGreaterThan(200);
     }
     expect(a.errors).toEqual([]);
     await a.close();
@@ -425,7 +422,7 @@ describe('WebGL contexts', () => {
     expect(await views.count()).toBe(8);
     for (let i = 0; i < 8; i++)
       expect(
-        (await pixelCounts(a.page, views.nth(i).locator('..'))).ink,
+        (await pixelCounts(views.nth(i).locator('..'))).ink,
         `view ${i + 8}, now with a context of its own`,
       ).toBeGreaterThan(200);
     expect(a.errors).toEqual([]);
@@ -476,7 +473,7 @@ describe('WebGL contexts', () => {
     expect(counts.maxOwnContexts).toBe(0);
     expect(counts.contexts).toBe(1);
     expect(
-      (await pixelCounts(a.page, a.page.locator('perspective-lab .rotation-view').first())).ink,
+      (await pixelCounts(a.page.locator('perspective-lab .rotation-view').first())).ink,
     ).toBeGreaterThan(1000);
     expect(a.errors).toEqual([]);
     await a.close();

@@ -163,7 +163,7 @@ describe('formulas', () => {
     expect(errors).toEqual([]);
     await context.close();
   });
-  it('a formula that grows past its box while values change takes its next form after the frame, as a fresh typesetting would', async () => {
+  it('a formula that grows past its box while values change takes its next form after the frame, and its widest that fits once still, as a fresh typesetting would', async () => {
     const { page, context, errors } = await openPage(
       browser,
       'index.html?panel=rotation&angles=10,20,30',
@@ -203,6 +203,15 @@ describe('formulas', () => {
       await set('-123.457,-67.891,-45.678');
       await settle();
       const live = await read();
+      // Short numbers again: once the values are still, the widest form that fits comes back.
+      await set('10,20,30');
+      await settle();
+      await page.waitForTimeout(400);
+      expect(structure((await read()).tex), `back at ${width} px`).toBe(structure(short.tex));
+      await set('-123.457,-67.891,-45.678');
+      await settle();
+      await page.waitForTimeout(400);
+      const still = await read();
       // A change of width chooses from the widest form again: what a fresh page shows.
       await page.setViewportSize({ width: width + 1, height: 900 });
       await settle();
@@ -210,6 +219,7 @@ describe('formulas', () => {
       expect(live.tex).toContain('-123.457');
       expect(structure(live.tex), `at ${width} px`).toBe(structure(chosen.tex));
       expect(live.overflows, `at ${width} px`).toBe(chosen.overflows);
+      expect(structure(still.tex), `still at ${width} px`).toBe(structure(chosen.tex));
       if (structure(live.tex) !== structure(short.tex)) switched++;
     }
     // At one width at least, the short angles fit the wide form and the long ones did not.

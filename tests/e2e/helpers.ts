@@ -1,4 +1,5 @@
 import type { Locator, Page } from 'playwright-core';
+import { PNG } from 'pngjs';
 import type { LabState } from '../../src/state';
 
 /** The state of the first <perspective-lab> on the page (or the one matching `selector`). */
@@ -93,34 +94,28 @@ export async function liveWebglContexts(page: Page): Promise<number> {
   );
 }
 
+/** A PNG screenshot's pixels: RGBA, row by row. */
+export function decodePng(png: Buffer): { width: number; height: number; data: Uint8Array } {
+  const { width, height, data } = PNG.sync.read(png);
+  return { width, height, data };
+}
+
 /**
  * Counts of an element's screenshot's pixels: `ink` (anything darker than the views' pale
  * backgrounds), strongly `red` only and `cyan` only (an anaglyph's two eyes).
  */
 export async function pixelCounts(
-  page: Page,
   target: Locator,
 ): Promise<{ ink: number; red: number; cyan: number }> {
-  const png = await target.screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    const counts = { ink: 0, red: 0, cyan: 0 };
-    for (let i = 0; i < d.length; i += 4) {
-      const [r, g, b] = [d[i]!, d[i + 1]!, d[i + 2]!];
-      if (Math.min(r, g, b) < 180) counts.ink++;
-      if (r > 170 && g < 90 && b < 90) counts.red++;
-      if (r < 90 && g > 150 && b > 150) counts.cyan++;
-    }
-    return counts;
-  }, png.toString('base64'));
+  const { data: d } = decodePng(await target.screenshot());
+  const counts = { ink: 0, red: 0, cyan: 0 };
+  for (let i = 0; i < d.length; i += 4) {
+    const [r, g, b] = [d[i]!, d[i + 1]!, d[i + 2]!];
+    if (Math.min(r, g, b) < 180) counts.ink++;
+    if (r > 170 && g < 90 && b < 90) counts.red++;
+    if (r < 90 && g > 150 && b > 150) counts.cyan++;
+  }
+  return counts;
 }
 
 /** The colour [r, g, b] of the page's pixel at (x, y), from a screenshot of that pixel alone. */
@@ -129,20 +124,10 @@ export async function colourAt(
   x: number,
   y: number,
 ): Promise<[number, number, number]> {
-  const png = await page.screenshot({
-    clip: { x: Math.floor(x), y: Math.floor(y), width: 1, height: 1 },
-  });
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = c.height = 1;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
-    return [r!, g!, b!] as [number, number, number];
-  }, png.toString('base64'));
+  const { data } = decodePng(
+    await page.screenshot({ clip: { x: Math.floor(x), y: Math.floor(y), width: 1, height: 1 } }),
+  );
+  return [data[0]!, data[1]!, data[2]!];
 }
 
 /**
@@ -150,37 +135,20 @@ export async function colourAt(
  * `tolerance` apart (antialiased edges over a gradient may differ by a level or two between
  * pages), and the largest difference.
  */
-export async function imageDifference(
-  page: Page,
+export function imageDifference(
   a: Buffer,
   b: Buffer,
   tolerance = 0,
-): Promise<{ pixels: number; max: number }> {
-  return page.evaluate(
-    async ([a, b, tolerance]) => {
-      const load = async (png: string) => {
-        const img = new Image();
-        img.src = `data:image/png;base64,${png}`;
-        await img.decode();
-        const c = document.createElement('canvas');
-        c.width = img.width;
-        c.height = img.height;
-        const ctx = c.getContext('2d')!;
-        ctx.drawImage(img, 0, 0);
-        return ctx.getImageData(0, 0, c.width, c.height);
-      };
-      const [x, y] = [await load(a), await load(b)];
-      if (x.width !== y.width || x.height !== y.height) return { pixels: Infinity, max: 255 };
-      let pixels = 0;
-      let max = 0;
-      for (let i = 0; i < x.data.length; i += 4) {
-        let d = 0;
-        for (let k = 0; k < 4; k++) d = Math.max(d, Math.abs(x.data[i + k]! - y.data[i + k]!));
-        if (d > tolerance) pixels++;
-        max = Math.max(max, d);
-      }
-      return { pixels, max };
-    },
-    [a.toString('base64'), b.toString('base64'), tolerance] as const,
-  );
+): { pixels: number; max: number } {
+  const [x, y] = [decodePng(a), decodePng(b)];
+  if (x.width !== y.width || x.height !== y.height) return { pixels: Infinity, max: 255 };
+  let pixels = 0;
+  let max = 0;
+  for (let i = 0; i < x.data.length; i += 4) {
+    let d = 0;
+    for (let k = 0; k < 4; k++) d = Math.max(d, Math.abs(x.data[i + k]! - y.data[i + k]!));
+    if (d > tolerance) pixels++;
+    max = Math.max(max, d);
+  }
+  return { pixels, max };
 }

@@ -335,7 +335,7 @@ describe('WebGL context lost and restored', () => {
     const expected = await fresh.locator('perspective-lab .rotation-view canvas').screenshot();
     // The same picture: only the rounded corners' few antialiased pixels over the box's
     // gradient may differ, by a level or two.
-    const difference = await imageDifference(page, after, expected, 3);
+    const difference = imageDifference(after, expected, 3);
     expect(difference.pixels).toBe(0);
     expect(difference.max).toBeLessThanOrEqual(3);
     expect(errors).toEqual([]);

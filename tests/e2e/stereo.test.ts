@@ -55,7 +55,7 @@ describe('two eyes', () => {
     expect(await svg.evaluate((s) => getComputedStyle(s).backgroundColor)).toBe(
       'rgb(255, 255, 255)',
     );
-    const drawn = await pixelCounts(page, svg);
+    const drawn = await pixelCounts(svg);
     expect(drawn.red).toBeGreaterThan(200);
     expect(drawn.cyan).toBeGreaterThan(200);
     // The solid linear view: cyan fringes appear only with two eyes (the scene has no cyan).
@@ -63,11 +63,11 @@ describe('two eyes', () => {
     await solid.scrollIntoViewIfNeeded();
     await waitForDraw(page);
     await page.waitForTimeout(500);
-    const two = await pixelCounts(page, solid);
+    const two = await pixelCounts(solid);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
     await page.waitForTimeout(500);
-    const one = await pixelCounts(page, solid);
+    const one = await pixelCounts(solid);
     expect(two.cyan).toBeGreaterThan(100);
     expect(one.cyan).toBeLessThan(10);
     expect(two.red).toBeGreaterThan(one.red);
@@ -134,11 +134,11 @@ describe('two eyes', () => {
     );
     const canvas = lab.locator('.scene-panel canvas');
     await waitForDraw(page);
-    const two = await pixelCounts(page, canvas);
+    const two = await pixelCounts(canvas);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
     await page.waitForTimeout(300);
-    const one = await pixelCounts(page, canvas);
+    const one = await pixelCounts(canvas);
     expect(two.cyan).toBeGreaterThan(one.cyan + 20);
     await context.close();
   });

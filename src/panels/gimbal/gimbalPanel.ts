@@ -31,7 +31,8 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
   const view = new View3D({
     label: 'A gimbal: three nested rings with the t inside',
     keys: 'Keys 1, 2 and 3 turn ring 1, 2 or 3 by 5 degrees; with Shift, back by 5 degrees. Arrow keys orbit the view.',
-    cameraPosition: [4.2, 3.0, 5.6],
+    // Far enough back that the world y axis and its label, the highest things, stay in the view.
+    cameraPosition: [4.4, 3.15, 5.9],
   });
   /** The ring moved last (by a key or a drag), said first in the summary. */
   let lastRing: number | null = null;

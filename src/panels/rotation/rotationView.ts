@@ -33,6 +33,9 @@ export function createRotationView(
 ): RotationView {
   const view = new View3D({
     label: 'The t in 3-D, turned by the rotation',
+    // A little further back than the default, so that the label of the world's y axis, the
+    // highest thing in the picture, stays inside the view.
+    cameraPosition: [2.97, 2.2, 4.4],
     keys: 'Arrow keys turn the t about the screen’s axes; Alt + arrow keys move the rotation axis over the sphere; Shift + arrow keys orbit the view; + and − zoom.',
   });
   const scene = createRotationScene(view);
