@@ -128,19 +128,26 @@ describe('3-D views for the keyboard and screen readers', () => {
 
   it('views with keys are applications with their keys described; the others are pictures, not tab stops', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html');
-    const views = await page.evaluate(() => {
-      const root = document.querySelector('perspective-lab')!.shadowRoot!;
-      return [...root.querySelectorAll('.view3d canvas')].map((c) => ({
-        panel: c.closest('.panel')?.className ?? '',
-        role: c.getAttribute('role'),
-        name: c.getAttribute('aria-label'),
-        tab: (c as HTMLCanvasElement).tabIndex,
-        described: (c.getAttribute('aria-describedby') ?? '')
-          .split(' ')
-          .map((id) => root.getElementById(id)?.textContent ?? '')
-          .join(' | '),
-      }));
-    });
+    const read = () =>
+      page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        return [...root.querySelectorAll('.view3d canvas')].map((c) => ({
+          panel: c.closest('.panel')?.className ?? '',
+          role: c.getAttribute('role'),
+          name: c.getAttribute('aria-label'),
+          tab: (c as HTMLCanvasElement).tabIndex,
+          described: (c.getAttribute('aria-describedby') ?? '')
+            .split(' ')
+            .map((id) => root.getElementById(id)?.textContent ?? '')
+            .join(' | '),
+        }));
+      });
+    // A view says what it shows once it has been still for a moment (on a busy machine, a
+    // while after the page has loaded).
+    await expect
+      .poll(async () => (await read()).find((v) => v.panel.includes('rotation-panel'))?.described)
+      .toMatch(/the t is turned [\d.]+ degrees about/);
+    const views = await read();
     const apps = views.filter((v) => v.role === 'application');
     const pictures = views.filter((v) => v.role === 'img');
     expect(apps.length + pictures.length).toBe(views.length);
