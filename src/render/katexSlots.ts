@@ -1,0 +1,95 @@
+/**
+ * A formula typeset with its numbers as slots: KaTeX's typesetting of the TeX with each number
+ * marked (`\htmlData`), and where those numbers are in the HTML and MathML it made, so that a
+ * change of numbers alone can be patched in place (see katex.ts).
+ */
+import katex from 'katex';
+import { counters } from './counters';
+import { digitsOf, numbersOf, skeletonOf, withSlots } from './texNumbers';
+
+/**
+ * The numbers of a typeset formula, found in KaTeX's HTML and MathML, so that a change of
+ * numbers alone is patched in place: no typesetting, no measuring, no layout read.
+ */
+export interface Slots {
+  readonly element: HTMLElement;
+  /** The formula with every number a # (±# where its sign can change): equal for two formulas that differ only in numbers. */
+  readonly skeleton: string;
+  /** Each number's digits, and its minus sign where it has one (a unary minus, in its group). */
+  readonly html: readonly Text[];
+  readonly signs: (HTMLElement | null)[];
+  readonly mathml: readonly Element[];
+  readonly annotation: Element | null;
+  tokens: readonly string[];
+  /** A sign changed since the MathML was made: it is made again (the formula typeset) once still. */
+  resigned: boolean;
+}
+
+/**
+ * Finds the formula's numbers in what KaTeX made of it: number i is the text in the HTML's
+ * group marked n = i (after a minus sign of its own, when it has one), and the i-th <mn> of the
+ * MathML; or there are no slots.
+ */
+export function findSlots(element: HTMLElement, tex: string): Slots | null {
+  const numbers = numbersOf(tex);
+  const html: Text[] = [];
+  const signs: (HTMLElement | null)[] = [];
+  for (const group of element.querySelectorAll('.katex-html [data-n]')) {
+    const texts: Text[] = [];
+    const walker = document.createTreeWalker(group, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode())
+      if (n.nodeValue && n.nodeValue.trim()) texts.push(n as Text);
+    const i = Number(group.getAttribute('data-n'));
+    const number = numbers[i];
+    if (!number || html[i]) return null;
+    const negative = number.signed && number.token.startsWith('-');
+    const digits = texts[negative ? 1 : 0];
+    if (texts.length !== (negative ? 2 : 1) || digits?.nodeValue !== digitsOf(number.token))
+      return null;
+    if (number.signed) {
+      // The minus (when there is one) and the digits side by side in the group: a sign is put
+      // in, or taken out, just before the digits.
+      if (digits.parentElement?.parentElement !== group) return null;
+      const sign = negative ? texts[0]!.parentElement : null;
+      if (negative && (texts[0]!.nodeValue !== '−' || sign?.parentElement !== group)) return null;
+      signs[i] = sign;
+    } else signs[i] = null;
+    html[i] = digits;
+  }
+  const mathml = [...element.querySelectorAll('.katex-mathml mn')];
+  if (html.length !== numbers.length || mathml.length !== numbers.length) return null;
+  for (let i = 0; i < numbers.length; i++)
+    if (!html[i] || mathml[i]!.textContent !== digitsOf(numbers[i]!.token)) return null;
+  return {
+    element,
+    skeleton: skeletonOf(tex),
+    html,
+    signs,
+    mathml,
+    annotation: element.querySelector('.katex-mathml annotation'),
+    tokens: numbers.map((n) => n.token),
+    resigned: false,
+  };
+}
+
+/**
+ * KaTeX's typesetting of `tex` into `element`, its numbers marked as slots (the MathML's TeX
+ * source is the formula as given); unmarked if marking them made it an error.
+ */
+export function render(element: HTMLElement, tex: string, display: boolean): void {
+  counters.typeset.full++;
+  const options = {
+    displayMode: display,
+    throwOnError: false,
+    strict: 'ignore' as const,
+    output: 'htmlAndMathml' as const,
+  };
+  katex.render(withSlots(tex), element, {
+    ...options,
+    trust: (context: { command: string }) => context.command === '\\htmlData',
+  });
+  if (element.querySelector('.katex-error'))
+    katex.render(tex, element, { ...options, trust: false });
+  const annotation = element.querySelector('.katex-mathml annotation');
+  if (annotation) annotation.textContent = tex;
+}
