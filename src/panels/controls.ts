@@ -6,7 +6,7 @@
 import type { EulerFrame, EulerOrder } from '../core';
 import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
-import { waitToWrite } from '../render/pace';
+import { noteChange, pace, toNextBeat } from '../render/pace';
 import { h, setAttr, setText } from './panel';
 
 let nextId = 0;
@@ -125,30 +125,39 @@ export function numberField(o: NumberFieldOptions): Control {
   // FIELD_INTERVAL_MS, and once more, exactly, when the changes stop.
   let written = -Infinity;
   let trailing: ReturnType<typeof setTimeout> | 0 = 0;
+  const write = (): void => {
+    const now = performance.now();
+    const wait = pace.wait(written, now, FIELD_INTERVAL_MS);
+    if (wait > 0) {
+      // Looked at again at each beat: while the changes flow it waits for its frames, and once
+      // they stop the last value is written at once.
+      trailing ||= setTimeout(
+        () => {
+          trailing = 0;
+          write();
+        },
+        Math.min(wait, toNextBeat(now)),
+      );
+      return;
+    }
+    written = now;
+    const v = o.get();
+    // Values are written only when they differ (see selectField).
+    const text = format(v);
+    const position = String(v);
+    if (slider) setAttr(slider, 'aria-valuetext', valueText(v));
+    if (slider && document.activeElement !== slider && slider.value !== position)
+      slider.value = position;
+    if (!isFocused(input)) {
+      if (input.value !== text) input.value = text;
+      show(null);
+    } else if (slider && slider.value !== position) slider.value = position;
+  };
   const control: Control = {
     element: row,
     update() {
-      const now = performance.now();
-      const wait = waitToWrite(written, now, FIELD_INTERVAL_MS);
-      if (wait > 0) {
-        trailing ||= setTimeout(() => {
-          trailing = 0;
-          control.update();
-        }, wait);
-        return;
-      }
-      written = now;
-      const v = o.get();
-      // Values are written only when they differ (see selectField).
-      const text = format(v);
-      const position = String(v);
-      if (slider) setAttr(slider, 'aria-valuetext', valueText(v));
-      if (slider && document.activeElement !== slider && slider.value !== position)
-        slider.value = position;
-      if (!isFocused(input)) {
-        if (input.value !== text) input.value = text;
-        show(null);
-      } else if (slider && slider.value !== position) slider.value = position;
+      noteChange();
+      write();
     },
   };
   return control;

@@ -6,7 +6,7 @@ import katex from 'katex';
 import { counters } from './counters';
 import type { Slots } from './katexSlots';
 import { findSlots, render } from './katexSlots';
-import { waitToWrite } from './pace';
+import { noteChange, pace } from './pace';
 import { digitsOf, skeletonOf, tokensOf } from './texNumbers';
 
 /**
@@ -191,8 +191,8 @@ let flushFrame = 0;
 /**
  * The shortest time between two typesettings of one readout while its value keeps changing (a
  * drag, an animation); they are typeset at the start of each beat of the pace the fields keep
- * too (pace.ts): about seven a second, which the eye can still read. The 3-D view beside them
- * follows every frame.
+ * too (pace.ts): about seven a second, which the eye can still read, or every
+ * `FRAMES_PER_WRITE` frames when frames are slow. The 3-D view beside them follows every frame.
  */
 const MATH_INTERVAL_MS = 100;
 /** Time per animation frame spent on typesetting readouts that are waiting. */
@@ -416,7 +416,7 @@ function flush(): void {
       continue;
     }
     const last = typeset.get(element)?.at ?? -Infinity;
-    if (waitToWrite(last, start, MATH_INTERVAL_MS) > 0) continue;
+    if (pace.wait(last, start, MATH_INTERVAL_MS) > 0) continue;
     if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
     pending.delete(element);
     typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
@@ -447,6 +447,7 @@ export function renderMath(
     if (pending.delete(element) || hidden.delete(element)) delete element.dataset.pending;
     return;
   }
+  noteChange();
   if (last && near.get(element) === false && element.isConnected) {
     pending.delete(element);
     hidden.set(element, { forms, display });
@@ -457,7 +458,7 @@ export function renderMath(
   hidden.delete(element);
   // While a value changes, keep the form chosen last (a narrower one only if it must).
   const from = last && last.forms.length === forms.length ? last.form : 0;
-  if (!last || waitToWrite(last.at, performance.now(), MATH_INTERVAL_MS) === 0) {
+  if (!last || pace.wait(last.at, performance.now(), MATH_INTERVAL_MS) === 0) {
     pending.delete(element);
     typesetNow(element, forms, display, from, true);
     return;
