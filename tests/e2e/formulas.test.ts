@@ -227,4 +227,106 @@ describe('formulas', () => {
     expect(errors).toEqual([]);
     await context.close();
   });
+  it('when frames are slow, fields and readouts keep six frames between writes, and show the last values once the changes stop', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.katex'),
+    );
+    // Changes every 40 ms (25 frames a second, a busy laptop without a GPU), as a drag sends
+    // them; the times at which the matrix readout and the first angle's field were written.
+    const run = await page.evaluate(
+      () =>
+        new Promise<{ readout: number[]; field: number[]; ms: number; changes: number }>(
+          (resolve) => {
+            const el = document.querySelector('perspective-lab') as unknown as HTMLElement & {
+              setState(x: unknown): void;
+            };
+            const root = el.shadowRoot!;
+            const math = root.querySelector('.math[data-readout="matrix"]')!;
+            const input = root.querySelector<HTMLInputElement>('input[data-field="angles-0"]')!;
+            const readout: number[] = [];
+            const field: number[] = [];
+            new MutationObserver(() => readout.push(performance.now())).observe(math, {
+              subtree: true,
+              childList: true,
+              characterData: true,
+            });
+            const u = [1, 2, 3].map((x) => x / Math.sqrt(14));
+            const start = performance.now();
+            let shown = input.value;
+            let i = 0;
+            const tick = (): void => {
+              if (input.value !== shown) {
+                shown = input.value;
+                field.push(performance.now());
+              }
+              if (++i > 60) {
+                resolve({ readout, field, ms: performance.now() - start, changes: i - 1 });
+                return;
+              }
+              const a = 0.3 + (i * Math.PI) / 360;
+              el.setState({ quat: [Math.cos(a), ...u.map((x) => x * Math.sin(a))] });
+              setTimeout(tick, 40);
+            };
+            tick();
+          },
+        ),
+    );
+    // Each write is one burst of mutations: count the bursts (a frame's writes come together).
+    const bursts = (times: readonly number[]): number[] =>
+      times.filter((t, k) => k === 0 || t - times[k - 1]! > 30);
+    const readoutWrites = bursts(run.readout);
+    // Counted in time alone (a beat of 150 ms) there would be a write every 150 ms; six frames
+    // of 40 ms or more keep them at least 240 ms apart, on the beats: every 300 ms.
+    expect(readoutWrites.length).toBeGreaterThanOrEqual(3);
+    expect(readoutWrites.length).toBeLessThanOrEqual(run.ms / 200 + 1);
+    expect(run.field.length).toBeGreaterThanOrEqual(3);
+    expect(run.field.length).toBeLessThanOrEqual(run.ms / 200 + 1);
+    // Once the changes stop, the field and the readout show the last value, within a beat or two.
+    const last = await page.evaluate(() => {
+      const el = document.querySelector('perspective-lab') as unknown as {
+        state: { angles: readonly number[] };
+      };
+      return String(Number(el.state.angles[0]!.toFixed(6)));
+    });
+    await expect
+      .poll(() =>
+        page.evaluate(
+          () =>
+            document
+              .querySelector('perspective-lab')!
+              .shadowRoot!.querySelector<HTMLInputElement>('input[data-field="angles-0"]')!.value,
+        ),
+      )
+      .toBe(last);
+    // The readout's TeX is a fresh page's for the same angles.
+    const angles = await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as {
+          state: { angles: readonly number[] };
+        }
+      ).state.angles.join(','),
+    );
+    const tex = (p: Page): Promise<string | null> =>
+      p.evaluate(
+        () =>
+          document
+            .querySelector('perspective-lab')
+            ?.shadowRoot?.querySelector('.math[data-readout="matrix"] annotation')?.textContent ??
+          null,
+      );
+    const other = await openPage(browser, `index.html?panel=rotation&angles=${angles}`);
+    await other.page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.katex'),
+    );
+    const expected = await tex(other.page);
+    expect(expected).toContain('R_');
+    await expect.poll(() => tex(page)).toBe(expected);
+    await other.context.close();
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });
