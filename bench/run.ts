@@ -33,6 +33,8 @@ const VIEWPORT = { width: 1200, height: 900 };
 const WARM_FRAMES = 40;
 const FRAMES = 200;
 const ROUNDS = 3;
+/** Rounds of the drag rows: each the app's drag right after the cube's frames and its drag. */
+const DRAG_ROUNDS = 5;
 /**
  * Rounds of the frame rows that compare two pages (rotation-frame, panels-one-page): short and
  * many, each page's round right after the other's, so that a change in the machine's load
@@ -270,10 +272,67 @@ async function rotationFrame(browser: Browser, base: string, cdp: CDPSession): P
 }
 
 /**
- * From a pointer move on the t to the frame that shows it: the move's time is taken in a
- * capture listener; two animation frames later the frame drawn after it has been produced (the
- * view draws in the first). Moves come one after another, as fast as the page takes them, and
- * the figure is the median, in frames of the bare cube.
+ * The median time from a pointer move on `selector` (in the page, or in the lab's shadow root
+ * when `inLab`) to the frame drawn after it, over one drag of 120 moves: the move's time is
+ * taken in a capture listener; two animation frames later the frame drawn after it has been
+ * produced (the view draws in the first). With `turnCube`, the listener turns the bare cube in
+ * the next frame, as the app's view does the t: the same input through a page with nothing else.
+ * Moves come one after another, as fast as the page takes them.
+ */
+async function dragOnce(
+  page: Page,
+  selector: string,
+  options: { inLab: boolean; turnCube: boolean },
+): Promise<number> {
+  await page.bringToFront();
+  const target = options.inLab
+    ? page.locator('perspective-lab').locator(selector)
+    : page.locator(selector);
+  await target.scrollIntoViewIfNeeded();
+  const box = (await target.boundingBox())!;
+  await page.evaluate(
+    ([sel, { inLab, turnCube }]) => {
+      const w = window as unknown as {
+        __lat: number[];
+        __listening?: boolean;
+        __i?: number;
+        frame?: (i: number) => void;
+      };
+      w.__lat = [];
+      if (w.__listening) return;
+      w.__listening = true;
+      const root = inLab ? document.querySelector('perspective-lab')!.shadowRoot! : document;
+      root.querySelector(sel)!.addEventListener(
+        'pointermove',
+        () => {
+          const t0 = performance.now();
+          if (turnCube) requestAnimationFrame(() => w.frame!((w.__i = (w.__i ?? 0) + 1)));
+          requestAnimationFrame(() =>
+            requestAnimationFrame(() => w.__lat.push(performance.now() - t0)),
+          );
+        },
+        { capture: true },
+      );
+    },
+    [selector, options] as const,
+  );
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  for (let i = 0; i < 120; i++)
+    await page.mouse.move(cx + 60 * Math.sin(i / 10), cy + 40 * Math.cos(i / 13));
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+  const got = await page.evaluate(() => (window as unknown as { __lat: number[] }).__lat);
+  return median(got.slice(20));
+}
+
+/**
+ * `drag-latency`: dragging the t, from a pointer move to the frame that shows it, in frames of
+ * the bare cube (the issue's goal). `drag-latency-cube-drag`: the same against the same drag
+ * of the bare cube, turned in the frame after each move, whose latency carries the browser's
+ * own cost of input too; the ratio is the median of the rounds' own ratios.
  */
 async function dragLatency(browser: Browser, base: string): Promise<Metric[]> {
   const app = await open(browser, `${base}index.html?panel=rotation&preset=eq9`);
@@ -284,41 +343,13 @@ async function dragLatency(browser: Browser, base: string): Promise<Metric[]> {
   );
   const cubeFrames: number[] = [];
   const latencies: number[] = [];
-  const canvas = app.locator('perspective-lab .rotation-view canvas');
-  for (let r = 0; r < ROUNDS; r++) {
+  const cubeLatencies: number[] = [];
+  for (let r = 0; r < DRAG_ROUNDS; r++) {
     await cube.bringToFront();
     await frames(cube, 'turn-cube', WARM_FRAMES);
     cubeFrames.push(mean(await frames(cube, 'turn-cube', FRAMES)));
-    await app.bringToFront();
-    await canvas.scrollIntoViewIfNeeded();
-    const box = (await canvas.boundingBox())!;
-    await app.evaluate(() => {
-      const w = window as unknown as { __lat: number[] };
-      w.__lat = [];
-      const target = document
-        .querySelector('perspective-lab')!
-        .shadowRoot!.querySelector('.rotation-view canvas')!;
-      target.addEventListener(
-        'pointermove',
-        () => {
-          const t0 = performance.now();
-          requestAnimationFrame(() =>
-            requestAnimationFrame(() => w.__lat.push(performance.now() - t0)),
-          );
-        },
-        { capture: true },
-      );
-    });
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await app.mouse.move(cx, cy);
-    await app.mouse.down();
-    for (let i = 0; i < 120; i++)
-      await app.mouse.move(cx + 60 * Math.sin(i / 10), cy + 40 * Math.cos(i / 13));
-    await app.mouse.up();
-    await app.waitForTimeout(300);
-    const got = await app.evaluate(() => (window as unknown as { __lat: number[] }).__lat);
-    latencies.push(median(got.slice(20)));
+    latencies.push(await dragOnce(app, '.rotation-view canvas', { inLab: true, turnCube: false }));
+    cubeLatencies.push(await dragOnce(cube, 'canvas', { inLab: false, turnCube: true }));
   }
   await app.context().close();
   await cube.context().close();
@@ -330,6 +361,15 @@ async function dragLatency(browser: Browser, base: string): Promise<Metric[]> {
       median(cubeFrames),
       1.5,
       'dragging the t in the rotation panel: from a pointer move to the frame that shows it, in frames of the bare three.js cube',
+    ),
+    metric(
+      'drag-latency-cube-drag',
+      median(latencies),
+      'ms',
+      median(cubeLatencies),
+      1.3,
+      `the same, against the same drag of the bare cube (turned in the frame after each move): the browser's own cost of input counted on both sides; ratio: the median of ${DRAG_ROUNDS} rounds' ratios`,
+      median(latencies.map((l, r) => l / cubeLatencies[r]!)),
     ),
   ];
 }
