@@ -19,6 +19,7 @@ import {
 } from 'three';
 import type { Texture, BufferGeometry } from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { CELL, drawLetter, labelSet } from './labelSet';
 
 export const AXIS_COLORS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
 
@@ -44,8 +45,8 @@ export function label(
   badge = false,
 ): Sprite {
   const canvas = document.createElement('canvas');
-  canvas.width = 128;
-  canvas.height = 128;
+  canvas.width = CELL;
+  canvas.height = CELL;
   const ctx = canvas.getContext('2d');
   if (ctx && badge) {
     ctx.beginPath();
@@ -61,14 +62,7 @@ export function label(
     ctx.fillStyle = '#111111';
     ctx.fillText(text, 64, 68);
   } else if (ctx) {
-    ctx.font = 'italic bold 84px Georgia, "Times New Roman", serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.lineWidth = 10;
-    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
-    ctx.strokeText(text, 64, 68);
-    ctx.fillStyle = color;
-    ctx.fillText(text, 64, 68);
+    drawLetter(ctx, text, color, 0);
   }
   const texture: Texture = disposer.add(new CanvasTexture(canvas));
   const material = disposer.add(
@@ -129,6 +123,9 @@ export function arrow(
   return g;
 }
 
+/** How far beyond an arrow's tip its letter's centre is. */
+const TAG_GAP = 0.16;
+
 /** An arrow's letter, just beyond its tip. */
 function tagAt(
   dir: Vector3,
@@ -141,13 +138,13 @@ function tagAt(
   tag.position
     .copy(dir)
     .normalize()
-    .multiplyScalar(length + 0.16);
+    .multiplyScalar(length + TAG_GAP);
   return tag;
 }
 
 /**
- * Three labelled axes: the three arrows are one mesh (one draw; without a GPU every draw costs),
- * each letter a sprite at its tip.
+ * Three labelled axes in two draws (without a GPU every draw costs): the three arrows are one
+ * mesh, and the three letters, each just beyond its tip, another.
  */
 export function axisTriad(
   letters: readonly [string, string, string],
@@ -166,6 +163,12 @@ export function axisTriad(
     new MeshBasicMaterial({ vertexColors: true, transparent: opacity < 1, opacity }),
   );
   g.add(new Mesh(geometry, material));
-  dirs.forEach((d, i) => g.add(tagAt(d, length, letters[i]!, colors[i]!, disposer)));
+  const at = (d: Vector3): Vector3 => d.clone().multiplyScalar(length + TAG_GAP);
+  g.add(
+    labelSet(
+      dirs.map((d, i) => ({ text: letters[i]!, color: colors[i]!, at: at(d) })),
+      disposer,
+    ),
+  );
   return g;
 }

@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
-import { differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
+import { decodePng, differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
 import { rotationError } from '../state/support';
 
 let browser: Browser;
@@ -101,6 +101,62 @@ describe('preset links reproduce the article (§3)', () => {
     expect(await readoutTex(page, 'compose-triangle')).toContain('83.3^\\circ');
     expect(await readoutTex(page, 'compose-check')).toContain('\\checkmark');
     await page.screenshot({ path: shot('compose-app2'), fullPage: true });
+    await context.close();
+  });
+});
+
+describe('the view', () => {
+  it("draws in 11 calls, each triad's three letters one of them, every letter beyond its arrow's tip", async () => {
+    const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');
+    await page.emulateMedia({ colorScheme: 'dark' });
+    const canvas = page.locator('perspective-lab .rotation-view canvas');
+    await tPoint(page); // asks for the anchors, and redraws
+    const calls = await page.evaluate(
+      () =>
+        (
+          customElements.get('perspective-lab') as unknown as {
+            debug(): { lastDraw: { calls: number } };
+          }
+        ).debug().lastDraw.calls,
+    );
+    // The t (three materials), two arrow meshes, two letter meshes, the sphere's rings, the
+    // axis and its handle, the corner mask: 11, where six sprites made 15.
+    expect(calls).toBe(11);
+    const at = JSON.parse((await canvas.getAttribute('data-letters'))!) as Record<
+      string,
+      [number, number]
+    >;
+    expect(Object.keys(at).sort()).toEqual(['u', 'v', 'w', 'x', 'y', 'z']);
+    const { width, data } = decodePng(await canvas.screenshot());
+    const family: Record<string, (r: number, g: number, b: number) => boolean> = {
+      red: (r, g, b) => r > g + 50 && r > b + 60,
+      yellow: (r, g, b) => r > 150 && g > 130 && b < 110,
+      blue: (r, g, b) => b > r + 50 && b > g + 25,
+    };
+    const colour: Record<string, string> = {
+      x: 'red',
+      u: 'red',
+      y: 'yellow',
+      v: 'yellow',
+      z: 'blue',
+      w: 'blue',
+    };
+    for (const [letter, [cx, cy]] of Object.entries(at)) {
+      // Within 9 px of the letter's centre: its colour, and its white ring (nothing else in the
+      // dark view is that white but the t, which lies nearer the middle).
+      let ink = 0;
+      let ring = 0;
+      for (let y = Math.round(cy) - 9; y <= Math.round(cy) + 9; y++)
+        for (let x = Math.round(cx) - 9; x <= Math.round(cx) + 9; x++) {
+          const i = (y * width + x) * 4;
+          const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
+          if (family[colour[letter]!]!(r, g, b)) ink++;
+          if (Math.min(r, g, b) > 225) ring++;
+        }
+      expect(ink, letter).toBeGreaterThan(15);
+      expect(ring, letter).toBeGreaterThan(3);
+    }
+    expect(errors).toEqual([]);
     await context.close();
   });
 });
