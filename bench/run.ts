@@ -34,7 +34,7 @@ const WARM_FRAMES = 40;
 const FRAMES = 200;
 const ROUNDS = 3;
 /** Rounds of the drag rows: each the app's drag right after the cube's frames and its drag. */
-const DRAG_ROUNDS = 5;
+const DRAG_ROUNDS = 7;
 /**
  * Rounds of the frame rows that compare two pages (rotation-frame, panels-one-page): short and
  * many, each page's round right after the other's, so that a change in the machine's load
@@ -330,7 +330,7 @@ async function dragOnce(
 
 /**
  * `drag-latency`: dragging the t, from a pointer move to the frame that shows it, in frames of
- * the bare cube (the issue's goal). `drag-latency-cube-drag`: the same against the same drag
+ * the bare cube measured just before in the same round (the issue's goal). `drag-latency-cube-drag`: the same against the same drag
  * of the bare cube, turned in the frame after each move, whose latency carries the browser's
  * own cost of input too; the ratio is the median of the rounds' own ratios.
  */
@@ -360,7 +360,8 @@ async function dragLatency(browser: Browser, base: string): Promise<Metric[]> {
       'ms',
       median(cubeFrames),
       1.5,
-      'dragging the t in the rotation panel: from a pointer move to the frame that shows it, in frames of the bare three.js cube',
+      `dragging the t in the rotation panel: from a pointer move to the frame that shows it, in frames of the bare three.js cube; ratio: the median of ${DRAG_ROUNDS} rounds' ratios`,
+      median(latencies.map((l, r) => l / cubeFrames[r]!)),
     ),
     metric(
       'drag-latency-cube-drag',
