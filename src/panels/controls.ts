@@ -6,7 +6,7 @@
 import type { EulerFrame, EulerOrder } from '../core';
 import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
-import { noteChange, pace, toNextBeat } from '../render/pace';
+import { inNextFrame, noteChange, pace } from '../render/pace';
 import { h, setAttr, setText } from './panel';
 
 let nextId = 0;
@@ -124,23 +124,16 @@ export function numberField(o: NumberFieldOptions): Control {
   // While the value keeps changing (a drag), the field is written at most every
   // FIELD_INTERVAL_MS, and once more, exactly, when the changes stop.
   let written = -Infinity;
-  let trailing: ReturnType<typeof setTimeout> | 0 = 0;
   const write = (): void => {
     const now = performance.now();
-    const wait = pace.wait(written, now, FIELD_INTERVAL_MS);
-    if (wait > 0) {
-      // Looked at again at each beat: while the changes flow it waits for its frames, and once
-      // they stop the last value is written at once.
-      trailing ||= setTimeout(
-        () => {
-          trailing = 0;
-          write();
-        },
-        Math.min(wait, toNextBeat(now)),
-      );
+    if (pace.wait(written, now, FIELD_INTERVAL_MS) > 0) {
+      // Looked at again in the next frame, with the readouts: while the changes flow it waits
+      // for its frames, and once they stop the last value is written at the next beat.
+      inNextFrame(write);
       return;
     }
     written = now;
+    pace.wrote(now);
     const v = o.get();
     // Values are written only when they differ (see selectField).
     const text = format(v);

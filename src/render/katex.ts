@@ -418,6 +418,7 @@ function flush(): void {
     const last = typeset.get(element)?.at ?? -Infinity;
     if (pace.wait(last, start, MATH_INTERVAL_MS) > 0) continue;
     if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
+    pace.wrote(start);
     pending.delete(element);
     typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, true);
     done++;
@@ -458,7 +459,9 @@ export function renderMath(
   hidden.delete(element);
   // While a value changes, keep the form chosen last (a narrower one only if it must).
   const from = last && last.forms.length === forms.length ? last.form : 0;
-  if (!last || pace.wait(last.at, performance.now(), MATH_INTERVAL_MS) === 0) {
+  const now = performance.now();
+  if (!last || pace.wait(last.at, now, MATH_INTERVAL_MS) === 0) {
+    pace.wrote(now);
     pending.delete(element);
     typesetNow(element, forms, display, from, true);
     return;

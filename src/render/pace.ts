@@ -32,11 +32,6 @@ export function waitToWrite(last: number, now: number, gap: number): number {
   return start - now;
 }
 
-/** How long until the next beat starts, from `now` (ms): a check of whether to write then. */
-export function toNextBeat(now: number): number {
-  return BEAT_MS - (now % BEAT_MS);
-}
-
 /**
  * The fewest frames of a drag between two writes of one text. Seven writes a second are one
  * frame in nine at 60 frames a second, but one in four at 30 (a busy machine, a school laptop
@@ -55,6 +50,8 @@ const PAUSE_MS = 100;
 export class FramePace {
   #last = -Infinity;
   #frameMs = 1000 / 60;
+  /** When the texts were last written: the start of the last frame's writing that any began. */
+  #written = -Infinity;
 
   /** Notes a change at `now` (performance.now() ms); a pause before it is not counted. */
   note(now: number): void {
@@ -81,10 +78,34 @@ export class FramePace {
    * beat, as promptly as at any frame time.
    */
   wait(last: number, now: number, gap: number): number {
+    const shared = this.#written;
+    const join = JOIN_FRAMES * this.#frameMs;
+    // Another text began to be written in this frame, and this one was not: it joins it.
+    if (last < shared && now - shared < join) return 0;
+    // Written in that frame too, or before it: due with the others, counted from its start.
+    const from = last < shared + join ? shared : last;
     const frames = this.flowing(now) ? FRAMES_PER_WRITE * this.#frameMs : 0;
-    return waitToWrite(last, now, Math.max(gap, frames));
+    return waitToWrite(from, now, Math.max(gap, frames));
+  }
+
+  /**
+   * Notes that a text was written at `now`, as `wait` allowed. Every text counts its wait from
+   * the first write of the last frame that wrote any, so all are due in the same frame: counted
+   * each from its own last write, two texts a frame apart stayed a frame apart, beat after beat,
+   * whenever the gap came to a whole beat (six frames of 25 ms), the later one always a frame
+   * short in the first frame of the next. Writes within `JOIN_FRAMES` frames of that first one
+   * belong to its frame.
+   */
+  wrote(now: number): void {
+    if (!(now - this.#written < JOIN_FRAMES * this.#frameMs)) this.#written = now;
   }
 }
+
+/**
+ * How long after the first write of a frame, in frames, another text's write still belongs to
+ * that frame (the input handler and the animation callbacks of one frame, typesetting between).
+ */
+const JOIN_FRAMES = 0.75;
 
 /** The page's pace, which the fields and the readouts keep alike. */
 export const pace = new FramePace();
@@ -101,4 +122,33 @@ export function noteChange(): void {
   queueMicrotask(() => {
     noted = false;
   });
+}
+
+/**
+ * Jobs waiting for the next animation frame, all run in one callback: a field that waits for
+ * its beat looks again there, in the frames in which the readouts are written too (katex.ts),
+ * so that what one beat writes changes in one frame. A timer written for it between frames ran
+ * after the frame whose animation callbacks had written the readouts, one frame late. When no
+ * frame comes (a hidden tab), a timer runs them every `IDLE_MS`.
+ */
+const jobs = new Set<() => void>();
+let frame = 0;
+let idle: ReturnType<typeof setTimeout> | 0 = 0;
+const IDLE_MS = 2 * BEAT_MS;
+
+/** Runs `job` in the next animation frame (once, however often it is asked for before then). */
+export function inNextFrame(job: () => void): void {
+  jobs.add(job);
+  if (!frame && typeof requestAnimationFrame === 'function') frame = requestAnimationFrame(runJobs);
+  idle ||= setTimeout(runJobs, IDLE_MS);
+}
+
+function runJobs(): void {
+  if (frame && typeof cancelAnimationFrame === 'function') cancelAnimationFrame(frame);
+  frame = 0;
+  clearTimeout(idle);
+  idle = 0;
+  const due = [...jobs];
+  jobs.clear();
+  for (const job of due) job();
 }

@@ -329,4 +329,71 @@ describe('formulas', () => {
     expect(errors).toEqual([]);
     await context.close();
   });
+
+  it('a drag writes the fields and the readouts in the same frames', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
+    await page.waitForFunction(
+      () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.katex'),
+    );
+    const canvas = page.locator('perspective-lab .rotation-view canvas');
+    const box = (await canvas.boundingBox())!;
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2]; // on the t, for eq9
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let i = 0; i < 10; i++) await page.mouse.move(cx + 3 * i, cy + i);
+    // From here on: when each frame began, and when a field's value or a readout's number was
+    // written (each write belongs to the last frame begun before it).
+    await page.evaluate(() => {
+      const w = window as unknown as { __writes: [number, string][]; __frames: number[] };
+      w.__writes = [];
+      w.__frames = [];
+      const value = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')!;
+      Object.defineProperty(HTMLInputElement.prototype, 'value', {
+        ...value,
+        set(this: HTMLInputElement, v: string) {
+          w.__writes.push([performance.now(), 'field']);
+          value.set!.call(this, v);
+        },
+      });
+      const text = Object.getOwnPropertyDescriptor(Node.prototype, 'nodeValue')!;
+      Object.defineProperty(Node.prototype, 'nodeValue', {
+        ...text,
+        set(this: Node, v: string) {
+          if (this.parentElement?.closest('.math')) w.__writes.push([performance.now(), 'readout']);
+          text.set!.call(this, v);
+        },
+      });
+      const frame = (t: number): void => {
+        w.__frames.push(t);
+        requestAnimationFrame(frame);
+      };
+      requestAnimationFrame(frame);
+    });
+    for (let i = 0; i < 120; i++)
+      await page.mouse.move(cx + 30 + 60 * Math.sin(i / 10), cy + 10 + 40 * Math.cos(i / 13));
+    const { writes, frames } = await page.evaluate(() => {
+      const w = window as unknown as { __writes: [number, string][]; __frames: number[] };
+      return { writes: w.__writes.slice(), frames: w.__frames.slice() };
+    });
+    await page.mouse.up();
+    const inFrame = new Map<number, Set<string>>();
+    for (const [t, what] of writes) {
+      let k = -1;
+      while (k + 1 < frames.length && frames[k + 1]! <= t) k++;
+      if (k < 0 || k >= frames.length - 1) continue; // before the first frame seen, or in the last
+      if (!inFrame.has(k)) inFrame.set(k, new Set());
+      inFrame.get(k)!.add(what);
+    }
+    const both = [...inFrame.values()].filter((s) => s.size === 2).length;
+    const alone = [...inFrame.values()].filter((s) => s.size === 1).length;
+    // A beat every 150 ms or more: several in the drag, each one frame with both.
+    expect(both).toBeGreaterThanOrEqual(3);
+    // A readout beyond the frame's time budget may follow a frame later, once.
+    expect(alone).toBeLessThanOrEqual(1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });

@@ -4,6 +4,7 @@ import {
   BEAT_MS,
   FRAMES_PER_WRITE,
   FramePace,
+  inNextFrame,
   noteChange,
   pace,
   waitToWrite,
@@ -121,5 +122,97 @@ describe('the pace counted in frames', () => {
     noteChange();
     expect(note).toHaveBeenCalledTimes(2);
     note.mockRestore();
+  });
+});
+
+describe('writes that wait for the next frame', () => {
+  it('run together in one animation frame, each once, however often asked for', () => {
+    vi.useFakeTimers();
+    const frames: FrameRequestCallback[] = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frames.push(cb));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    try {
+      const ran: string[] = [];
+      const field = (): void => void ran.push('field');
+      const other = (): void => void ran.push('other');
+      inNextFrame(field);
+      inNextFrame(other);
+      inNextFrame(field);
+      expect(frames.length).toBe(1); // one callback for all
+      expect(ran).toEqual([]);
+      frames.shift()!(0);
+      expect(ran).toEqual(['field', 'other']);
+      // A job that asks again from inside the frame runs in the next one, not twice in this.
+      const again = (): void => {
+        ran.push('again');
+        if (ran.length < 4) inNextFrame(again);
+      };
+      inNextFrame(again);
+      frames.shift()!(16);
+      expect(ran).toEqual(['field', 'other', 'again']);
+      frames.shift()!(32);
+      expect(ran).toEqual(['field', 'other', 'again', 'again']);
+      // The frame ran them: the timer for a page without frames finds nothing left.
+      vi.advanceTimersByTime(10 * BEAT_MS);
+      expect(ran.length).toBe(4);
+    } finally {
+      vi.unstubAllGlobals();
+      vi.useRealTimers();
+    }
+  });
+
+  it('run from a timer when no frame comes (a hidden tab)', () => {
+    vi.useFakeTimers();
+    vi.stubGlobal('requestAnimationFrame', () => 1); // never called back
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    try {
+      let ran = 0;
+      inNextFrame(() => ran++);
+      vi.advanceTimersByTime(2 * BEAT_MS - 1);
+      expect(ran).toBe(0);
+      vi.advanceTimersByTime(1);
+      expect(ran).toBe(1);
+      vi.advanceTimersByTime(10 * BEAT_MS);
+      expect(ran).toBe(1);
+    } finally {
+      vi.unstubAllGlobals();
+      vi.useRealTimers();
+    }
+  });
+});
+
+describe('texts written in one frame stay in one frame', () => {
+  it('at 25 ms frames, two texts written 8 ms apart in one frame are next due in the same frame', () => {
+    const p = new FramePace();
+    // A drag at 40 frames a second: six frames are 150 ms, a whole beat.
+    let t = 10 * BEAT_MS;
+    for (let i = 0; i < 20; i++) p.note((t += 25));
+    // Both texts written in the frame at `t`: the field at once, the readout 8 ms later.
+    const field = t;
+    p.wrote(field);
+    const readout = t + 8;
+    p.wrote(readout);
+    // The frames that follow, while the drag goes on: each text writes in the first frame its
+    // wait allows.
+    const firstDue = (last: number): number => {
+      let f = t;
+      for (;;) {
+        f += 25;
+        p.note(f);
+        if (p.wait(last, f, 100) === 0) return f;
+      }
+    };
+    const fieldDue = firstDue(field);
+    // Counted from its own write alone, the readout would be a frame late (the gap is a beat).
+    expect(waitToWrite(readout, fieldDue, 150)).toBeGreaterThan(0);
+    // Counted from the frame's first write, as `wait` does, it is due in the same frame …
+    expect(p.wait(readout, fieldDue, 100)).toBe(0);
+    // … and once the field has written in it, the readout joins that frame.
+    p.wrote(fieldDue);
+    expect(p.wait(readout, fieldDue + 5, 100)).toBe(0);
+    // A text that wrote in this frame already does not write again in it.
+    expect(p.wait(fieldDue, fieldDue + 5, 100)).toBeGreaterThan(0);
+    // Nor does any in the next frame.
+    expect(p.wait(readout, fieldDue + 25, 100)).toBeGreaterThan(0);
   });
 });
