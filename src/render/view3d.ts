@@ -5,7 +5,15 @@
  * into a 2-D canvas. When WebGL is unavailable the view says why, and the rest of the panel
  * keeps working.
  */
-import { AmbientLight, Color, DirectionalLight, PerspectiveCamera, Scene, Vector3 } from 'three';
+import {
+  AmbientLight,
+  Color,
+  DirectionalLight,
+  Mesh,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+} from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { getSharedRenderer, webglFailure } from './sharedRenderer';
 import { counters } from './counters';
@@ -13,6 +21,7 @@ import type { ContextClient } from './viewContexts';
 import { contextFor, releaseContext } from './viewContexts';
 import { contextMode } from './contextMode';
 import { CornerMask } from './cornerMask';
+import { lettersOf } from './labelSet';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -265,6 +274,8 @@ export class View3D {
       const h = Math.max(1, Math.round(this.#height * dpr));
       if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
       this.beforeDraw?.();
+      this.#markLetters();
+      this.#markLetters();
       own.renderer.render(this.scene, this.camera);
       counters.lastDraw.triangles = own.renderer.info.render.triangles;
       counters.lastDraw.calls = own.renderer.info.render.calls;
@@ -286,6 +297,24 @@ export class View3D {
     } else if (shared.lost) {
       this.#message.textContent = PAUSED;
     }
+  }
+
+  /**
+   * For tests and automation (when the canvas has `data-want-anchors`): where each letter of
+   * the scene's letter meshes is on the canvas, CSS px, as `data-letters`.
+   */
+  #markLetters(): void {
+    if (this.canvas.dataset.wantAnchors === undefined) return;
+    this.scene.updateMatrixWorld(true);
+    const at: Record<string, [number, number]> = {};
+    this.scene.traverse((o) => {
+      if (o.name !== 'letters' || !(o instanceof Mesh) || !o.visible) return;
+      for (const l of lettersOf(o)) {
+        const p = l.at.project(this.camera);
+        at[l.text] = [((p.x + 1) / 2) * this.#width, ((1 - p.y) / 2) * this.#height];
+      }
+    });
+    this.canvas.dataset.letters = JSON.stringify(at);
   }
 
   /** The 2-D canvas the shared renderer's picture is copied into. */

@@ -161,6 +161,43 @@ describe('the view', () => {
   });
 });
 
+describe('the compose view', () => {
+  it('frames its axis letters whole, wide and on a phone', async () => {
+    const { page, context, errors } = await open('index.html?panel=compose');
+    const canvas = page.locator('perspective-lab canvas').first();
+    await canvas.evaluate((c) => ((c as HTMLCanvasElement).dataset.wantAnchors = ''));
+    for (const width of [1190, 320]) {
+      await page.setViewportSize({ width, height: 800 });
+      await waitForDraw(page);
+      await canvas.evaluate((c) => delete (c as HTMLCanvasElement).dataset.letters);
+      // Any change draws again: P a degree further round, and back.
+      const { p } = (await labState(page)) as unknown as { p: [number, number, number] };
+      await setLabState(page, { p: [p[0], p[1] + 1, p[2]] });
+      await setLabState(page, { p });
+      await expect
+        .poll(() => canvas.evaluate((c) => (c as HTMLCanvasElement).dataset.letters ?? null))
+        .not.toBeNull();
+      const at = JSON.parse((await canvas.getAttribute('data-letters'))!) as Record<
+        string,
+        [number, number]
+      >;
+      const box = (await canvas.boundingBox())!;
+      expect(Object.keys(at).sort()).toEqual(['x', 'y', 'z']);
+      // Each letter's centre at least 10 px inside the view: none is cut by its edge (the y at
+      // the top was, until the camera stood further back).
+      console.log('DBG', width, JSON.stringify(at), box.width, box.height);
+      for (const [letter, [x, y]] of Object.entries(at)) {
+        expect(x, `${letter} at ${width} px`).toBeGreaterThan(10);
+        expect(x, `${letter} at ${width} px`).toBeLessThan(box.width - 10);
+        expect(y, `${letter} at ${width} px`).toBeGreaterThan(10);
+        expect(y, `${letter} at ${width} px`).toBeLessThan(box.height - 10);
+      }
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('dragging', () => {
   it('dragging the t turns it; every representation stays consistent; the URL follows', async () => {
     const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');

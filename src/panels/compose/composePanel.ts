@@ -45,7 +45,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
   const view = new View3D({
     label: 'The unit sphere with the poles P, Q, R, S and the triangle PQR',
     keys: 'Arrow keys move the pole P over the sphere: up and down change its polar angle, left and right its azimuth, by 5 degrees. Alt + arrow keys move Q the same way. Shift + arrow keys orbit the view.',
-    cameraPosition: [2.2, 1.9, 3.3],
+    cameraPosition: [2.75, 2.35, 4.1],
   });
   /** The pole moved last, from the keyboard: said first in the summary. */
   let lastPole: 'p' | 'q' | null = null;

@@ -2,13 +2,12 @@
  * The rotation panel's 3-D view: drag the t to turn it (arcball), drag empty space to orbit the
  * view; the keyboard does both (arrows turn the t, Shift + arrows orbit, + and − zoom).
  */
-import { Mesh, Quaternion, Raycaster, Vector2, Vector3 } from 'three';
+import { Quaternion, Raycaster, Vector2, Vector3 } from 'three';
 import type { Quat } from '../../core';
 import { quatMultiply, quatNormalize } from '../../core';
 import type { LabStore } from '../../state';
 import { inputForRotation } from '../../state';
 import { arcballTurn, toBall } from '../../render/arcball';
-import { lettersOf } from '../../render/labelSet';
 import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
 import { attempt } from '../controls';
@@ -56,13 +55,6 @@ export function createRotationView(
         ((1 - v.y) / 2) * view.canvas.clientHeight,
       ];
       view.canvas.dataset.axisHandle = JSON.stringify(toCss(p));
-      // Where each axis letter's centre is.
-      const letters: Record<string, [number, number]> = {};
-      view.scene.traverse((o) => {
-        if (o.name === 'letters' && o instanceof Mesh && o.visible)
-          for (const l of lettersOf(o)) letters[l.text] = toCss(l.at.project(view.camera));
-      });
-      view.canvas.dataset.letters = JSON.stringify(letters);
       // And a point of the t that nothing covers.
       const candidates = [
         [0, 0, 0],
