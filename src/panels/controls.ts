@@ -112,8 +112,9 @@ export function numberField(o: NumberFieldOptions): Control {
     const text = input.value;
     attempt(() => o.set(text), show);
   });
-  input.addEventListener('change', () => afterPress(() => control.update()));
-  input.addEventListener('blur', () => afterPress(() => control.update()));
+  // Leaving a field shows its value (the last valid one) at once, whatever the pace.
+  input.addEventListener('change', () => afterPress(() => write(true)));
+  input.addEventListener('blur', () => afterPress(() => write(true)));
   input.addEventListener('keydown', (e) => {
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     e.preventDefault();
@@ -124,12 +125,12 @@ export function numberField(o: NumberFieldOptions): Control {
   // While the value keeps changing (a drag), the field is written at most every
   // FIELD_INTERVAL_MS, and once more, exactly, when the changes stop.
   let written = -Infinity;
-  const write = (): void => {
+  const write = (atOnce = false): void => {
     const now = performance.now();
-    if (pace.wait(written, now, FIELD_INTERVAL_MS) > 0) {
+    if (!atOnce && pace.wait(written, now, FIELD_INTERVAL_MS) > 0) {
       // Looked at again in the next frame, with the readouts: while the changes flow it waits
       // for its frames, and once they stop the last value is written at the next beat.
-      inNextFrame(write);
+      inNextFrame(later);
       return;
     }
     written = now;
@@ -146,6 +147,7 @@ export function numberField(o: NumberFieldOptions): Control {
       show(null);
     } else if (slider && slider.value !== position) slider.value = position;
   };
+  const later = (): void => write();
   const control: Control = {
     element: row,
     update() {

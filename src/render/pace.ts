@@ -78,19 +78,21 @@ export class FramePace {
    * beat, as promptly as at any frame time.
    */
   wait(last: number, now: number, gap: number): number {
+    // Once the changes stop (a field left, a value typed), each text counts from its own write.
+    if (!this.flowing(now)) return waitToWrite(last, now, gap);
     const shared = this.#written;
     const join = JOIN_FRAMES * this.#frameMs;
     // Another text began to be written in this frame, and this one was not: it joins it.
     if (last < shared && now - shared < join) return 0;
     // Written in that frame too, or before it: due with the others, counted from its start.
     const from = last < shared + join ? shared : last;
-    const frames = this.flowing(now) ? FRAMES_PER_WRITE * this.#frameMs : 0;
-    return waitToWrite(from, now, Math.max(gap, frames));
+    return waitToWrite(from, now, Math.max(gap, FRAMES_PER_WRITE * this.#frameMs));
   }
 
   /**
-   * Notes that a text was written at `now`, as `wait` allowed. Every text counts its wait from
-   * the first write of the last frame that wrote any, so all are due in the same frame: counted
+   * Notes that a text was written at `now`, as `wait` allowed. While changes flow, every text
+   * counts its wait from the first write of the last frame that wrote any, so all are due in the
+   * same frame: counted
    * each from its own last write, two texts a frame apart stayed a frame apart, beat after beat,
    * whenever the gap came to a whole beat (six frames of 25 ms), the later one always a frame
    * short in the first frame of the next. Writes within `JOIN_FRAMES` frames of that first one

@@ -386,7 +386,13 @@ describe('WebGL contexts', () => {
     for (let i = 0; i < 16; i++) {
       const box = (await views.nth(i).boundingBox())!;
       if (box.y + box.height > 1200) continue; // below the window
-      expect((await pixelCounts(views.nth(i).locator('..'))).ink, `view ${i}`).toBeGreaterThan(200);
+      // Drawn in its turn, however busy the machine.
+      await expect
+        .poll(async () => (await pixelCounts(views.nth(i).locator('..'))).ink, {
+          message: `view ${i}`,
+          timeout: 15_000,
+        })
+        .toBeGreaterThan(200);
     }
     expect(a.errors).toEqual([]);
     await a.close();

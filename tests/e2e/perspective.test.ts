@@ -232,13 +232,22 @@ describe('the viewer', () => {
     expect(s.eye[0] !== 0 || s.eye[2] !== 0).toBe(true);
     expect(s.eye[1]).toBe(0); // a plain drag keeps the eye's height
     // The corner's image in the SVG is where the core says it is.
-    const after = await cornerImage(page, 'blue-2');
-    expect(after).not.toEqual(before);
     const corner = figure6Boxes().find((b) => b.name === 'blue')!.corners[1]!;
     const uv = projectLinear(toViewer(corner, s.eye as Vec3, s.yaw * DEG, s.pitch * DEG), s.d)!;
     const k = (800 / 2 - 20) / (s.d * Math.tan((Math.min(s.fov / 2, 85) * Math.PI) / 180));
-    expect(after[0]).toBeCloseTo(400 + k * uv[0], 6);
-    expect(after[1]).toBeCloseTo(300 - k * uv[1], 6);
+    const want = [400 + k * uv[0], 300 - k * uv[1]];
+    // The picture catches up with the last state (at once on screen; on a busy machine a frame
+    // or two later), and then sits exactly where the core projects the corner.
+    await expect
+      .poll(async () => {
+        const at = await cornerImage(page, 'blue-2');
+        return Math.max(Math.abs(at[0]! - want[0]!), Math.abs(at[1]! - want[1]!));
+      })
+      .toBeLessThan(5e-7);
+    const after = await cornerImage(page, 'blue-2');
+    expect(after).not.toEqual(before);
+    expect(after[0]).toBeCloseTo(want[0]!, 6);
+    expect(after[1]).toBeCloseTo(want[1]!, 6);
     // And Table 1 follows.
     const rows = await table1(page);
     expect(rows[1]!.at(-2)).toBe(uv[0].toFixed(3).replace('-', '−'));
