@@ -5,9 +5,9 @@
 import katex from 'katex';
 import { counters } from './counters';
 import type { Slots } from './katexSlots';
-import { findSlots, render } from './katexSlots';
+import { findSlots, patchSlots, render, writeSlotsMathml } from './katexSlots';
+import { markScroller, overflows } from './mathScroll';
 import { noteChange, pace } from './pace';
-import { digitsOf, skeletonOf, tokensOf } from './texNumbers';
 
 /**
  * A formula, or the same formula in forms from the widest to the narrowest (a product of
@@ -32,43 +32,17 @@ interface Typeset {
 }
 
 /**
- * Puts the numbers of `tex` into the formula shown, if it differs from it in numbers alone (the
- * same structure and signs): numbers are laid out in the flow of KaTeX's HTML, so other digits,
- * or more or fewer of them, move what follows as a fresh typesetting would. A number that got
- * longer has it measured after the frame. Returns false when it must be typeset in full.
+ * Puts the numbers of `forms` into the formula shown, if it differs from it in numbers alone
+ * (patchSlots): a number that got longer has it measured after the frame, and the MathML waits
+ * for stillness. Returns false when it must be typeset in full.
  */
 function patchNumbers(element: HTMLElement, last: Typeset, forms: readonly string[]): boolean {
   const slots = last.slots;
   const tex = forms[last.form];
   if (!slots || tex === undefined || forms.length !== last.forms.length) return false;
-  if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return false;
-  const tokens = tokensOf(tex);
-  if (tokens.length !== slots.tokens.length) return false;
-  if (tokens.some((t, i) => t.length > slots.tokens[i]!.length)) measureAfterFrame(element);
-  for (let i = 0; i < tokens.length; i++) {
-    const token = tokens[i]!;
-    if (token === slots.tokens[i]) continue;
-    const digits = digitsOf(token);
-    const text = slots.html[i]!;
-    if (text.nodeValue !== digits) text.nodeValue = digits;
-    const negative = token.startsWith('-');
-    if (negative === slots.tokens[i]!.startsWith('-')) continue;
-    // A unary minus: the ordinary symbol KaTeX makes of it, just before the digits.
-    const sign = slots.signs[i];
-    if (sign) {
-      sign.remove();
-      slots.signs[i] = null;
-    } else {
-      const minus = document.createElement('span');
-      minus.className = 'mord';
-      minus.textContent = '−';
-      text.parentElement!.before(minus);
-      slots.signs[i] = minus;
-    }
-    slots.resigned = true;
-  }
-  if (slots.annotation) slots.annotation.textContent = tex;
-  slots.tokens = tokens;
+  const patched = patchSlots(slots, tex);
+  if (!patched) return false;
+  if (patched.grew) measureAfterFrame(element);
   mathmlLater(slots);
   counters.typeset.patched++;
   last.key = forms.join('\u0000');
@@ -137,14 +111,7 @@ function writeMathml(): void {
       if (last?.slots === slots) typesetNow(slots.element, last.forms, last.display, last.form);
       continue;
     }
-    for (let i = 0; i < slots.tokens.length; i++) {
-      const mn = slots.mathml[i]!;
-      const digits = digitsOf(slots.tokens[i]!);
-      const text = mn.firstChild;
-      if (mn.textContent === digits) continue;
-      if (text?.nodeType === Node.TEXT_NODE && mn.childNodes.length === 1) text.nodeValue = digits;
-      else mn.textContent = digits;
-    }
+    writeSlotsMathml(slots);
   }
   staleMathml.clear();
 }
@@ -273,8 +240,6 @@ function watchFonts(): void {
   document.fonts.addEventListener('loadingdone', refitAll);
 }
 
-const overflows = (element: HTMLElement): boolean => element.scrollWidth > element.clientWidth + 1;
-
 /**
  * Typesets the first of `forms`, from `from` on, that fits the element's width (measured after
  * each); marks the element as a keyboard scroller when even the last does not fit. `live`: the
@@ -387,21 +352,6 @@ function measureWaiting(): void {
       narrowed.add(element);
       armStill();
     } else markScroller(element, over);
-  }
-}
-
-/** A formula wider than its box scrolls, inside a region the keyboard can reach. */
-function markScroller(element: HTMLElement, scrolls: boolean): void {
-  if (scrolls === element.classList.contains('scrolls')) return;
-  element.classList.toggle('scrolls', scrolls);
-  if (scrolls) {
-    element.tabIndex = 0;
-    element.setAttribute('role', 'region');
-    element.setAttribute('aria-label', 'Formula (scrolls sideways)');
-  } else {
-    element.removeAttribute('tabindex');
-    element.removeAttribute('role');
-    element.removeAttribute('aria-label');
   }
 }
 

@@ -5,7 +5,7 @@
  */
 import katex from 'katex';
 import { counters } from './counters';
-import { digitsOf, numbersOf, skeletonOf, withSlots } from './texNumbers';
+import { digitsOf, numbersOf, skeletonOf, tokensOf, withSlots } from './texNumbers';
 
 /**
  * The numbers of a typeset formula, found in KaTeX's HTML and MathML, so that a change of
@@ -92,4 +92,59 @@ export function render(element: HTMLElement, tex: string, display: boolean): voi
     katex.render(tex, element, { ...options, trust: false });
   const annotation = element.querySelector('.katex-mathml annotation');
   if (annotation) annotation.textContent = tex;
+}
+
+/**
+ * Puts the numbers of `tex` into the formula's HTML, if it differs from what the slots show in
+ * numbers alone (the same structure, and signs that may change only where a number's group has
+ * its own minus): numbers are laid out in the flow of KaTeX's HTML, so other digits, or more or
+ * fewer of them, move what follows as a fresh typesetting would. The TeX annotation follows at
+ * once, the MathML with `writeSlotsMathml`. Returns null when it must be typeset in full, else
+ * whether a number got longer (the formula may no longer fit its box).
+ */
+export function patchSlots(slots: Slots, tex: string): { grew: boolean } | null {
+  if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return null;
+  const tokens = tokensOf(tex);
+  if (tokens.length !== slots.tokens.length) return null;
+  const grew = tokens.some((t, i) => t.length > slots.tokens[i]!.length);
+  for (let i = 0; i < tokens.length; i++) {
+    const token = tokens[i]!;
+    if (token === slots.tokens[i]) continue;
+    const digits = digitsOf(token);
+    const text = slots.html[i]!;
+    if (text.nodeValue !== digits) text.nodeValue = digits;
+    const negative = token.startsWith('-');
+    if (negative === slots.tokens[i]!.startsWith('-')) continue;
+    // A unary minus: the ordinary symbol KaTeX makes of it, just before the digits.
+    const sign = slots.signs[i];
+    if (sign) {
+      sign.remove();
+      slots.signs[i] = null;
+    } else {
+      const minus = document.createElement('span');
+      minus.className = 'mord';
+      minus.textContent = '−';
+      text.parentElement!.before(minus);
+      slots.signs[i] = minus;
+    }
+    slots.resigned = true;
+  }
+  if (slots.annotation) slots.annotation.textContent = tex;
+  slots.tokens = tokens;
+  return { grew };
+}
+
+/**
+ * Puts the slots' latest numbers into the formula's MathML (text nodes kept: only their text).
+ * Not for a formula whose signs changed (`resigned`): a sign there is a structure of its own.
+ */
+export function writeSlotsMathml(slots: Slots): void {
+  for (let i = 0; i < slots.tokens.length; i++) {
+    const mn = slots.mathml[i]!;
+    const digits = digitsOf(slots.tokens[i]!);
+    const text = mn.firstChild;
+    if (mn.textContent === digits) continue;
+    if (text?.nodeType === Node.TEXT_NODE && mn.childNodes.length === 1) text.nodeValue = digits;
+    else mn.textContent = digits;
+  }
 }
