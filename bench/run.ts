@@ -17,6 +17,7 @@ import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
 import { launch } from '../scripts/chromium';
 import { startPreview } from '../scripts/preview';
+import { readerRows, writeReaderPages } from './reader';
 
 export interface Metric {
   readonly name: string;
@@ -85,6 +86,7 @@ ${panels.map((p, i) => `<perspective-lab panel="${p}" group="g"${i === 0 ? ' pre
   mkdirSync('dist/bench', { recursive: true });
   writeFileSync('dist/bench/one-panel.html', page('One embedded panel', ['rotation']));
   writeFileSync('dist/bench/embed-airy.html', page('One embedded airy panel', ['airy']));
+  writeReaderPages('dist/bench');
   writeFileSync('dist/bench/panels-1.html', page('1 panel', ['rotation']));
   writeFileSync(
     'dist/bench/panels-20.html',
@@ -636,6 +638,7 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
       ['drag', () => dragLatency(browser, base)],
       ['picture', () => pictureBench(browser, base)],
       ['panels', () => panelsOnePage(browser, base, cdp)],
+      ['reader', () => readerRows(browser, base)],
     ];
     for (const [name, measure] of steps) {
       if (!want(name)) continue;

@@ -7,6 +7,8 @@ import type { PanelName } from '../state';
 import { PANEL_NAMES } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
+import { placeholderContent, reserveHeight } from './placeholder';
+import { whenSettled } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -62,6 +64,12 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
 /** The lab's parts: every panel, in PANEL_NAMES' order (§3, §2 and §2 turned round, §4). */
 const LAB_PARTS = PANEL_NAMES.filter((n): n is Exclude<PanelName, 'lab'> => n !== 'lab');
 
+/**
+ * The longest a mounted panel waits behind its placeholder for its first typesetting to finish
+ * (a tab in the background draws no frames, so what waits for a frame never finishes there).
+ */
+const REVEAL_AFTER_MS = 4000;
+
 /** How far below the screen a part of the lab starts loading. */
 const LAB_MARGIN = '600px 0px';
 
@@ -83,11 +91,12 @@ function part(
   const slot = h(
     'form',
     { class: 'part', 'data-part': name, 'aria-busy': 'true', novalidate: '' },
-    h('p', { class: 'placeholder' }, 'Loading…'),
+    placeholderContent(name),
   );
   // Enter in a field submits a form that has one text field or a submit button: never here.
   slot.addEventListener('submit', (e) => e.preventDefault());
   context.container.append(slot);
+  const reserved = reserveHeight(slot, name);
   let panel: Panel | null = null;
   let destroyed = false;
   let started: Promise<void> | null = null;
@@ -97,13 +106,24 @@ function part(
     (started ??= LOADERS[name]()
       .then((factory) => {
         if (destroyed) return;
-        slot.textContent = '';
+        // The panel mounts behind its placeholder and shows itself whole once its first
+        // typesetting (done in slices) is over: nothing inside it moves on the reader's screen.
+        const cover = slot.firstElementChild;
+        slot.classList.add('settling');
         panel = visibleOnly(factory)({ ...context, container: slot });
         nameParts(slot);
-        slot.removeAttribute('aria-busy');
         panel.update();
+        return whenSettled(REVEAL_AFTER_MS).then(() => {
+          if (destroyed) return;
+          cover?.remove();
+          slot.classList.remove('settling');
+          slot.removeAttribute('aria-busy');
+          reserved.release();
+        });
       })
       .catch((e: unknown) => {
+        reserved.release();
+        slot.classList.remove('settling');
         slot.removeAttribute('aria-busy');
         slot.textContent = '';
         slot.append(
@@ -123,6 +143,7 @@ function part(
     update: () => panel?.update(),
     destroy() {
       destroyed = true;
+      reserved.release();
       panel?.destroy();
       slot.remove();
     },

@@ -15,6 +15,9 @@ export const counters = {
   software: false,
   /** What the last draw sent to WebGL (a benchmark baseline of the same triangle count). */
   lastDraw: { triangles: 0, calls: 0 },
-  /** Readouts typeset in full, and patched in place (numbers, signs), since the page opened. */
-  typeset: { full: 0, patched: 0 },
+  /**
+   * Readouts typeset in full, and patched in place (numbers, signs), since the page opened; of
+   * the full ones, how many were first typesettings run in slices that yield (settle.ts).
+   */
+  typeset: { full: 0, patched: 0, sliced: 0 },
 };

@@ -8,6 +8,7 @@ import type { Slots } from './katexSlots';
 import { findSlots, patchSlots, render, writeSlotsMathml } from './katexSlots';
 import { markScroller, overflows } from './mathScroll';
 import { noteChange, pace } from './pace';
+import { beginWork, runInSlices } from './settle';
 
 /**
  * A formula, or the same formula in forms from the widest to the narrowest (a product of
@@ -165,21 +166,33 @@ const MATH_INTERVAL_MS = 100;
 /** Time per animation frame spent on typesetting readouts that are waiting. */
 const FRAME_BUDGET_MS = 4;
 
-/** Chooses again when a box's width changes (a column narrowed, a phone turned). */
+/**
+ * Chooses again when a box's width changes (a column narrowed, a phone turned). Every width is
+ * read before anything is written, so the browser lays the page out once, not once a formula.
+ */
 const resizes =
   typeof ResizeObserver === 'undefined'
     ? null
     : new ResizeObserver((entries) => {
-        for (const entry of entries) {
+        const read = entries.map((entry) => {
           const element = entry.target as HTMLElement;
           const last = typeset.get(element);
+          const single = !!last && last.forms.length < 2 && element.isConnected;
+          return {
+            element,
+            last,
+            width: element.clientWidth,
+            over: single && overflows(element),
+          };
+        });
+        for (const { element, last, width, over } of read) {
           if (!last || !element.isConnected) continue;
           if (last.forms.length < 2) {
             // One form (typeset perhaps before it was on the page): only whether it scrolls.
-            markScroller(element, element.clientWidth > 0 && overflows(element));
+            markScroller(element, width > 0 && over);
             continue;
           }
-          if (Math.abs(element.clientWidth - last.width) < 1) continue;
+          if (Math.abs(width - last.width) < 1) continue;
           const now = latest(element, last);
           typesetNow(element, now.forms, now.display, 0);
         }
@@ -241,11 +254,14 @@ function watchFonts(): void {
 }
 
 /**
- * Typesets the first of `forms`, from `from` on, that fits the element's width (measured after
- * each); marks the element as a keyboard scroller when even the last does not fit. `live`: the
- * value keeps changing (a drag), so a change of numbers alone is patched in place, and anything
- * else keeps the form shown and is measured after the frame, when reading its width makes the
- * browser lay out nothing more; a form that no longer fits gives way to the next one then.
+ * Typesets `forms[from]` (or, while values change, patches its numbers in place) and chooses
+ * the form by width after the frame (`measureAfterFrame`): the first of `forms`, from `from` on,
+ * that fits the element's width; the element is marked as a keyboard scroller when even the
+ * last does not fit. Reading a width right after typesetting would make the browser lay out the
+ * whole page, once per formula: hundreds of times while a page of panels loads. `sync` chooses
+ * at once instead (for printing, and tests that read the result). `live`: the value keeps
+ * changing (a drag), so a change of numbers alone is patched in place, and a form that had to be
+ * narrowed is widened again once still.
  */
 function typesetNow(
   element: HTMLElement,
@@ -253,6 +269,7 @@ function typesetNow(
   display: boolean,
   from: number,
   live = false,
+  sync = false,
 ): void {
   delete element.dataset.pending;
   const last = typeset.get(element);
@@ -271,10 +288,10 @@ function typesetNow(
     element.isConnected;
   if (same && patchNumbers(element, last, forms)) return;
   let form = Math.min(from, forms.length - 1);
-  if (same) {
+  if (!sync) {
     render(element, forms[form]!, display);
-    remember(element, forms, display, form, last.width);
-    measureAfterFrame(element);
+    remember(element, forms, display, form, last?.width ?? 0);
+    if (element.isConnected) measureAfterFrame(element, live);
     return;
   }
   for (;;) {
@@ -317,42 +334,83 @@ function remember(
   }
 }
 
-/** Formulas to measure once the frame is drawn, and whether that is arranged. */
-const unmeasured = new Set<HTMLElement>();
-let measuring = false;
+/**
+ * Formulas to measure once the frame is drawn (each with whether its value keeps changing), and
+ * the work that marks it (settle.ts) while that is arranged.
+ */
+const unmeasured = new Map<HTMLElement, boolean>();
+let measuring: (() => void) | null = null;
 
 /**
  * Measures `element` just after the next frame is drawn (a task queued from an animation
  * frame runs after that frame's layout and paint), so that reading its width lays out nothing.
  */
-function measureAfterFrame(element: HTMLElement): void {
-  unmeasured.add(element);
+function measureAfterFrame(element: HTMLElement, live = true): void {
+  unmeasured.set(element, (unmeasured.get(element) ?? false) || live);
   if (measuring) return;
-  measuring = true;
+  measuring = beginWork();
   requestAnimationFrame(() => setTimeout(measureWaiting, 0));
 }
 
-/** Reads every waiting formula's width first, then acts on what it read. */
+/**
+ * Reads every waiting formula's width first, then acts on what it read: a form that does not
+ * fit gives way to the next one (measured after the next frame in turn); a formula whose value
+ * keeps changing tries its widest form again once still.
+ */
 function measureWaiting(): void {
-  measuring = false;
+  const done = measuring;
+  measuring = null;
   const read = [...unmeasured]
-    .filter((element) => element.isConnected)
-    .map((element) => ({
+    .filter(([element]) => element.isConnected)
+    .map(([element, live]) => ({
       element,
+      live,
       width: element.clientWidth,
       scroll: element.scrollWidth,
     }));
   unmeasured.clear();
-  for (const { element, width, scroll } of read) {
+  for (const { element, live, width, scroll } of read) {
     const last = typeset.get(element);
     if (!last || width === 0) continue;
+    last.width = width;
     const over = scroll > width + 1;
     if (over && last.form < last.forms.length - 1) {
       typesetNow(element, last.forms, last.display, last.form + 1);
-      narrowed.add(element);
-      armStill();
+      if (live) {
+        narrowed.add(element);
+        armStill();
+      }
     } else markScroller(element, over);
   }
+  done?.();
+}
+
+/**
+ * Formulas never typeset yet, with their latest value: a page of panels asks for hundreds at
+ * once as it loads. They are typeset in slices that yield to the browser (settle.ts), so that
+ * the reader's scroll and clicks are answered between them; each chooses its form after a frame.
+ */
+const arrivals = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
+let arriving = false;
+
+function arrive(element: HTMLElement, forms: readonly string[], display: boolean): void {
+  arrivals.set(element, { forms, display });
+  if (element.dataset.pending === undefined) element.dataset.pending = '';
+  if (arriving) return;
+  arriving = true;
+  void runInSlices(() => {
+    const next = arrivals.entries().next();
+    if (next.done) {
+      arriving = false;
+      return false;
+    }
+    const [element, job] = next.value;
+    arrivals.delete(element);
+    if (element.isConnected) typesetNow(element, job.forms, job.display, 0);
+    else delete element.dataset.pending;
+    counters.typeset.sliced++;
+    return true;
+  });
 }
 
 /** Typesets waiting readouts, oldest first, within a budget per frame (at least one). */
@@ -398,6 +456,10 @@ export function renderMath(
     if (pending.delete(element) || hidden.delete(element)) delete element.dataset.pending;
     return;
   }
+  if (!last) {
+    arrive(element, forms, display);
+    return;
+  }
   noteChange();
   if (last && near.get(element) === false && element.isConnected) {
     pending.delete(element);
@@ -410,7 +472,7 @@ export function renderMath(
   // While a value changes, keep the form chosen last (a narrower one only if it must).
   const from = last && last.forms.length === forms.length ? last.form : 0;
   const now = performance.now();
-  if (!last || pace.wait(last.at, now, MATH_INTERVAL_MS) === 0) {
+  if (pace.wait(last.at, now, MATH_INTERVAL_MS) === 0) {
     pace.wrote(now);
     pending.delete(element);
     typesetNow(element, forms, display, from, true);
@@ -423,10 +485,11 @@ export function renderMath(
 
 /** Typesets every waiting readout now (for printing, and for tests that read them). */
 export function flushMath(): void {
-  for (const [element, job] of [...pending]) {
+  for (const [element, job] of [...arrivals, ...pending]) {
+    arrivals.delete(element);
     pending.delete(element);
     if (element.isConnected)
-      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
+      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, false, true);
   }
   typesetHidden();
   writeMathml();

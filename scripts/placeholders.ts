@@ -1,0 +1,188 @@
+/**
+ * `npm run placeholders`: measures every panel kind of the built embed (dist/perspective-lab.js)
+ * in headless Chromium at container widths from `FIRST` to `LAST` px, every `STEP` px, and writes
+ * src/panels/placeholderTable.ts: the height each panel will have at each width and its
+ * headings, so that a panel still loading holds its final size and its outline (the page never
+ * moves when its code arrives; find-in-page and a screen reader's heading list find its parts).
+ *
+ * Run it after a change to a panel's layout (tests/e2e/placeholders.test.ts fails until then).
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import type { Page } from 'playwright-core';
+import { launch } from './chromium';
+import { startPreview } from './preview';
+import {
+  FIRST_WIDTH as FIRST,
+  LAST_WIDTH as LAST,
+  WIDTH_STEP as STEP,
+  measuredWidths as widths,
+} from '../src/panels/placeholder';
+
+const KINDS = [
+  'rotation',
+  'gimbal',
+  'compose',
+  'q8',
+  'scene',
+  'picture',
+  'camera',
+  'airy',
+] as const;
+
+/** A change of height between two neighbouring widths that is looked for to the pixel. */
+const JUMP_PX = 24;
+
+/** How many panels one page holds at once (a batch of widths). */
+const BATCH = 12;
+
+/** The page the panels are measured in: each in a box of its width, one above the other. */
+const PAGE = `<!doctype html>
+<html lang="en">
+<head><meta charset="utf-8"><title>Panel sizes</title>
+<style>body { margin: 0; font: 16px system-ui, sans-serif; } .box { margin: 0 0 40px; }</style>
+<script type="module" src="../perspective-lab.js"></script></head>
+<body></body>
+</html>
+`;
+
+async function measure(
+  page: Page,
+  kind: string,
+  batch: readonly number[],
+): Promise<{ heights: number[]; headings: string[]; title: string }> {
+  return page.evaluate(
+    async ([panel, ws]) => {
+      document.body.textContent = '';
+      const els = ws.map((w) => {
+        const box = document.createElement('div');
+        box.className = 'box';
+        // The part is the element's width less its 1 px border.
+        box.style.width = `${w + 2}px`;
+        const el = document.createElement('perspective-lab');
+        el.setAttribute('panel', panel);
+        box.append(el);
+        document.body.append(box);
+        return el as unknown as HTMLElement & { whenLoaded(): Promise<void> };
+      });
+      await Promise.all(els.map((el) => el.whenLoaded()));
+      await document.fonts.ready;
+      const frames = (n: number): Promise<void> =>
+        new Promise((r) => {
+          const step = (k: number): void => {
+            if (k === 0) r();
+            else requestAnimationFrame(() => step(k - 1));
+          };
+          step(n);
+        });
+      // Every part that lays itself out after a frame (forms chosen by width, letters placed).
+      await frames(4);
+      await new Promise((r) => setTimeout(r, 600));
+      await frames(2);
+      const root = els[0]!.shadowRoot!;
+      const text = (e: Element): string => (e.textContent ?? '').replace(/\s+/g, ' ').trim();
+      const parts = els.map((el) => el.shadowRoot!.querySelector('.part')!.getBoundingClientRect());
+      const off = parts.findIndex((r, k) => Math.abs(r.width - ws[k]!) > 0.5);
+      if (off >= 0)
+        throw new Error(`a part is ${parts[off]!.width} px wide in a ${ws[off]} px box`);
+      return {
+        heights: parts.map((r) => Math.round(r.height)),
+        title: text(root.querySelector('h2')!),
+        headings: [...root.querySelectorAll('h3')].map(text),
+      };
+    },
+    [kind, batch] as const,
+  );
+}
+
+export async function main(): Promise<void> {
+  if (!process.env.PLACEHOLDERS_SKIP_BUILD) {
+    const r = spawnSync('npm', ['run', 'build', '--silent'], { stdio: 'inherit' });
+    if (r.status !== 0) throw new Error('npm run build failed');
+  }
+  mkdirSync('dist/bench', { recursive: true });
+  writeFileSync('dist/bench/sizes.html', PAGE);
+  const { base, stop } = await startPreview();
+  const browser = await launch();
+  const table: Record<
+    string,
+    { widths: number[]; heights: number[]; title: string; headings: string[] }
+  > = {};
+  try {
+    const context = await browser.newContext({
+      viewport: { width: LAST + 40, height: 900 },
+      deviceScaleFactor: 1,
+    });
+    const page = await context.newPage();
+    page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
+    await page.goto(`${base}bench/sizes.html`);
+    const all = widths();
+    const heightsAt = async (kind: string, ws: readonly number[]): Promise<number[]> => {
+      const out: number[] = [];
+      for (let i = 0; i < ws.length; i += BATCH) {
+        const got = await measure(page, kind, ws.slice(i, i + BATCH));
+        out.push(...got.heights);
+      }
+      return out;
+    };
+    for (const kind of KINDS) {
+      const outline = await measure(page, kind, [all[0]!]);
+      const points = new Map<number, number>();
+      (await heightsAt(kind, all)).forEach((h, k) => points.set(all[k]!, h));
+      // Where the height jumps between two widths (a grid takes another column, a container
+      // query switches), find the jump to the pixel, so that no width between is misjudged.
+      for (let round = 0; round < 4; round++) {
+        const sorted = [...points].sort((a, b) => a[0] - b[0]);
+        const mids: number[] = [];
+        for (let k = 0; k + 1 < sorted.length; k++) {
+          const [w0, h0] = sorted[k]!;
+          const [w1, h1] = sorted[k + 1]!;
+          if (w1 - w0 > 1 && Math.abs(h1 - h0) > JUMP_PX) mids.push(Math.round((w0 + w1) / 2));
+        }
+        if (!mids.length) break;
+        (await heightsAt(kind, mids)).forEach((h, k) => points.set(mids[k]!, h));
+      }
+      const sorted = [...points].sort((a, b) => a[0] - b[0]);
+      table[kind] = {
+        widths: sorted.map((p) => p[0]),
+        heights: sorted.map((p) => p[1]),
+        title: outline.title,
+        headings: outline.headings,
+      };
+      console.log(
+        `${kind}: ${sorted.length} widths, ${Math.min(...points.values())}–${Math.max(...points.values())} px`,
+      );
+    }
+  } finally {
+    await browser.close();
+    stop();
+  }
+  const body = KINDS.map((k) => {
+    const t = table[k]!;
+    return `  ${k}: {\n    title: ${JSON.stringify(t.title)},\n    headings: ${JSON.stringify(t.headings)},\n    widths: [${t.widths.join(', ')}],
+    heights: [${t.heights.join(', ')}],\n  },`;
+  }).join('\n');
+  writeFileSync(
+    'src/panels/placeholderTable.ts',
+    `/**
+ * Generated by \`npm run placeholders\` (scripts/placeholders.ts) from the built panels: do not
+ * edit by hand. Each panel kind's title, its section headings, and its height in px at each
+ * part width measured (${FIRST} to ${LAST} px every ${STEP}, and to the pixel where the height
+ * jumps), in its first state with the default styling.
+ */
+import type { PanelOutline } from './placeholder';
+
+export const PLACEHOLDERS: Readonly<Record<string, PanelOutline>> = {
+${body}
+};
+`,
+  );
+  spawnSync(
+    'node_modules/.bin/prettier',
+    ['--write', '--log-level', 'warn', 'src/panels/placeholderTable.ts'],
+    {
+      stdio: 'inherit',
+    },
+  );
+  console.log('wrote src/panels/placeholderTable.ts');
+}

@@ -1,0 +1,93 @@
+/**
+ * A part still loading: it already holds the height its panel will have at its width and the
+ * panel's outline (title and section headings), so that nothing on the page moves when the
+ * panel's code arrives, and find-in-page, a screen reader's list of headings and a link to a
+ * part all find it before it has loaded. The heights and outlines are measured from the built
+ * panels by `npm run placeholders` (placeholderTable.ts); a browser test checks them.
+ */
+import { h } from './panel';
+import { PLACEHOLDERS } from './placeholderTable';
+
+/** The container widths measured, in px (the part's own width, inside the element's border). */
+export const FIRST_WIDTH = 240;
+export const LAST_WIDTH = 1400;
+export const WIDTH_STEP = 10;
+
+export function measuredWidths(): number[] {
+  const out: number[] = [];
+  for (let w = FIRST_WIDTH; w <= LAST_WIDTH; w += WIDTH_STEP) out.push(w);
+  return out;
+}
+
+/** What the table holds of one panel kind. */
+export interface PanelOutline {
+  readonly title: string;
+  readonly headings: readonly string[];
+  /** The part widths measured, ascending: `measuredWidths()` and more where the height jumps. */
+  readonly widths: readonly number[];
+  /** The part's height at each of `widths`. */
+  readonly heights: readonly number[];
+}
+
+/**
+ * The height a part of `kind` will have at `width` px, interpolated between the widths
+ * measured (held at the ends beyond them); null for a kind the table does not know.
+ */
+export function expectedHeight(kind: string, width: number): number | null {
+  const outline = PLACEHOLDERS[kind];
+  if (!outline?.heights.length || !(width > 0)) return null;
+  const { widths, heights } = outline;
+  if (width <= widths[0]!) return heights[0]!;
+  const i = widths.findIndex((w) => w >= width);
+  if (i < 0) return heights[heights.length - 1]!;
+  const w0 = widths[i - 1]!;
+  const f = (width - w0) / (widths[i]! - w0);
+  return Math.round(heights[i - 1]! * (1 - f) + heights[i]! * f);
+}
+
+/**
+ * The placeholder's content: the panel's title and headings as real headings (muted, in the
+ * panel's own type), and a line saying it is loading.
+ */
+export function placeholderContent(kind: string): HTMLElement {
+  const outline = PLACEHOLDERS[kind];
+  const box = h('div', { class: 'placeholder' });
+  if (outline) {
+    box.append(
+      h('header', { class: 'panel-head' }, h('h2', {}, outline.title)),
+      h('p', { class: 'loading-line' }, 'Loading…'),
+      h(
+        'ul',
+        { class: 'outline', 'aria-label': 'In this part' },
+        ...outline.headings.map((t) => h('li', {}, h('h3', {}, t))),
+      ),
+    );
+  } else box.append('Loading…');
+  return box;
+}
+
+/**
+ * Holds `slot` (on the page) at the height its panel will have, following its width (a column
+ * narrowed, a phone turned) until `release` is called. The first height is set at once, from
+ * the width the slot has now: a ResizeObserver's first report comes after the frame's layout,
+ * and a frame painted before it would show the slot short, then grown.
+ */
+export function reserveHeight(slot: HTMLElement, kind: string): { release(): void } {
+  const apply = (width: number): void => {
+    const height = expectedHeight(kind, width);
+    if (height !== null) slot.style.minHeight = `${height}px`;
+  };
+  if (slot.isConnected) apply(slot.getBoundingClientRect().width);
+  if (typeof ResizeObserver === 'undefined') return { release() {} };
+  const observer = new ResizeObserver((entries) => {
+    const entry = entries[entries.length - 1];
+    if (entry) apply(entry.contentRect.width);
+  });
+  observer.observe(slot);
+  return {
+    release() {
+      observer.disconnect();
+      slot.style.removeProperty('min-height');
+    },
+  };
+}
