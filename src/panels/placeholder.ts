@@ -66,27 +66,46 @@ export function placeholderContent(kind: string): HTMLElement {
   return box;
 }
 
+/** Slots waiting for their first height, set together in a microtask (one layout for all). */
+const unreserved = new Map<HTMLElement, (width: number) => void>();
+
+function reserveWaiting(): void {
+  const read = [...unreserved].map(([slot, apply]) => ({
+    apply,
+    width: slot.isConnected ? slot.getBoundingClientRect().width : 0,
+  }));
+  unreserved.clear();
+  for (const { apply, width } of read) if (width > 0) apply(width);
+}
+
 /**
- * Holds `slot` (on the page) at the height its panel will have, following its width (a column
- * narrowed, a phone turned) until `release` is called. The first height is set at once, from
- * the width the slot has now: a ResizeObserver's first report comes after the frame's layout,
- * and a frame painted before it would show the slot short, then grown.
+ * Holds `slot` at the height its panel will have, following its width (a column narrowed, a
+ * phone turned) until `release` is called. The first height is set before the next frame, from
+ * the width the slot has then (the widths of every slot made in the same task read together):
+ * a ResizeObserver's first report comes after a frame's layout, and a frame painted before it
+ * would show the slot short, then grown.
  */
 export function reserveHeight(slot: HTMLElement, kind: string): { release(): void } {
+  let released = false;
   const apply = (width: number): void => {
-    const height = expectedHeight(kind, width);
+    const height = released ? null : expectedHeight(kind, width);
     if (height !== null) slot.style.minHeight = `${height}px`;
   };
-  if (slot.isConnected) apply(slot.getBoundingClientRect().width);
-  if (typeof ResizeObserver === 'undefined') return { release() {} };
-  const observer = new ResizeObserver((entries) => {
-    const entry = entries[entries.length - 1];
-    if (entry) apply(entry.contentRect.width);
-  });
-  observer.observe(slot);
+  if (!unreserved.size) queueMicrotask(reserveWaiting);
+  unreserved.set(slot, apply);
+  const observer =
+    typeof ResizeObserver === 'undefined'
+      ? null
+      : new ResizeObserver((entries) => {
+          const entry = entries[entries.length - 1];
+          if (entry) apply(entry.contentRect.width);
+        });
+  observer?.observe(slot);
   return {
     release() {
-      observer.disconnect();
+      released = true;
+      unreserved.delete(slot);
+      observer?.disconnect();
       slot.style.removeProperty('min-height');
     },
   };

@@ -229,22 +229,22 @@ function refitAll(): void {
       continue;
     }
     const now = latest(element, last);
-    typesetNow(element, now.forms, now.display, 0);
+    // Again in slices, each choosing its form after the frame: a page of panels holds hundreds.
+    arrive(element, now.forms, now.display);
   }
 }
 /**
  * Every formula chooses its form again, and whether it scrolls: for a change of type size that
- * no box's width shows (presentation mode, say).
+ * no box's width shows (presentation mode, say). Every width is read before anything is written.
  */
 export function refitMath(): void {
   refitAll();
-  for (const element of [...singles]) {
-    if (!element.isConnected) {
-      singles.delete(element);
-      continue;
-    }
-    markScroller(element, element.clientWidth > 0 && overflows(element));
-  }
+  for (const element of [...singles]) if (!element.isConnected) singles.delete(element);
+  const read = [...singles].map((element) => ({
+    element,
+    over: element.clientWidth > 0 && overflows(element),
+  }));
+  for (const { element, over } of read) markScroller(element, over);
 }
 
 function watchFonts(): void {
@@ -254,14 +254,14 @@ function watchFonts(): void {
 }
 
 /**
- * Typesets `forms[from]` (or, while values change, patches its numbers in place) and chooses
- * the form by width after the frame (`measureAfterFrame`): the first of `forms`, from `from` on,
- * that fits the element's width; the element is marked as a keyboard scroller when even the
- * last does not fit. Reading a width right after typesetting would make the browser lay out the
- * whole page, once per formula: hundreds of times while a page of panels loads. `sync` chooses
- * at once instead (for printing, and tests that read the result). `live`: the value keeps
- * changing (a drag), so a change of numbers alone is patched in place, and a form that had to be
- * narrowed is widened again once still.
+ * Typesets the first of `forms`, from `from` on, that fits the element's width (measured after
+ * each); marks the element as a keyboard scroller when even the last does not fit. `live`: the
+ * value keeps changing (a drag), so a change of numbers alone is patched in place, and anything
+ * else keeps the form shown and is measured after the frame, when reading its width makes the
+ * browser lay out nothing more; a form that no longer fits gives way to the next one then.
+ * `later`: typeset `forms[from]` and choose after the frame, as for a drag (a formula's first
+ * typesetting: reading a width right after it would make the browser lay out the whole page
+ * once per formula, hundreds of times while a page of panels loads).
  */
 function typesetNow(
   element: HTMLElement,
@@ -269,7 +269,7 @@ function typesetNow(
   display: boolean,
   from: number,
   live = false,
-  sync = false,
+  later = false,
 ): void {
   delete element.dataset.pending;
   const last = typeset.get(element);
@@ -288,7 +288,7 @@ function typesetNow(
     element.isConnected;
   if (same && patchNumbers(element, last, forms)) return;
   let form = Math.min(from, forms.length - 1);
-  if (!sync) {
+  if (same || later) {
     render(element, forms[form]!, display);
     remember(element, forms, display, form, last?.width ?? 0);
     if (element.isConnected) measureAfterFrame(element, live);
@@ -406,8 +406,8 @@ function arrive(element: HTMLElement, forms: readonly string[], display: boolean
     }
     const [element, job] = next.value;
     arrivals.delete(element);
-    if (element.isConnected) typesetNow(element, job.forms, job.display, 0);
-    else delete element.dataset.pending;
+    // Typeset on or off the page: a panel may build a formula before it puts it in place.
+    typesetNow(element, job.forms, job.display, 0, false, true);
     counters.typeset.sliced++;
     return true;
   });
@@ -456,7 +456,8 @@ export function renderMath(
     if (pending.delete(element) || hidden.delete(element)) delete element.dataset.pending;
     return;
   }
-  if (!last) {
+  if (!last || arrivals.has(element)) {
+    // Never typeset yet, or waiting to choose its form again: the newest value, in its turn.
     arrive(element, forms, display);
     return;
   }
@@ -489,7 +490,7 @@ export function flushMath(): void {
     arrivals.delete(element);
     pending.delete(element);
     if (element.isConnected)
-      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0, false, true);
+      typesetNow(element, job.forms, job.display, typeset.get(element)?.form ?? 0);
   }
   typesetHidden();
   writeMathml();

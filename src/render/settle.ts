@@ -58,14 +58,20 @@ interface Scheduler {
 }
 
 /**
- * Lets the browser run what is waiting (input first, then a frame if one is due) before the
- * work goes on: `scheduler.yield()` where the browser has it, else a new task.
+ * Lets the browser run what is waiting before the work goes on: input first (`scheduler.yield()`
+ * where the browser has it, else a new task). `scheduler.yield` puts the work back ahead of the
+ * browser's frame, so after `FRAME_AFTER_MS` of work the next slice waits for a frame to be drawn.
  */
-export function yieldToBrowser(): Promise<void> {
+export function yieldToBrowser(workedMs = 0): Promise<void> {
+  if (workedMs >= FRAME_AFTER_MS && typeof requestAnimationFrame === 'function')
+    return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
   const scheduler = (globalThis as { scheduler?: Scheduler }).scheduler;
   if (scheduler?.yield) return scheduler.yield();
   return new Promise((resolve) => setTimeout(resolve, 0));
 }
+
+/** How much work in slices goes on before the browser is let draw a frame, ms. */
+export const FRAME_AFTER_MS = 40;
 
 /**
  * Runs `step` until it returns false, in slices of about `SLICE_MS` each (at least one step a
@@ -76,12 +82,15 @@ export function runInSlices(step: () => boolean, budgetMs = SLICE_MS): Promise<v
   const done = beginWork();
   const slice = async (): Promise<void> => {
     try {
+      let since = performance.now();
       for (;;) {
         const start = performance.now();
         let more = step();
         while (more && performance.now() - start < budgetMs) more = step();
         if (!more) return;
-        await yieldToBrowser();
+        const worked = performance.now() - since;
+        await yieldToBrowser(worked);
+        if (worked >= FRAME_AFTER_MS) since = performance.now();
       }
     } finally {
       done();

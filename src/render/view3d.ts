@@ -45,6 +45,14 @@ const FINE_DELAY_MS = 200;
 /** How long a view is still before what it shows is written out in words. */
 const DESCRIBE_DELAY_MS = 250;
 
+/**
+ * The frame (its animation-frame time) in which a view last made a heavy draw: its first one,
+ * which sizes its canvas, or a fine one at twice the resolution. One such draw a frame on the
+ * whole page: a page of panels coming on screen together would otherwise make them all in one
+ * long frame, and the reader's scroll would wait for it.
+ */
+let heavyFrame = -1;
+
 const PAUSED =
   'The 3-D view paused: the graphics context was lost. It resumes when the browser restores it.';
 
@@ -94,6 +102,9 @@ export class View3D {
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
   #lastDraw = 0;
+  /** The renderer whose programs for this scene are compiled (asynchronously, where it can). */
+  #compiledFor: unknown = null;
+  #compiling = false;
   #said: string | (() => string) = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
@@ -214,10 +225,45 @@ export class View3D {
   requestDraw(): void {
     this.#dirty = true;
     if (!this.#visible || this.#frame) return;
-    this.#frame = requestAnimationFrame(() => {
+    this.#frame = requestAnimationFrame((time) => {
       this.#frame = 0;
-      this.drawNow();
+      this.drawNow(time);
     });
+  }
+
+  /**
+   * Whether a heavy draw (the first, or a fine one) must wait for the next frame, another view
+   * having made one in this frame (`frameTime`: the animation frame's time; a draw outside a
+   * frame never waits).
+   */
+  #waitForHeavy(heavy: boolean, frameTime: number | undefined): boolean {
+    if (!heavy || frameTime === undefined) return false;
+    if (heavyFrame === frameTime) {
+      this.#dirty = true;
+      requestAnimationFrame(() => this.requestDraw());
+      return true;
+    }
+    heavyFrame = frameTime;
+    return false;
+  }
+
+  /**
+   * Compiles the scene's programs for `renderer` before its first draw, without waiting for
+   * them where the context can compile in parallel (KHR_parallel_shader_compile): a view joining
+   * the page then never stalls it. Returns whether they are ready now.
+   */
+  #compiled(renderer: { compileAsync(s: Scene, c: PerspectiveCamera): Promise<unknown> }): boolean {
+    if (this.#compiledFor === renderer) return true;
+    if (this.#compiling) return false;
+    this.#compiling = true;
+    this.beforeDraw?.();
+    const done = (): void => {
+      this.#compiling = false;
+      this.#compiledFor = renderer;
+      this.requestDraw();
+    };
+    renderer.compileAsync(this.scene, this.camera).then(done, done);
+    return false;
   }
 
   /**
@@ -237,8 +283,8 @@ export class View3D {
     }, ms);
   }
 
-  /** Draws immediately. */
-  drawNow(): void {
+  /** Draws immediately (`frameTime`: the animation frame it draws in, when it does). */
+  drawNow(frameTime?: number): void {
     if (!this.#visible) return;
     if (!this.#sized) {
       // Before the resize observer's first report (read once, not in every frame).
@@ -260,6 +306,11 @@ export class View3D {
     }
     if (own) {
       this.#hadGl = true;
+      if (!this.#compiled(own.renderer)) {
+        this.#dirty = true;
+        return;
+      }
+      if (this.#waitForHeavy(this.draws === 0 || this.#fineNext, frameTime)) return;
       // Without multisampling (a software rasteriser), a view that has been still for a moment
       // is drawn once more at twice the resolution, which the browser scales down: smooth
       // edges at rest, at no cost to the frames of a drag.
@@ -286,6 +337,7 @@ export class View3D {
       if (this.#message.textContent) this.#message.textContent = '';
       return;
     }
+    if (this.#waitForHeavy(this.draws === 0, frameTime)) return;
     const shared = this.#ensureRenderer();
     if (!shared) return;
     this.beforeDraw?.();

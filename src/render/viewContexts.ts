@@ -165,6 +165,9 @@ export function contextFor(client: ContextClient, canvas: HTMLCanvasElement): Ow
   canvas.addEventListener('webglcontextrestored', () => {
     if (entry.status === 'restoring') {
       try {
+        // Lost again before this event came (the browser's own cap on contexts): a renderer
+        // made on it would fail, after saying so in the console. It waits, as if taken back.
+        if (canvas.getContext('webgl2')?.isContextLost()) throw new RangeError('lost again');
         makeRenderer(entry);
         entry.status = 'live';
       } catch {

@@ -25,6 +25,10 @@ export async function article(
     path?: string;
     /** Wait for every panel to load and settle (default true). */
     settle?: boolean;
+    /** The loader's script tag with `blocking="render"`, as docs/embed-api.md advises. */
+    renderBlocking?: boolean;
+    /** Before the page loads (an observer's init script, a throttled network). */
+    before?: (page: Page) => Promise<unknown>;
   },
 ): Promise<Article> {
   const context = await browser.newContext({
@@ -51,10 +55,11 @@ export async function article(
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>An article</title>
 ${options.head ?? ''}
-<script type="module" src="${'../'.repeat(depth)}perspective-lab.js"></script>
+<script type="module"${options.renderBlocking ? ' blocking="render"' : ''} src="${'../'.repeat(depth)}perspective-lab.js"></script>
 </head><body>${options.body}</body></html>`,
     }),
   );
+  await options.before?.(page);
   await page.goto(url);
   if (options.settle ?? true) await settle(page);
   return { page, errors, requests, close: () => context.close() };

@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { openPage, useBrowser } from './browser';
+import { openPage, useBrowser, whenLoaded } from './browser';
 import { PRESET_NAMES } from '../../src/state';
 
 let browser: Browser;
@@ -97,6 +97,9 @@ describe('formulas', () => {
     const fresh = async (angles: string) => {
       const other = await context.newPage();
       await other.goto(page.url().replace(/angles=[^&]*/, `angles=${angles}`));
+      // Loaded, shown whole (its first typesetting done and measured), with KaTeX's fonts.
+      await whenLoaded(other);
+      await other.evaluate(() => document.fonts.ready.then(() => undefined));
       await other.waitForFunction(
         () =>
           !!document

@@ -64,6 +64,9 @@ export function createSolidViews(store: LabStore): SolidViews {
   let worldKey = '';
   let captured = '';
   let solidFrame = 0;
+  let airyFrame = 0;
+  /** Whether the pictures have been drawn once (their first draws are spread over frames). */
+  let firstDrawn = false;
   let leftSolid: SolidRenderer | null = null;
   let rightSolid: SolidRenderer | null = null;
   let capturedStereo = '';
@@ -81,6 +84,7 @@ export function createSolidViews(store: LabStore): SolidViews {
   const drawSolid = (): void => {
     if (!solid) return;
     cancelAnimationFrame(solidFrame);
+    cancelAnimationFrame(airyFrame);
     solidFrame = requestAnimationFrame(() => {
       const s = st();
       const key = `${s.scene}/${s.wheel.join(',')}/${s.scene === 't' ? store.derived.quat.join(',') : ''}`;
@@ -97,8 +101,16 @@ export function createSolidViews(store: LabStore): SolidViews {
         captured = '';
       }
       const eyeKey = `${key}|${s.eye.join(',')}`;
-      if (eyeKey !== captured && solid.capture(worldScene, s.eye as [number, number, number]))
+      if (eyeKey !== captured && solid.capture(worldScene, s.eye as [number, number, number])) {
         captured = eyeKey;
+        // Six renders of the world into the cube map are a frame's work on a software
+        // rasteriser: the pictures are drawn from it in the next frame (a drag of the view
+        // captures nothing and draws in every frame).
+        if (!firstDrawn) {
+          drawSolid();
+          return;
+        }
+      }
       // Two eyes (§1): each eye's own cube map, captured where that eye is.
       const eyes = s.stereo === 'off' ? null : store.derived.stereo;
       if (eyes) {
@@ -114,13 +126,17 @@ export function createSolidViews(store: LabStore): SolidViews {
       }
       /** One view: as the one eye sees it, or the two eyes' pictures made into one. */
       const view = (canvas: HTMLCanvasElement, settings: SolidViewSettings): void => {
+        const box = boxes.get(canvas) ?? { width: canvas.clientWidth, height: canvas.clientHeight };
+        const dpr = Math.min(window.devicePixelRatio || 1, 2);
         if (!eyes || !leftSolid || !rightSolid || s.stereo === 'off') {
-          solid.draw(canvas, settings);
+          solid.draw(canvas, settings, {
+            width: Math.max(1, Math.round(box.width * dpr)),
+            height: Math.max(1, Math.round(box.height * dpr)),
+          });
           return;
         }
-        const dpr = Math.min(window.devicePixelRatio || 1, 2);
-        const width = Math.max(2, Math.round(canvas.clientWidth * dpr));
-        const height = Math.max(1, Math.round(canvas.clientHeight * dpr));
+        const width = Math.max(2, Math.round(box.width * dpr));
+        const height = Math.max(1, Math.round(box.height * dpr));
         const size = eyeSize(s.stereo, width, height);
         leftSolid.draw(leftCanvas, { ...settings, eye: eyes.left }, size);
         rightSolid.draw(rightCanvas, { ...settings, eye: eyes.right }, size);
@@ -136,6 +152,8 @@ export function createSolidViews(store: LabStore): SolidViews {
       const cBal = balanceCoefficient(beta);
       const linearFov = Math.min(s.fov, 170);
       const airyHalf = Math.min(s.fov / 2, 175) * DEG;
+      const first = !firstDrawn;
+      firstDrawn = true;
       timed('solid-linear', () =>
         view(solidCanvases[0]!, {
           airy: false,
@@ -146,16 +164,20 @@ export function createSolidViews(store: LabStore): SolidViews {
           eye: s.eye as [number, number, number],
         }),
       );
-      timed('solid-airy', () =>
-        view(solidCanvases[1]!, {
-          airy: true,
-          halfWidth: airyRadius(airyHalf, beta),
-          balanceCoefficient: cBal,
-          rMax: airyRadius(airyHalf, beta),
-          viewToWorld,
-          eye: s.eye as [number, number, number],
-        }),
-      );
+      // The first time, each picture in a frame of its own (each compiles its program).
+      const drawAiry = (): void =>
+        timed('solid-airy', () =>
+          view(solidCanvases[1]!, {
+            airy: true,
+            halfWidth: airyRadius(airyHalf, beta),
+            balanceCoefficient: cBal,
+            rMax: airyRadius(airyHalf, beta),
+            viewToWorld,
+            eye: s.eye as [number, number, number],
+          }),
+        );
+      if (first) airyFrame = requestAnimationFrame(drawAiry);
+      else drawAiry();
       solidCaptions[0]!.textContent =
         s.fov > 170
           ? `linear, ${linearFov}° — it cannot show ${textNumber(s.fov, 0)}°: at 180° the picture plane would be infinite`
@@ -168,7 +190,16 @@ export function createSolidViews(store: LabStore): SolidViews {
     });
   };
 
-  const resize = new ResizeObserver(() => drawSolid());
+  /**
+   * Each picture's box (CSS px), from the resize observer: read from the canvas in a frame whose
+   * picture and readouts have just changed, it would make the browser lay the page out early.
+   */
+  const boxes = new Map<Element, { width: number; height: number }>();
+  const resize = new ResizeObserver((entries) => {
+    for (const e of entries)
+      boxes.set(e.target, { width: e.contentRect.width, height: e.contentRect.height });
+    drawSolid();
+  });
   solidCanvases.forEach((c) => resize.observe(c));
   return {
     element: solidSection,
@@ -176,6 +207,7 @@ export function createSolidViews(store: LabStore): SolidViews {
     destroy() {
       stopRestore?.();
       cancelAnimationFrame(solidFrame);
+      cancelAnimationFrame(airyFrame);
       resize.disconnect();
       worldDisposer.dispose();
       solid?.dispose();

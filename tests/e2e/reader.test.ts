@@ -1,0 +1,261 @@
+/**
+ * The reader's page (issue 24): a panel that loads never moves the page, its typesetting yields
+ * to the browser, and the lab's parts that have not loaded yet are already there to find.
+ */
+import { describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { article } from './article';
+import { openPage, useBrowser } from './browser';
+import { SLOW_NETWORK } from '../../bench/reader';
+
+let browser: Browser;
+useBrowser((b) => (browser = b));
+
+const KINDS = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy'];
+
+/** Sums the page's layout shifts not caused by input, from before its first script. */
+async function observeShifts(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __cls: number; __shifts: string[] };
+    w.__cls = 0;
+    w.__shifts = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries() as (PerformanceEntry & {
+        value: number;
+        hadRecentInput: boolean;
+      })[]) {
+        if (e.hadRecentInput) continue;
+        w.__cls += e.value;
+        w.__shifts.push(`${Math.round(e.startTime)} ms: ${e.value.toFixed(4)}`);
+      }
+    }).observe({ type: 'layout-shift', buffered: true });
+  });
+}
+
+/** Reads the page to its end a screen at a time, as a reader does (programmatic: not input). */
+async function readToEnd(page: Page): Promise<void> {
+  for (let y = 0; ;) {
+    const { bottom, step } = await page.evaluate(() => ({
+      bottom: document.documentElement.scrollHeight - innerHeight,
+      step: Math.round(innerHeight * 0.8),
+    }));
+    if (y >= bottom) break;
+    y = Math.min(bottom, y + step);
+    await page.evaluate((top) => window.scrollTo(0, top), y);
+    // A reader's pause; what is measured is what the page does meanwhile, not a wait for it.
+    await page.waitForTimeout(300);
+  }
+  await page.evaluate(() =>
+    Promise.all(
+      [...document.querySelectorAll('perspective-lab')].map((el) =>
+        (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
+      ),
+    ),
+  );
+}
+
+describe('a panel that loads', () => {
+  it('holds, before its code arrives, the height it then has: every kind at three widths', async () => {
+    const widths = [358, 720, 1100];
+    const body = widths
+      .flatMap((w) =>
+        KINDS.map(
+          (k) =>
+            `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
+        ),
+      )
+      .join('\n');
+    let release!: () => void;
+    const held = new Promise<void>((r) => (release = r));
+    const a = await article(browser, {
+      body,
+      settle: false,
+      viewport: { width: 1200, height: 900 },
+      // Each panel's code waits until the placeholders have been measured.
+      before: async (page) => {
+        await page.route(/perspective-lab\/\w+Panel-[\w-]+\.js$/, async (route) => {
+          await held;
+          await route.continue();
+        });
+      },
+    });
+    try {
+      const { page } = a;
+      await page.waitForFunction(
+        (n) =>
+          [...document.querySelectorAll('perspective-lab')].filter((el) =>
+            el.shadowRoot?.querySelector('.part[aria-busy]'),
+          ).length === n,
+        widths.length * KINDS.length,
+      );
+      const heights = (): Promise<number[]> =>
+        page.evaluate(() =>
+          [...document.querySelectorAll('perspective-lab')].map((el) =>
+            Math.round(el.getBoundingClientRect().height),
+          ),
+        );
+      const before = await heights();
+      release();
+      await page.waitForFunction(() =>
+        [...document.querySelectorAll('perspective-lab')].every(
+          (el) =>
+            el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
+        ),
+      );
+      await page.evaluate(async () => {
+        await document.fonts.ready;
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      });
+      const after = await heights();
+      const off = after
+        .map((h, i) => ({
+          panel: `${KINDS[i % KINDS.length]} at ${widths[Math.floor(i / KINDS.length)]} px`,
+          before: before[i]!,
+          after: h,
+        }))
+        .filter((x) => Math.abs(x.after - x.before) > 16);
+      // Within a line of text (the table's widths are 10 px apart, and a line may wrap between
+      // them); else the panels' layout changed since the table was made: `npm run placeholders`.
+      expect(off, JSON.stringify(off)).toEqual([]);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+
+  for (const viewport of [
+    { width: 1280, height: 800 },
+    { width: 375, height: 812 },
+  ])
+    it(`moves nothing on the page when it loads, on a slow network, read at ${viewport.width} px`, async () => {
+      const paragraph =
+        '<p>The reader reads this paragraph while the figures around it load, and it stays where it is.</p>'.repeat(
+          3,
+        );
+      const body = `<h1>Five figures</h1>${['rotation', 'gimbal', 'picture', 'camera', 'airy']
+        .map(
+          (k, i) =>
+            `${paragraph}<perspective-lab panel="${k}"${i ? '' : ' preset="eq9"'}></perspective-lab>`,
+        )
+        .join('')}${paragraph}`;
+      const a = await article(browser, {
+        body,
+        settle: false,
+        renderBlocking: true,
+        viewport,
+        head: '<style>body { max-width: 720px; margin: 0 auto; padding: 0 8px; font: 18px/1.6 Georgia, serif; }</style>',
+        before: async (page) => {
+          await observeShifts(page);
+          const cdp = await page.context().newCDPSession(page);
+          await cdp.send('Network.enable');
+          await cdp.send('Network.emulateNetworkConditions', SLOW_NETWORK);
+        },
+      });
+      try {
+        await readToEnd(a.page);
+        const { cls, shifts } = await a.page.evaluate(() => {
+          const w = window as unknown as { __cls: number; __shifts: string[] };
+          return { cls: w.__cls, shifts: w.__shifts };
+        });
+        expect(cls, shifts.join('; ')).toBeLessThanOrEqual(0.05);
+        expect(a.errors).toEqual([]);
+      } finally {
+        await a.close();
+      }
+    });
+});
+
+describe('typesetting', () => {
+  it('yields to the browser: a page’s formulas are typeset over several frames', async () => {
+    const a = await article(browser, {
+      body: ['rotation', 'q8', 'compose', 'airy', 'camera']
+        .map((k) => `<perspective-lab panel="${k}"></perspective-lab>`)
+        .join(''),
+      settle: false,
+      before: (page) =>
+        page.addInitScript(() => {
+          // A task every time the browser gets a turn: how many formulas were typeset by then.
+          const w = window as unknown as { __ticks: number[] };
+          w.__ticks = [];
+          const channel = new MessageChannel();
+          const until = performance.now() + 15_000;
+          channel.port1.onmessage = () => {
+            const lab = customElements.get('perspective-lab') as unknown as
+              { debug(): { typeset: { sliced: number } } } | undefined;
+            w.__ticks.push(lab?.debug().typeset.sliced ?? 0);
+            if (performance.now() < until) setTimeout(() => channel.port2.postMessage(0), 0);
+          };
+          channel.port2.postMessage(0);
+        }),
+    });
+    try {
+      await a.page.evaluate(() =>
+        Promise.all(
+          [...document.querySelectorAll('perspective-lab')].map((el) =>
+            (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
+          ),
+        ),
+      );
+      const ticks = await a.page.evaluate(
+        () => (window as unknown as { __ticks: number[] }).__ticks,
+      );
+      const sliced = ticks[ticks.length - 1]!;
+      // Five panels' first readouts: matrices, products, sums, the viewer's numbers.
+      expect(sliced).toBeGreaterThanOrEqual(15);
+      // The browser drew a frame while they were typeset: the count was seen part way.
+      const partWay = new Set(ticks.filter((n) => n > 0 && n < sliced));
+      expect(partWay.size).toBeGreaterThanOrEqual(1);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+});
+
+describe('the lab’s parts not loaded yet', () => {
+  it('are on the page with their headings, for find-in-page and a screen reader, and load when reached', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html',
+      { width: 1280, height: 800 },
+      false,
+    );
+    try {
+      const parts = await page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        return [...root.querySelectorAll('.part')].map((p) => ({
+          part: p.getAttribute('data-part'),
+          busy: p.hasAttribute('aria-busy'),
+          headings: [...p.querySelectorAll('h2, h3')].map((h) => h.textContent),
+          height: Math.round(p.getBoundingClientRect().height),
+        }));
+      });
+      const picture = parts.find((p) => p.part === 'picture')!;
+      expect(picture.busy).toBe(true);
+      expect(picture.headings).toContain('The picture plane (§2, §4)');
+      expect(picture.headings).toContain('Table 1, live: the top of the blue box');
+      // Its final height already (thousands of pixels), not a loading line's.
+      expect(picture.height).toBeGreaterThan(2500);
+      const camera = parts.find((p) => p.part === 'camera')!;
+      expect(camera.busy).toBe(true);
+      expect(camera.headings).toContain('The vanishing points (Eq 3), in least squares');
+      // Reached (as find-in-page scrolls to a match), it loads.
+      await page.evaluate(() => {
+        const root = document.querySelector('perspective-lab')!.shadowRoot!;
+        const heading = [...root.querySelectorAll('[data-part="picture"] h3')].find(
+          (h) => h.textContent === 'Table 1, live: the top of the blue box',
+        )!;
+        heading.scrollIntoView({ block: 'center' });
+      });
+      await page.waitForFunction(() => {
+        const part = document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.querySelector('[data-part="picture"]')!;
+        return !part.hasAttribute('aria-busy') && !!part.querySelector('[data-readout="table1"]');
+      });
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+});
