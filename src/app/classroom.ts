@@ -4,7 +4,7 @@
  * P presents, Esc leaves).
  */
 import type { PerspectiveLabElement } from '../embed/element';
-import { TOUR } from './tour';
+import { TOUR, stepState } from './tour';
 
 export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): void {
   let index = -1;
@@ -27,11 +27,12 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   const go = (i: number): void => {
     index = Math.max(0, Math.min(TOUR.length - 1, i));
     const step = TOUR[index]!;
-    el.applyText(
-      Object.fromEntries(
-        Object.entries(step.state).map(([k, v]) => [k, Array.isArray(v) ? v.join(',') : String(v)]),
-      ),
-    );
+    try {
+      el.setState(stepState(step));
+    } catch (e) {
+      // An authored step the store refuses (tests/app keep them valid): say so, keep the state.
+      console.error(`tour ${step.id}: ${e instanceof Error ? e.message : String(e)}`);
+    }
     // The lab's parts load as they near the screen; a step may point at one further down.
     const at = index;
     void el.whenLoaded().then(() => {
@@ -69,7 +70,21 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
       document.documentElement.requestFullscreen?.().catch(() => {});
     if (!on && document.fullscreenElement) document.exitFullscreen?.().catch(() => {});
     if (index < 0) go(0);
+    else pointAgain();
   };
+  /**
+   * Points at the step's target again once the page is laid out anew (presentation's large
+   * type, the formulas' forms chosen again): where it was scrolled to before is stale then.
+   */
+  const pointAgain = (): void => {
+    const at = index;
+    void el.whenSettled().then(() => {
+      if (index === at && at >= 0) el.spotlight(TOUR[at]!.target);
+    });
+  };
+  window.addEventListener('resize', () => {
+    if (index >= 0) pointAgain();
+  });
 
   prev.addEventListener('click', () => go(index - 1));
   next.addEventListener('click', () => go(index + 1));

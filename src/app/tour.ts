@@ -2,12 +2,15 @@
  * The guided tour: the article's worked examples W1–W15 in order. Each step loads a preset,
  * says in two or three sentences what to look at, and points at it.
  */
+import type { StateInput } from '../state';
+import { DEFAULT_STATE, PRESETS } from '../state';
+
 export interface TourStep {
   readonly id: string;
   readonly title: string;
   readonly text: string;
-  /** State keys (and presets) to load. */
-  readonly state: Readonly<Record<string, unknown>>;
+  /** State keys (and a preset) to load, over the default state (see `stepState`). */
+  readonly state: StateInput;
   /** What to point at, inside the lab's shadow root. */
   readonly target: string;
   /** A button inside the lab to press when the teacher presses Space (an animation). */
@@ -143,3 +146,13 @@ export const TOUR: readonly TourStep[] = [
     target: '.picture-panel [data-section="appendix1"]',
   },
 ];
+
+/**
+ * The whole state a step shows: the default state, then its preset, then its own keys, so that
+ * a step reached from another (by the step menu, or ← →) shows what its own link shows, and
+ * nothing of the step before (W14's 160° field of view under W3's boxes, say).
+ */
+export function stepState(step: TourStep): StateInput {
+  const { preset, ...own } = step.state;
+  return { ...DEFAULT_STATE, ...(preset ? PRESETS[preset]?.state : {}), ...own };
+}

@@ -9,6 +9,7 @@ import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from 
 import { setContextMode } from '../render/contextMode';
 import { counters } from '../render/counters';
 import { setTimings, timings } from '../render/timing';
+import { whenSettled } from '../render/settle';
 import type { Derived } from '../state';
 import type { LoadingPanel } from '../panels';
 import { mountPanel, panelCss } from '../panels';
@@ -16,6 +17,9 @@ import { h } from '../panels/panel';
 import { constructSheet, katexRules, registerKatexFonts } from '../render/katexStyles';
 
 let sharedSheet: CSSStyleSheet | null | undefined;
+
+/** The longest `whenSettled` waits for the page's work in pieces (a tab in the background). */
+const SETTLE_WAIT_MS = 5000;
 
 const STATE_ATTRIBUTES: readonly string[] = [...STATE_KEYS, 'preset'];
 
@@ -154,6 +158,19 @@ export class PerspectiveLabElement extends HTMLElement {
   whenLoaded(): Promise<void> {
     const panel = this.#panel;
     return panel ? panel.loadAll().then(() => panel.loaded) : Promise.resolve();
+  }
+
+  /**
+   * Settles once the page's work in pieces (first typesettings, formulas choosing their forms
+   * again after a change of size) is done and a frame has been drawn after it: the panel shows
+   * what it will go on showing. Never rejects; settles after a few seconds regardless.
+   */
+  whenSettled(): Promise<void> {
+    const frame = (): Promise<void> =>
+      new Promise((resolve) => requestAnimationFrame(() => resolve()));
+    return frame()
+      .then(() => whenSettled(SETTLE_WAIT_MS))
+      .then(frame);
   }
 
   /** Validates and applies; on bad input throws a RangeError naming the key and changes nothing. */

@@ -54,6 +54,29 @@ export function numberInput(x: number | string, label: string): number {
 }
 
 /**
+ * A one-number field's text as a number: a decimal comma, as much of Europe writes it, reads as
+ * a decimal point ("3,5" is 3.5; "1,000.5" is not a number). A RangeError naming the field for
+ * an empty or unreadable one.
+ */
+export function fieldNumber(text: string, label: string): number {
+  const t = text.trim().replace(/^−/, '-');
+  const value = Number(/^[+-]?\d*,\d+$/.test(t) ? t.replace(',', '.') : t);
+  if (t === '' || !Number.isFinite(value))
+    throw new RangeError(`${label}: expected a number, got "${text.trim().slice(0, 24)}"`);
+  return value;
+}
+
+/**
+ * A message about a field's value, said of the field: the store names the state key a value
+ * went to (`angles: …`), which the learner never typed; the field's own label replaces it.
+ */
+export function fieldMessage(label: string, message: string): string {
+  if (message.startsWith(`${label}:`)) return message;
+  const m = /^[A-Za-z]+: (.*)$/s.exec(message);
+  return `${label}: ${m ? m[1] : message}`;
+}
+
+/**
  * The shortest time between two writes of a field while its value keeps changing; it is
  * written on the readouts' beat (render/pace.ts), in the same frames as they are.
  */
@@ -108,13 +131,31 @@ export function numberField(o: NumberFieldOptions): Control {
   parts.push(input);
   if (o.unit) parts.push(h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit));
   const row = h('div', { class: 'field' }, ...parts, message);
+  /** The note that the last valid value was put back, and that value. */
+  let kept: { value: number; message: string } | null = null;
+  /** What the learner typed that could not be applied, and why (null once a value applies). */
+  let refused: { text: string; message: string } | null = null;
+  const say = (m: string | null): void => show(m === null ? null : fieldMessage(o.label, m));
   input.addEventListener('input', () => {
     const text = input.value;
-    attempt(() => o.set(text), show);
+    kept = null;
+    const ok = attempt(() => o.set(fieldNumber(text, o.label)), say);
+    refused = ok ? null : { text, message: message.textContent ?? '' };
   });
-  // Leaving a field shows its value (the last valid one) at once, whatever the pace.
-  input.addEventListener('change', () => afterPress(() => write(true)));
-  input.addEventListener('blur', () => afterPress(() => write(true)));
+  // Leaving a field shows its value (the last valid one) at once, whatever the pace; if what was
+  // typed could not be applied, the field says that it put the last valid value back.
+  const leave = (): void => {
+    const was = refused;
+    refused = null;
+    if (was)
+      kept = {
+        value: o.get(),
+        message: `${fieldMessage(o.label, was.message)} — kept ${valueText(o.get())}, the last valid value.`,
+      };
+    write(true);
+  };
+  input.addEventListener('change', () => afterPress(leave));
+  input.addEventListener('blur', () => afterPress(leave));
   input.addEventListener('keydown', (e) => {
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     e.preventDefault();
@@ -144,7 +185,9 @@ export function numberField(o: NumberFieldOptions): Control {
       slider.value = position;
     if (!isFocused(input)) {
       if (input.value !== text) input.value = text;
-      show(null);
+      // The note that a refused value was put back stays until the value changes.
+      if (kept && kept.value !== v) kept = null;
+      show(kept?.message ?? null);
     } else if (slider && slider.value !== position) slider.value = position;
   };
   const later = (): void => write();

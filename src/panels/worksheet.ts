@@ -10,10 +10,22 @@ export interface TableText {
   readonly rows: readonly (readonly string[])[];
 }
 
-/** RFC 4180: fields with a comma, quote or line break are quoted, quotes doubled; CRLF lines. */
+/** A cell that is one number as the panels print it: a sign (− or -), digits, a decimal point. */
+const NUMBER_CELL = /^[−-]?(?:\d+\.?\d*|\.\d+)(?:e[−+-]?\d+)?$/i;
+
+/**
+ * RFC 4180: fields with a comma, quote or line break are quoted, quotes doubled; CRLF lines. A
+ * spreadsheet reads a number only with the ASCII hyphen-minus, so numeric cells printed with the
+ * Unicode minus (−1.000) are written with it; the text starts with a UTF-8 byte-order mark, so
+ * that a spreadsheet reads its other characters (°, θ, —) as UTF-8.
+ */
 export function tableToCsv(t: TableText): string {
-  const field = (s: string): string => (/[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);
-  return [t.head, ...t.rows].map((r) => r.map(field).join(',')).join('\r\n') + '\r\n';
+  const number = (s: string): string => (NUMBER_CELL.test(s) ? s.replace(/−/g, '-') : s);
+  const field = (raw: string): string => {
+    const s = number(raw);
+    return /[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
+  };
+  return '\uFEFF' + [t.head, ...t.rows].map((r) => r.map(field).join(',')).join('\r\n') + '\r\n';
 }
 
 /** LaTeX's special characters, escaped; the minus sign as a math minus. */

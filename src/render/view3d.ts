@@ -105,6 +105,8 @@ export class View3D {
   /** The renderer whose programs for this scene are compiled (asynchronously, where it can). */
   #compiledFor: unknown = null;
   #compiling = false;
+  /** Destroyed: a draw asked for before (a program compiled, a heavy draw put off) does nothing. */
+  #destroyed = false;
   #said: string | (() => string) = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
@@ -224,7 +226,7 @@ export class View3D {
   /** Schedules one draw on the next animation frame. */
   requestDraw(): void {
     this.#dirty = true;
-    if (!this.#visible || this.#frame) return;
+    if (this.#destroyed || !this.#visible || this.#frame) return;
     this.#frame = requestAnimationFrame((time) => {
       this.#frame = 0;
       this.drawNow(time);
@@ -285,7 +287,7 @@ export class View3D {
 
   /** Draws immediately (`frameTime`: the animation frame it draws in, when it does). */
   drawNow(frameTime?: number): void {
-    if (!this.#visible) return;
+    if (this.#destroyed || !this.#visible) return;
     if (!this.#sized) {
       // Before the resize observer's first report (read once, not in every frame).
       this.#width = this.canvas.clientWidth;
@@ -462,6 +464,7 @@ export class View3D {
   }
 
   destroy(): void {
+    this.#destroyed = true;
     counters.views--;
     cancelAnimationFrame(this.#frame);
     clearTimeout(this.#describing);

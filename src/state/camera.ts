@@ -116,6 +116,9 @@ function flagsOf(lines: readonly CameraLine[], halfWidth: number): boolean[] {
 
 const message = (e: unknown): string => (e instanceof Error ? e.message : String(e));
 
+/** The widest field of view a viewer recovered from lines may have, degrees (a fisheye's). */
+export const MAX_LENS_FOV = 175;
+
 /**
  * The camera recovered from a state's drawn lines, in a frame `halfWidth` picture units wide on
  * either side of its centre (the group's own picture unless a photo is open).
@@ -179,6 +182,13 @@ export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): Came
       viewer = viewerFromVanishingPoints(vps, { principal: given });
     } catch (e) {
       problem = message(e);
+    }
+    // Eq 4 gives a viewer for any two vanishing points on opposite sides of the principal point,
+    // however close to it one lies; no lens takes in a field of view near 180°.
+    const wide = viewer ? (2 * Math.atan(halfWidth / viewer.d)) / DEG : 0;
+    if (viewer && !(wide <= MAX_LENS_FOV)) {
+      problem = `No lens could take this picture: its lines put the eye ${viewer.d.toPrecision(2)} from the picture plane, a field of view of ${wide.toFixed(1)}° (a real lens stops short of about ${MAX_LENS_FOV}°). A vanishing point lies almost at the principal point: move the lines that meet there.`;
+      viewer = null;
     }
   }
   const d = viewer?.d ?? null;

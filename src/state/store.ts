@@ -6,6 +6,8 @@ import type { LabState, Mode, StateInput, StateKey } from './keys';
 import { DEFAULT_STATE, PARSERS, REPRESENTATION_OF, isStateKey, show } from './keys';
 import { PRESETS } from './presets';
 import { reconcile } from './rotation';
+import type { Q8Element } from '../core';
+import { q8Quat } from '../core';
 import type { Derived } from './derived';
 import { derive } from './derived';
 
@@ -35,6 +37,12 @@ export function parseInput(input: StateInput): Partial<LabState> {
     if (value === undefined) continue;
     out[key] = PARSERS[key](value);
     lastRepresentation = REPRESENTATION_OF[key] ?? lastRepresentation;
+  }
+  // Choosing an element of Q8 turns the t by it, as the q8 panel's buttons do (from an
+  // attribute, a link or setState alike), unless the same change says how to turn it.
+  if ('element' in input && input.element !== undefined && !lastRepresentation) {
+    out.quat = [...q8Quat(out.element as Q8Element)];
+    lastRepresentation = 'quat';
   }
   // Keys of one representation without `mode` make that representation the mode.
   if (!('mode' in input) && lastRepresentation) out.mode = lastRepresentation;

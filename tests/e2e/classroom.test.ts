@@ -11,6 +11,37 @@ let browser: Browser;
 useBrowser((b) => (browser = b));
 
 describe('the guided tour', () => {
+  it('shows each step as its own link does, reached from any other by the step menu', async () => {
+    // What a fresh link to each step shows.
+    const fresh = new Map<string, unknown>();
+    const ids = Array.from({ length: 15 }, (_, i) => `W${i + 1}`);
+    for (const id of ids) {
+      const { page, context } = await openPage(
+        browser,
+        `index.html#tour=${id}`,
+        { width: 1280, height: 800 },
+        false,
+      );
+      fresh.set(id, await labState(page));
+      await context.close();
+    }
+    // The steps in a teacher's own order (W14's 160° before W3's boxes among them).
+    const order = [14, 3, 9, 1, 15, 7, 5, 12, 2, 11, 6, 13, 4, 10, 8, 14, 1];
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html',
+      { width: 1280, height: 800 },
+      false,
+    );
+    for (const n of order) {
+      await page.locator('#tour [data-tour="index"]').selectOption({ index: n });
+      expect(await page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+      expect(await labState(page), `W${n}`).toEqual(fresh.get(`W${n}`));
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('steps through W1–W15 with the keyboard, loading each preset and pointing at it', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html');
     await page.waitForFunction(
@@ -173,6 +204,20 @@ describe('presentation mode', () => {
           await page.evaluate(findOverflow, 'perspective-lab'),
           `${step}: nothing clipped`,
         ).toEqual([]);
+        // The slide shows what the step points at (entered at W1 and pressed P, too).
+        await expect
+          .poll(
+            () =>
+              page.evaluate(() => {
+                const r = document
+                  .querySelector('perspective-lab')!
+                  .shadowRoot!.querySelector('.spotlight')
+                  ?.getBoundingClientRect();
+                return !!r && r.bottom > 0 && r.top < innerHeight && r.height > 0;
+              }),
+            { message: `${step}: its target on the screen` },
+          )
+          .toBe(true);
         // The step's text is beside the panel, not over it.
         const card = (await page.locator('#tour').boundingBox())!;
         const lab = (await page.locator('perspective-lab').boundingBox())!;

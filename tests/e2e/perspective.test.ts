@@ -89,8 +89,10 @@ describe('presets show the article’s figures (§2)', () => {
     ]);
     expect(csv.suggestedFilename()).toBe('table1.csv');
     const text = readFileSync((await csv.path())!, 'utf8');
-    expect(text.split('\r\n')[0]).toBe('corner,x,y,z,x′,y′,z′,u,v');
-    expect(text).toContain('blue top 2,1.866,−1.000,4.500,1.866,−0.518,4.897,0.381,−0.106\r\n');
+    // A UTF-8 byte-order mark (x′ reads right in a spreadsheet), and numbers with the ASCII minus.
+    expect(text.split('\r\n')[0]).toBe('\uFEFFcorner,x,y,z,x′,y′,z′,u,v');
+    expect(text).toContain('blue top 2,1.866,-1.000,4.500,1.866,-0.518,4.897,0.381,-0.106\r\n');
+    expect(text).not.toContain('−');
     const [tex] = await Promise.all([
       page.waitForEvent('download'),
       lab.locator('[data-download="table1-latex"]').click(),

@@ -240,6 +240,37 @@ describe('the q8 panel', () => {
     await context.close();
   });
 
+  for (const how of ['link', 'attribute', 'setState'] as const)
+    it(`the element key turns the t as its button does, given by ${how}`, async () => {
+      const { page, context, errors } = await openPage(
+        browser,
+        how === 'link' ? 'index.html?panel=q8&element=-k' : 'index.html?panel=q8',
+      );
+      if (how === 'attribute')
+        await page.evaluate(() =>
+          document.querySelector('perspective-lab')!.setAttribute('element', '-k'),
+        );
+      if (how === 'setState')
+        await page.evaluate(() =>
+          (
+            document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
+          ).setState({ element: '-k' }),
+        );
+      // −k = (0, 0, 0, −1): the t turned 180° about z, and the general quaternion shows it.
+      await expect.poll(async () => (await labState(page)).quat).toEqual([0, 0, 0, -1]);
+      expect((await labState(page)).element).toBe('-k');
+      const lab = page.locator('perspective-lab');
+      await expect
+        .poll(() =>
+          Promise.all(
+            [0, 1, 2, 3].map((i) => lab.locator(`input[data-field="q8-quat-${i}"]`).inputValue()),
+          ),
+        )
+        .toEqual(['0', '0', '0', '-1']);
+      expect(errors).toEqual([]);
+      await context.close();
+    });
+
   it('bad values of element and times are reported and the state is kept', async () => {
     const { page, context } = await openPage(browser, 'index.html?panel=q8&element=A3B&times=q');
     const s = await labState(page);

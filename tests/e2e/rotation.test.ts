@@ -330,6 +330,9 @@ describe('gimbal lock', () => {
     expect(Math.max(...deltas)).toBeGreaterThan(20); // the Euler angles jump …
     expect(rotationError(await labState(page))).toBeLessThan(1e-9); // … yet still describe the t
     await page.screenshot({ path: shot('gimbal-lock'), fullPage: true });
+    // Another pose (another lost axis, say): the sentence about the last jump goes (issue 26, 13).
+    await setLabState(page, { order: 'XYX', angles: [10, 0, 30] });
+    await expect.poll(() => lab.locator('[data-readout="jump"]').textContent()).toBe('');
     await context.close();
   });
 
@@ -393,18 +396,35 @@ describe('bad input never crashes and never loses state', () => {
         expect(await field.getAttribute('aria-invalid')).toBe('true');
         expect(await labState(page)).toEqual(s0);
       }
+      // Left with a refused value, the field puts the last valid one back and says so.
+      await field.blur();
+      const kept = await lab.locator(`[data-message-for="${name}"]`).textContent();
+      expect(kept, name).toMatch(/kept .+, the last valid value\.$/);
+      expect(await field.inputValue()).not.toBe('NaN');
+      // A good value typed again clears the note.
+      await field.fill(await field.inputValue());
+      expect(await lab.locator(`[data-message-for="${name}"]`).textContent()).toBe('');
       await field.blur();
       expect(await lab.locator(`[data-message-for="${name}"]`).textContent()).toBe('');
     }
     // Zero vectors are refused as a whole: axis (0, 0, 0).
     await setLabState(page, { mode: 'axis', axis: [0, 0, 1], angle: 30 });
     await lab.locator('[data-field="axis-2"]').fill('0');
+    // Said of the field typed in, not of the state key behind it.
     expect(await lab.locator('[data-message-for="axis-2"]').textContent()).toMatch(
-      /axis: must not be all zeros/,
+      /^axis z: must not be all zeros/,
     );
     // A good value is applied as it is typed.
     await lab.locator('[data-field="angles-0"]').fill('12.5');
     expect((await labState(page)).angles[0]).toBe(12.5);
+    // A decimal comma reads as a decimal point in a one-number field (issue 26, 9).
+    await lab.locator('[data-field="angles-0"]').fill('3,5');
+    expect((await labState(page)).angles[0]).toBe(3.5);
+    expect(await lab.locator('[data-message-for="angles-0"]').textContent()).toBe('');
+    await lab.locator('[data-field="angles-0"]').fill('abc');
+    expect(await lab.locator('[data-message-for="angles-0"]').textContent()).toBe(
+      '1st: about z: expected a number, got "abc"',
+    );
     expect(errors).toEqual([]);
     await context.close();
   });

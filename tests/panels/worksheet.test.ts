@@ -16,8 +16,18 @@ const T = {
 describe('tableToCsv', () => {
   it('writes a header and rows, quoting only where RFC 4180 needs it, with CRLF', () => {
     expect(tableToCsv(T)).toBe(
-      'corner,x,u\r\nblue top 1,1.000,0.250\r\n"a ""quoted"", odd one",−1.000,—\r\n',
+      '\uFEFFcorner,x,u\r\nblue top 1,1.000,0.250\r\n"a ""quoted"", odd one",-1.000,—\r\n',
     );
+  });
+  it('writes numbers with the ASCII minus a spreadsheet reads, and leaves text as it is', () => {
+    const csv = tableToCsv({
+      caption: '',
+      head: ['a', 'b', 'c', 'd', 'e'],
+      rows: [['−0.518', '−1e−7', '−', 'x − y', '(−1.000, 0)']],
+    });
+    expect(csv).toBe('\uFEFFa,b,c,d,e\r\n-0.518,-1e-7,−,x − y,"(−1.000, 0)"\r\n');
+    // A spreadsheet's number parser: every numeric cell parses, to its value.
+    expect(Number(csv.split('\r\n')[1]!.split(',')[0])).toBe(-0.518);
   });
 });
 

@@ -159,4 +159,27 @@ describe('derived.camera', () => {
     const noHorizon = cameraOf(new LabStore({ circle }).state);
     expect(noHorizon.circle.problem).toMatch(/horizon/);
   });
+
+  it('refuses a viewer no lens could be: a field of view past 175° (a vanishing point at the principal point)', () => {
+    // x's lines meet at (e, 0), z's at (−1, 0): Eq 4 gives d² = e, so d → 0 and the view → 180°.
+    const linesMeeting = (e: number): CameraLine[] => [
+      { dir: 'x', from: [e + 0.5, 0.5], to: [e + 1, 1] },
+      { dir: 'x', from: [e + 0.5, -0.5], to: [e + 1, -1] },
+      { dir: 'z', from: [-0.5, 0.25], to: [0, 0.5] },
+      { dir: 'z', from: [-0.5, -0.25], to: [0, -0.5] },
+    ];
+    const sane = cameraOf(new LabStore({ lines: linesMeeting(0.25) }).state, 1);
+    expect(sane.d).toBeCloseTo(0.5, 9);
+    expect(sane.fov).toBeCloseTo((2 * Math.atan(2)) / DEG, 9);
+    expect(sane.problem).toBeNull();
+    // d = 0.05 (174.3°) is still a fisheye's view; d = 0.00316 (179.6°) is refused.
+    const edge = cameraOf(new LabStore({ lines: linesMeeting(0.0025) }).state, 1);
+    expect(edge.fov).toBeCloseTo((2 * Math.atan(20)) / DEG, 6);
+    expect(edge.problem).toBeNull();
+    const refused = cameraOf(new LabStore({ lines: linesMeeting(1e-5) }).state, 1);
+    expect(refused.d).toBeNull();
+    expect(refused.fov).toBeNull();
+    expect(refused.yaw).toBeNull();
+    expect(refused.problem).toMatch(/^No lens could take this picture: .* 179\.6°/);
+  });
 });

@@ -161,6 +161,25 @@ describe('LabStore', () => {
     expect(errors[0]).toMatch(/^angles:/);
   });
 
+  it('the q8 element key turns the t by it, as its button does, unless the change turns it too', () => {
+    const s = new LabStore();
+    s.setState({ element: '-k' });
+    // −k = (0, 0, 0, −1): a half turn about z (the t's turn, and the group's, follows).
+    expect(s.state.quat).toEqual([0, 0, 0, -1]);
+    expect(s.state.mode).toBe('quat');
+    expect(s.derived.quat.map((x) => Math.abs(x))).toEqual([0, 0, 0, 1]);
+    // From text, as an attribute or a link gives it: the article's name of the same element.
+    const t = new LabStore();
+    expect(t.applyLenient({ element: 'A3B' })).toEqual([]);
+    expect(t.state.element).toBe('-k');
+    expect(t.state.quat).toEqual([0, 0, 0, -1]);
+    // Said together with a turn, the turn given stands.
+    s.setState({ element: 'i', angles: [10, 20, 30] });
+    expect(s.state.element).toBe('i');
+    expect(s.state.angles).toEqual([10, 20, 30]);
+    expect(s.state.mode).toBe('euler');
+  });
+
   it('derived.misrepresentation is Table 2 for the state', () => {
     const s = new LabStore({ preset: 'table2' });
     expect(s.derived.misrepresentation.toFixed(5)).toBe('0.13325');

@@ -218,8 +218,14 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     'Turn the t 5° about the lost axis',
   );
   let animation = 0;
+  /** The pose the jump's sentence speaks of: any other change makes the sentence stale. */
+  let jumpPose: string | null = null;
+  const poseOf = (s: { angles: readonly number[]; order: string; frame: string }): string =>
+    `${s.order}/${s.frame}/${s.angles.join(',')}`;
   jumpButton.addEventListener('click', () => {
     cancelAnimationFrame(animation);
+    jumpText.textContent = '';
+    jumpPose = null;
     const s0 = st();
     const q0 = store.derived.quat;
     const { axis } = gimbalLostAxis(rad(s0.angles), s0.order, s0.frame);
@@ -237,6 +243,7 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         jumpText.textContent = `The t turned by 5° about (${axis.map((x) => textNumber(x, 3)).join(', ')}); to follow it the Euler angles changed by (${d
           .map((x) => `${x >= 0 ? '+' : ''}${textNumber(x, 1)}°`)
           .join(', ')}), while the quaternion moved by 5° along a great circle.`;
+        jumpPose = poseOf(st());
       }
     };
     animation = requestAnimationFrame(step);
@@ -299,6 +306,11 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     update() {
       const s = st();
       controls.forEach((c) => c.update());
+      // The jump's sentence is about the pose it left the t in; another pose makes it stale.
+      if (jumpPose !== null && jumpPose !== poseOf(s)) {
+        jumpPose = null;
+        jumpText.textContent = '';
+      }
       angleFields.forEach((f, i) => {
         const l = f.element.querySelector('label');
         if (l) l.textContent = eulerLabel(s.order, s.frame, i);

@@ -106,13 +106,18 @@ export function generalTex(q: Quat, digits: number): { sum: Tex; algebra: Tex } 
   const n = (x: number) => texNumber(x, digits);
   const norm2 = a * a + b * b + c * c + d * d;
   const tuple = (v: readonly number[]) => `(${v.map(n).join(',\\ ')})`;
-  const sumTerms = `${n(a)}\\,I + ${n(b)}\\,A + ${n(c)}\\,B + ${n(d)}\\,AB`;
+  /** A term after the first: a negative weight is a subtraction (− 1.000 k, not + −1.000 k). */
+  const t = (x: number, unit: string): string => {
+    const text = n(x);
+    return text.startsWith('-') ? ` - ${text.slice(1)}${unit}` : ` + ${text}${unit}`;
+  };
+  const sumTerms = `${n(a)}\\,I${t(b, '\\,A')}${t(c, '\\,B')}${t(d, '\\,AB')}`;
   const matrix = texComplexMatrix(quatToComplexMatrix(q), digits);
-  const lhs = `q = ${n(a)} + ${n(b)}\\,\\mathbf{i} + ${n(c)}\\,\\mathbf{j} + ${n(d)}\\,\\mathbf{k}`;
+  const lhs = `q = ${n(a)}${t(b, '\\,\\mathbf{i}')}${t(c, '\\,\\mathbf{j}')}${t(d, '\\,\\mathbf{k}')}`;
   const sum: Tex = [
     `${lhs} = ${sumTerms} = ${matrix}`,
     `\\begin{aligned} ${lhs.replace('q =', 'q &=')} \\\\ &= ${sumTerms} \\\\ &= ${matrix} \\end{aligned}`,
-    `\\begin{aligned} q &= ${n(a)} + ${n(b)}\\,\\mathbf{i} \\\\ &\\quad + ${n(c)}\\,\\mathbf{j} + ${n(d)}\\,\\mathbf{k} \\\\ &= ${n(a)}\\,I + ${n(b)}\\,A \\\\ &\\quad + ${n(c)}\\,B + ${n(d)}\\,AB \\\\ &= ${matrix} \\end{aligned}`,
+    `\\begin{aligned} q &= ${n(a)}${t(b, '\\,\\mathbf{i}')} \\\\ &\\quad${t(c, '\\,\\mathbf{j}')}${t(d, '\\,\\mathbf{k}')} \\\\ &= ${n(a)}\\,I${t(b, '\\,A')} \\\\ &\\quad${t(c, '\\,B')}${t(d, '\\,AB')} \\\\ &= ${matrix} \\end{aligned}`,
   ];
   const conj = [a, -b, -c, -d];
   const inv = conj.map((x) => x / norm2);
