@@ -14,6 +14,17 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   const prev = bar.querySelector<HTMLButtonElement>('[data-tour="prev"]')!;
   const next = bar.querySelector<HTMLButtonElement>('[data-tour="next"]')!;
   const present = bar.querySelector<HTMLButtonElement>('[data-tour="present"]')!;
+  // The card starts folded to a small bar and unfolds when the tour starts; the teacher folds
+  // and unfolds it at will.
+  const fold = bar.querySelector<HTMLButtonElement>('[data-tour="fold"]');
+  const setFolded = (folded: boolean): void => {
+    bar.classList.toggle('folded', folded);
+    if (!fold) return;
+    fold.setAttribute('aria-expanded', String(!folded));
+    fold.textContent = folded ? '▴ More' : '▾ Less';
+  };
+  let started = false;
+  fold?.addEventListener('click', () => setFolded(!bar.classList.contains('folded')));
   // The index of W1–W15: any step, directly.
   const index_ = bar.querySelector<HTMLSelectElement>('[data-tour="index"]');
   if (index_) {
@@ -26,6 +37,10 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
 
   const go = (i: number): void => {
     index = Math.max(0, Math.min(TOUR.length - 1, i));
+    if (!started) {
+      started = true;
+      setFolded(false);
+    }
     const step = TOUR[index]!;
     try {
       el.setState(stepState(step));
@@ -137,6 +152,12 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
     else return;
     e.preventDefault();
   });
+
+  // The card's height, kept free at the bottom of the page's scrolling (app.css).
+  const space = (): void =>
+    document.documentElement.style.setProperty('--tour-space', `${bar.offsetHeight + 12}px`);
+  if (typeof ResizeObserver !== 'undefined') new ResizeObserver(space).observe(bar);
+  space();
 
   const fromHash = /tour=(W\d+)/.exec(location.hash)?.[1];
   const start = TOUR.findIndex((s) => s.id === fromHash);

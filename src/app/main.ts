@@ -8,6 +8,7 @@ import type { PerspectiveLabElement } from '../embed/element';
 import type { LabState } from '../state';
 import { PANEL_NAMES, queryFromState, readQuery } from '../state';
 import { setUpClassroom } from './classroom';
+import { followLinkTargets } from './linkTarget';
 
 definePerspectiveLab();
 
@@ -67,6 +68,10 @@ const writeNow = (): void => {
   writeUrl(el.state);
 };
 el.addEventListener('statechange', writeSoon);
+if (panelName === 'lab' && !inFrame)
+  followLinkTargets(el, input.preset, (hash) =>
+    history.replaceState(null, '', `${location.pathname}${location.search}${hash}`),
+  );
 // Leaving, or copying the link from a hidden tab: write what is pending first.
 addEventListener('pagehide', writeNow);
 document.addEventListener('visibilitychange', writeNow);

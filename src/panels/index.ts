@@ -8,7 +8,7 @@ import { PANEL_NAMES } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
 import { placeholderContent, reserveHeight } from './placeholder';
-import { whenSettled } from '../render/settle';
+import { whenSettledWithin } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -65,10 +65,11 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
 const LAB_PARTS = PANEL_NAMES.filter((n): n is Exclude<PanelName, 'lab'> => n !== 'lab');
 
 /**
- * The longest a mounted panel waits behind its placeholder for its first typesetting to finish
- * (a tab in the background draws no frames, so what waits for a frame never finishes there).
+ * The longest a mounted panel waits behind its placeholder for its own first typesetting to
+ * finish: a safety net only (in a tab in the background, what waits for a frame finishes when
+ * the tab is shown again, and the panel with it).
  */
-const REVEAL_AFTER_MS = 4000;
+const REVEAL_AFTER_MS = 30_000;
 
 /** How far below the screen a part of the lab starts loading. */
 const LAB_MARGIN = '600px 0px';
@@ -113,12 +114,14 @@ function part(
         panel = visibleOnly(factory)({ ...context, container: slot });
         nameParts(slot);
         panel.update();
-        return whenSettled(REVEAL_AFTER_MS).then(() => {
+        return whenSettledWithin(slot, REVEAL_AFTER_MS).then(() => {
           if (destroyed) return;
           cover?.remove();
           slot.classList.remove('settling');
           slot.removeAttribute('aria-busy');
-          reserved.release();
+          const content = slot.lastElementChild;
+          if (content) reserved.releaseWhenFilled(content);
+          else reserved.release();
         });
       })
       .catch((e: unknown) => {

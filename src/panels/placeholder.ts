@@ -85,7 +85,10 @@ function reserveWaiting(): void {
  * a ResizeObserver's first report comes after a frame's layout, and a frame painted before it
  * would show the slot short, then grown.
  */
-export function reserveHeight(slot: HTMLElement, kind: string): { release(): void } {
+export function reserveHeight(
+  slot: HTMLElement,
+  kind: string,
+): { release(): void; releaseWhenFilled(content: Element): void } {
   let released = false;
   const apply = (width: number): void => {
     const height = released ? null : expectedHeight(kind, width);
@@ -101,12 +104,34 @@ export function reserveHeight(slot: HTMLElement, kind: string): { release(): voi
           if (entry) apply(entry.contentRect.width);
         });
   observer?.observe(slot);
+  let filling: ResizeObserver | null = null;
+  const release = (): void => {
+    released = true;
+    unreserved.delete(slot);
+    observer?.disconnect();
+    filling?.disconnect();
+    removeEventListener('resize', release);
+    slot.style.removeProperty('min-height');
+  };
   return {
-    release() {
-      released = true;
-      unreserved.delete(slot);
+    release,
+    /**
+     * Keeps the height held until the panel's own content (`content`) has grown to it: a part
+     * that lays itself out in steps (a picture drawn after a frame) moves nothing below it on the
+     * way. A panel that stays shorter keeps the space until the window is resized.
+     */
+    releaseWhenFilled(content) {
+      const held = parseFloat(slot.style.minHeight);
+      if (typeof ResizeObserver === 'undefined' || !(held > 0)) return release();
       observer?.disconnect();
-      slot.style.removeProperty('min-height');
+      filling = new ResizeObserver(() => {
+        if (content.getBoundingClientRect().height >= held - FILLED_PX) release();
+      });
+      filling.observe(content);
+      addEventListener('resize', release);
     },
   };
 }
+
+/** How close to the held height a panel's content counts as having filled it, px. */
+const FILLED_PX = 4;

@@ -8,7 +8,7 @@ import type { Slots } from './katexSlots';
 import { findSlots, patchSlots, render, writeSlotsMathml } from './katexSlots';
 import { markScroller, overflows } from './mathScroll';
 import { noteChange, pace } from './pace';
-import { beginWork, runInSlices } from './settle';
+import { beginWork, runInSlices, trackPending, workProgressed } from './settle';
 
 /**
  * A formula, or the same formula in forms from the widest to the narrowest (a product of
@@ -383,6 +383,7 @@ function measureWaiting(): void {
     } else markScroller(element, over);
   }
   done?.();
+  workProgressed();
 }
 
 /**
@@ -392,6 +393,8 @@ function measureWaiting(): void {
  */
 const arrivals = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
 let arriving = false;
+// A panel shows itself once none of its formulas waits to be typeset or measured.
+trackPending(() => [...arrivals.keys(), ...unmeasured.keys()]);
 
 function arrive(element: HTMLElement, forms: readonly string[], display: boolean): void {
   arrivals.set(element, { forms, display });
@@ -409,6 +412,7 @@ function arrive(element: HTMLElement, forms: readonly string[], display: boolean
     // Typeset on or off the page: a panel may build a formula before it puts it in place.
     typesetNow(element, job.forms, job.display, 0, false, true);
     counters.typeset.sliced++;
+    workProgressed();
     return true;
   });
 }

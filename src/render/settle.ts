@@ -8,6 +8,51 @@
 let busy = 0;
 let waiters: (() => void)[] = [];
 
+/** What the page's work in pieces still waits to do, element by element (katex.ts's queues). */
+const pendingSources = new Set<() => Iterable<Element>>();
+
+/** Registers a source of elements still waiting for work (their first typesetting, say). */
+export function trackPending(source: () => Iterable<Element>): void {
+  pendingSources.add(source);
+}
+
+/** Whether any element inside `root` still waits for work. */
+export function pendingWithin(root: Node): boolean {
+  for (const source of pendingSources)
+    for (const el of source()) if (root.contains(el)) return true;
+  return false;
+}
+
+/** Waiters for a part of the page: each looks again whenever a piece of work ends. */
+const partWaiters = new Set<() => void>();
+
+/**
+ * Resolves once nothing inside `root` waits for work any more (at once if nothing does), or
+ * after `timeoutMs` regardless: a panel shows itself when its own formulas are done, not those
+ * of every panel of the page.
+ */
+export function whenSettledWithin(root: Node, timeoutMs = Infinity): Promise<void> {
+  if (!pendingWithin(root)) return Promise.resolve();
+  return new Promise((resolve) => {
+    let timer: ReturnType<typeof setTimeout> | 0 = 0;
+    const finish = (): void => {
+      clearTimeout(timer);
+      partWaiters.delete(check);
+      resolve();
+    };
+    const check = (): void => {
+      if (!pendingWithin(root)) finish();
+    };
+    partWaiters.add(check);
+    if (Number.isFinite(timeoutMs)) timer = setTimeout(finish, timeoutMs);
+  });
+}
+
+/** Tells the waiters for parts of the page that some work has ended. */
+export function workProgressed(): void {
+  for (const check of [...partWaiters]) check();
+}
+
 /**
  * Marks that work has begun; the function returned marks it done (once, however often it is
  * called). `whenSettled` resolves when no work is marked.

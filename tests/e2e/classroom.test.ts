@@ -63,9 +63,11 @@ describe('the guided tour', () => {
       if (step === 'W3') {
         expect((await labState(page)).pitch).toBe(30);
         // Eq 5 per corner: the turned corner (1.866, −0.518, 4.90) is on screen (W3).
-        expect(
-          await page.locator('perspective-lab table.table1 tr[data-corner="blue-2"]').innerText(),
-        ).toMatch(/1\.866\s+−1\.000\s+4\.500\s+1\.866\s+−0\.518\s+4\.897\s+0\.381\s+−0\.106/);
+        await expect
+          .poll(() =>
+            page.locator('perspective-lab table.table1 tr[data-corner="blue-2"]').innerText(),
+          )
+          .toMatch(/1\.866\s+−1\.000\s+4\.500\s+1\.866\s+−0\.518\s+4\.897\s+0\.381\s+−0\.106/);
       }
       if (step === 'W4')
         expect(await page.locator('perspective-lab [data-box="green"]').innerText()).toMatch(
@@ -247,4 +249,104 @@ describe('presentation mode', () => {
       await context.close();
     },
   );
+});
+
+describe('links and the tour card', () => {
+  it('a link with a preset opens at its part, and the address names the part on screen', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?preset=table1',
+      { width: 1280, height: 800 },
+      false,
+    );
+    const top = (part: string) =>
+      page.evaluate(
+        (p) =>
+          document
+            .querySelector('perspective-lab')!
+            .shadowRoot!.querySelector(`.part[data-part="${p}"]`)!
+            .getBoundingClientRect().top,
+        part,
+      );
+    // Table 1 is in the picture part, three screens down: the link opens there.
+    await expect.poll(() => top('picture')).toBeLessThan(5);
+    expect(await top('picture')).toBeGreaterThan(-5);
+    // Scrolled to the camera part, the address bar's link says so …
+    await page.evaluate(() =>
+      document
+        .querySelector('perspective-lab')!
+        .shadowRoot!.querySelector('.part[data-part="camera"]')!
+        .scrollIntoView({ block: 'start' }),
+    );
+    await expect.poll(() => new URL(page.url()).hash).toBe('#part=camera');
+    // … and a fresh page of that link opens at the camera part.
+    const again = await context.newPage();
+    await again.goto(page.url());
+    await expect
+      .poll(() =>
+        again.evaluate(
+          () =>
+            document
+              .querySelector('perspective-lab')!
+              .shadowRoot!.querySelector('.part[data-part="camera"]')!
+              .getBoundingClientRect().top,
+        ),
+      )
+      .toBeLessThan(5);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the card starts folded to a small bar, unfolds with the tour, folds again on request', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html',
+      { width: 390, height: 844 },
+      false,
+    );
+    const card = page.locator('#tour');
+    const height = async () => (await card.boundingBox())!.height;
+    const folded = await height();
+    expect(folded).toBeLessThan(844 * 0.1);
+    await card.locator('[data-tour="next"]').click();
+    expect(await card.getAttribute('data-step')).toBe('W1');
+    const unfolded = await height();
+    expect(unfolded).toBeGreaterThan(folded);
+    await card.locator('[data-tour="fold"]').click();
+    expect(await card.locator('[data-tour="fold"]').getAttribute('aria-expanded')).toBe('false');
+    expect(await height()).toBeLessThan(844 * 0.1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('what the keyboard focuses is never under the card', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html',
+      { width: 1280, height: 720 },
+      false,
+    );
+    await page.locator('#tour [data-tour="next"]').click();
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.locator('body').click({ position: { x: 5, y: 5 } });
+    const hidden: string[] = [];
+    for (let i = 0; i < 40; i++) {
+      await page.keyboard.press('Tab');
+      const where = await page.evaluate(() => {
+        let a: Element | null = document.activeElement;
+        while (a?.shadowRoot?.activeElement) a = a.shadowRoot.activeElement;
+        if (!a || a.closest('#tour')) return null;
+        const r = a.getBoundingClientRect();
+        const card = document.getElementById('tour')!.getBoundingClientRect();
+        return {
+          name: `${a.tagName.toLowerCase()}[${a.getAttribute('data-field') ?? a.getAttribute('aria-label') ?? a.textContent?.trim().slice(0, 20)}]`,
+          under: r.bottom > card.top + 1 && r.top < card.bottom,
+        };
+      });
+      if (where?.under) hidden.push(where.name);
+    }
+    expect(hidden).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });

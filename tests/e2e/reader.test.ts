@@ -106,7 +106,15 @@ describe('a panel that loads', () => {
         await document.fonts.ready;
         await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       });
-      const after = await heights();
+      // The panels' own heights (a part keeps its held height until its panel has filled it).
+      const after = await page.evaluate(() =>
+        [...document.querySelectorAll('perspective-lab')].map((el) => {
+          const part = el.shadowRoot!.querySelector('.part')!;
+          const panel = part.lastElementChild!.getBoundingClientRect().height;
+          const chrome = el.getBoundingClientRect().height - part.getBoundingClientRect().height;
+          return Math.round(panel + chrome);
+        }),
+      );
       const off = after
         .map((h, i) => ({
           panel: `${KINDS[i % KINDS.length]} at ${widths[Math.floor(i / KINDS.length)]} px`,
