@@ -12,6 +12,7 @@
  */
 import { writeFileSync } from 'node:fs';
 import type { Browser } from 'playwright-core';
+import type { Metric } from './run';
 
 /** A slow network (300 ms, 400 KB/s down), as CDP's Network.emulateNetworkConditions takes it. */
 export const SLOW_NETWORK = {
@@ -172,23 +173,7 @@ export async function readPage(
 }
 
 /** A row of the bench's table whose figure is absolute: no baseline, the goal on the value. */
-interface AbsoluteRow {
-  readonly name: string;
-  readonly value: number;
-  readonly unit: string;
-  readonly baseline: number;
-  readonly ratio: number;
-  readonly goal: number;
-  readonly note: string;
-}
-
-const row = (
-  name: string,
-  value: number,
-  unit: string,
-  goal: number,
-  note: string,
-): AbsoluteRow => ({
+const row = (name: string, value: number, unit: string, goal: number, note: string): Metric => ({
   name,
   value,
   unit,
@@ -199,7 +184,7 @@ const row = (
 });
 
 /** The reader rows of the bench: `reader-cls`, `reader-tbt`, `reader-longest-task`, `elements-per-panel`. */
-export async function readerRows(browser: Browser, base: string): Promise<AbsoluteRow[]> {
+export async function readerRows(browser: Browser, base: string): Promise<Metric[]> {
   const demoWide = await readPage(browser, `${base}embed-demo.html`, { width: 1280, height: 800 });
   const demoPhone = await readPage(browser, `${base}embed-demo.html`, {
     width: 390,
