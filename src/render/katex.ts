@@ -291,7 +291,12 @@ function typesetNow(
   if (same || later) {
     render(element, forms[form]!, display);
     remember(element, forms, display, form, last?.width ?? 0);
-    if (element.isConnected) measureAfterFrame(element, live);
+    if (element.isConnected) {
+      // Until its form is chosen after the frame, a formula wider than its box is clipped, not
+      // a region that scrolls without being reachable by the keyboard.
+      if (later) element.classList.add('choosing');
+      measureAfterFrame(element, live);
+    }
     return;
   }
   for (;;) {
@@ -371,6 +376,7 @@ function measureWaiting(): void {
   unmeasured.clear();
   for (const { element, live, width, scroll } of read) {
     const last = typeset.get(element);
+    element.classList.remove('choosing');
     if (!last || width === 0) continue;
     last.width = width;
     const over = scroll > width + 1;
