@@ -229,8 +229,8 @@ function refitAll(): void {
       continue;
     }
     const now = latest(element, last);
-    // Again in slices, each choosing its form after the frame: a page of panels holds hundreds.
-    arrive(element, now.forms, now.display);
+    // Again in slices (a page of panels holds hundreds), each choosing its form at once.
+    arrive(element, now.forms, now.display, true);
   }
 }
 /**
@@ -397,13 +397,27 @@ function measureWaiting(): void {
  * once as it loads. They are typeset in slices that yield to the browser (settle.ts), so that
  * the reader's scroll and clicks are answered between them; each chooses its form after a frame.
  */
-const arrivals = new Map<HTMLElement, { forms: readonly string[]; display: boolean }>();
+const arrivals = new Map<
+  HTMLElement,
+  { forms: readonly string[]; display: boolean; chooseNow: boolean }
+>();
 let arriving = false;
 // A panel shows itself once none of its formulas waits to be typeset or measured.
 trackPending(() => [...arrivals.keys(), ...unmeasured.keys()]);
 
-function arrive(element: HTMLElement, forms: readonly string[], display: boolean): void {
-  arrivals.set(element, { forms, display });
+/**
+ * Queues `element` for typesetting in slices. `chooseNow`: it is on show (typeset before), so its
+ * form is chosen at once, by measuring, rather than after a frame in which the reader would see
+ * the widest form before the one that fits; a first typesetting happens behind the placeholder.
+ */
+function arrive(
+  element: HTMLElement,
+  forms: readonly string[],
+  display: boolean,
+  chooseNow = false,
+): void {
+  const waiting = arrivals.get(element);
+  arrivals.set(element, { forms, display, chooseNow: chooseNow || !!waiting?.chooseNow });
   if (element.dataset.pending === undefined) element.dataset.pending = '';
   if (arriving) return;
   arriving = true;
@@ -416,7 +430,7 @@ function arrive(element: HTMLElement, forms: readonly string[], display: boolean
     const [element, job] = next.value;
     arrivals.delete(element);
     // Typeset on or off the page: a panel may build a formula before it puts it in place.
-    typesetNow(element, job.forms, job.display, 0, false, true);
+    typesetNow(element, job.forms, job.display, 0, false, !job.chooseNow);
     counters.typeset.sliced++;
     workProgressed();
     return true;
