@@ -11,7 +11,7 @@
  * demo.
  */
 import { writeFileSync } from 'node:fs';
-import type { Browser } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import type { Metric } from './run';
 
 /** A slow network (300 ms, 400 KB/s down), as CDP's Network.emulateNetworkConditions takes it. */
@@ -65,6 +65,24 @@ ${text(3)}
 
 export function writeReaderPages(dir: string): void {
   writeFileSync(`${dir}/article.html`, articlePage('../perspective-lab.js'));
+}
+
+/**
+ * Scrolls `page` to its end a screen at a time, as a reader does, pausing `pauseMs` on each
+ * (programmatic scrolls: layout shifts meanwhile count as not caused by input). The page may
+ * grow, or shrink if a panel misjudged its size, as it goes: its height is read at every step.
+ */
+export async function readToEnd(page: Page, pauseMs: number): Promise<void> {
+  for (let y = 0; ;) {
+    const { bottom, step } = await page.evaluate(() => ({
+      bottom: document.documentElement.scrollHeight - innerHeight,
+      step: Math.round(innerHeight * 0.8),
+    }));
+    if (y >= bottom) break;
+    y = Math.min(bottom, y + step);
+    await page.evaluate((top) => window.scrollTo(0, top), y);
+    await page.waitForTimeout(pauseMs);
+  }
 }
 
 /**
@@ -126,18 +144,7 @@ export async function readPage(
     }
     await page.goto(url, { waitUntil: 'load', timeout: 120_000 });
     await page.waitForTimeout(pauseMs);
-    // A screen at a time, as a reader does: the page may grow (or, if a panel misjudged its
-    // size, shrink) as it goes, so its height is read again at every step.
-    for (let y = 0; ;) {
-      const { bottom, step } = await page.evaluate(() => ({
-        bottom: document.documentElement.scrollHeight - innerHeight,
-        step: Math.round(innerHeight * 0.8),
-      }));
-      if (y >= bottom) break;
-      y = Math.min(bottom, y + step);
-      await page.evaluate((top) => window.scrollTo(0, top), y);
-      await page.waitForTimeout(pauseMs);
-    }
+    await readToEnd(page, pauseMs);
     const panels = await page.evaluate(() =>
       Promise.all(
         [...document.querySelectorAll('perspective-lab')].map((el) =>

@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { openPage, useBrowser } from './browser';
-import { SLOW_NETWORK } from '../../bench/reader';
+import { SLOW_NETWORK, readToEnd as readScreens } from '../../bench/reader';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -32,19 +32,10 @@ async function observeShifts(page: Page): Promise<void> {
   });
 }
 
-/** Reads the page to its end a screen at a time, as a reader does (programmatic: not input). */
+/** Reads the page to its end a screen at a time, as a reader does, then waits for its panels. */
 async function readToEnd(page: Page): Promise<void> {
-  for (let y = 0; ;) {
-    const { bottom, step } = await page.evaluate(() => ({
-      bottom: document.documentElement.scrollHeight - innerHeight,
-      step: Math.round(innerHeight * 0.8),
-    }));
-    if (y >= bottom) break;
-    y = Math.min(bottom, y + step);
-    await page.evaluate((top) => window.scrollTo(0, top), y);
-    // A reader's pause; what is measured is what the page does meanwhile, not a wait for it.
-    await page.waitForTimeout(300);
-  }
+  // A reader's pause; what is measured is what the page does meanwhile, not a wait for it.
+  await readScreens(page, 300);
   await page.evaluate(() =>
     Promise.all(
       [...document.querySelectorAll('perspective-lab')].map((el) =>
