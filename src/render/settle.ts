@@ -72,11 +72,6 @@ export function beginWork(): () => void {
   };
 }
 
-/** Whether no work is marked now. */
-export function settled(): boolean {
-  return busy === 0;
-}
-
 /** Resolves once no work is marked (at once if none is), or after `timeoutMs` regardless. */
 export function whenSettled(timeoutMs = Infinity): Promise<void> {
   if (busy === 0) return Promise.resolve();
