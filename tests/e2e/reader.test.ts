@@ -173,18 +173,24 @@ describe('typesetting', () => {
       settle: false,
       before: (page) =>
         page.addInitScript(() => {
-          // A task every time the browser gets a turn: how many formulas were typeset by then.
+          // Stands in for a reader's input: a user-blocking task ready every millisecond, which a
+          // browser runs as soon as the work yields (scheduler.yield puts the work's rest ahead of
+          // ordinary tasks, so a timer alone would wait until the work ends, on a fast machine).
+          // Each records how many formulas were typeset by then.
           const w = window as unknown as { __ticks: number[] };
           w.__ticks = [];
-          const channel = new MessageChannel();
           const until = performance.now() + 15_000;
-          channel.port1.onmessage = () => {
+          const { scheduler } = globalThis as unknown as {
+            scheduler: { postTask(f: () => void, o: { priority: string; delay: number }): unknown };
+          };
+          const post = scheduler.postTask.bind(scheduler);
+          const tick = (): void => {
             const lab = customElements.get('perspective-lab') as unknown as
               { debug(): { typeset: { sliced: number } } } | undefined;
             w.__ticks.push(lab?.debug().typeset.sliced ?? 0);
-            if (performance.now() < until) setTimeout(() => channel.port2.postMessage(0), 0);
+            if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
           };
-          channel.port2.postMessage(0);
+          tick();
         }),
     });
     try {
@@ -201,7 +207,7 @@ describe('typesetting', () => {
       const sliced = ticks[ticks.length - 1]!;
       // Five panels' first readouts: matrices, products, sums, the viewer's numbers.
       expect(sliced).toBeGreaterThanOrEqual(15);
-      // The browser drew a frame while they were typeset: the count was seen part way.
+      // Input would have been handled while they were typeset: the count was seen part way.
       const partWay = new Set(ticks.filter((n) => n > 0 && n < sliced));
       expect(partWay.size).toBeGreaterThanOrEqual(1);
       expect(a.errors).toEqual([]);
