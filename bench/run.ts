@@ -18,6 +18,7 @@ import type { Browser, CDPSession, Page } from 'playwright-core';
 import { launch } from '../scripts/chromium';
 import { startPreview } from '../scripts/preview';
 import { readerRows, writeReaderPages } from './reader';
+import { touchRows } from './touch';
 
 export interface Metric {
   readonly name: string;
@@ -639,6 +640,7 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
       ['picture', () => pictureBench(browser, base)],
       ['panels', () => panelsOnePage(browser, base, cdp)],
       ['reader', () => readerRows(browser, base)],
+      ['touch', () => touchRows(browser, base)],
     ];
     for (const [name, measure] of steps) {
       if (!want(name)) continue;

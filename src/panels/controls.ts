@@ -8,6 +8,7 @@ import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
 import { inNextFrame, noteChange, pace } from '../render/pace';
 import { h, setAttr, setText } from './panel';
+import { touchSlider } from './touchSlider';
 
 let nextId = 0;
 const uid = (prefix: string): string => `${prefix}-${++nextId}`;
@@ -126,7 +127,7 @@ export function numberField(o: NumberFieldOptions): Control {
       attempt(() => o.set(Number(slider!.value)), show);
       slider!.setAttribute('aria-valuetext', valueText(o.get()));
     });
-    parts.push(slider);
+    parts.push(touchSlider(slider));
   }
   parts.push(input);
   if (o.unit) parts.push(h('span', { class: 'unit', 'aria-hidden': 'true' }, o.unit));

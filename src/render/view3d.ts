@@ -22,6 +22,9 @@ import { contextFor, releaseContext } from './viewContexts';
 import { contextMode } from './contextMode';
 import { CornerMask } from './cornerMask';
 import { lettersOf } from './labelSet';
+import type { ViewDrag } from './viewDrags';
+import { ViewDrags } from './viewDrags';
+import { TOUCH_WORDS, showTouchHint } from './touchHint';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -98,6 +101,8 @@ export class View3D {
   /** The radius of the canvas's corners (CSS px): the box's, inside its border. */
   #radius = 0;
   readonly #corners = new CornerMask();
+  readonly #drags: ViewDrags;
+  #hideHint: () => void = () => {};
   #fineNext = false;
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
@@ -132,13 +137,14 @@ export class View3D {
       const keys = document.createElement('p');
       keys.className = 'visually-hidden';
       keys.id = `view-keys-${viewIds}`;
-      keys.textContent = options.keys;
+      keys.textContent = `${options.keys} ${TOUCH_WORDS}`;
       this.element.append(keys);
       described.push(keys.id);
     } else {
       this.canvas.setAttribute('role', 'img');
     }
     this.canvas.setAttribute('aria-describedby', described.join(' '));
+    if (options.keys) this.#hideHint = showTouchHint(this.element);
 
     this.camera = new PerspectiveCamera(options.fov ?? 40, 1, 0.05, 100);
     const [x, y, z] = options.cameraPosition ?? [2.7, 2.0, 4.0];
@@ -168,6 +174,7 @@ export class View3D {
     this.controls.minDistance = 2;
     this.controls.maxDistance = 20;
     this.controls.addEventListener('change', () => this.requestDraw());
+    this.#drags = new ViewDrags(this);
 
     this.#resize = new ResizeObserver((entries) => {
       const box = entries[entries.length - 1]!.contentRect;
@@ -393,45 +400,11 @@ export class View3D {
 
   /**
    * Lets a drag that starts on something of the view's own (a handle, the object, a ring) take
-   * the pointer instead of orbiting: `start` decides from the pointerdown (return a value to take
-   * the drag, or null to let the view orbit), `move` gets every move of that pointer, `end` its
-   * release. The listener runs in the capture phase, before the orbit controls', which are off
-   * for the length of the drag. Returns the function that removes it.
+   * the pointer instead of orbiting, by mouse, pen or finger (viewDrags.ts). Returns the function
+   * that removes it.
    */
-  onDrag<T>(handlers: {
-    start: (e: PointerEvent) => T | null;
-    move: (e: PointerEvent, taken: T) => void;
-    end?: (taken: T) => void;
-  }): () => void {
-    let active: { id: number; taken: T } | null = null;
-    const down = (e: PointerEvent): void => {
-      if (e.button !== 0 || active) return;
-      const taken = handlers.start(e);
-      if (taken === null) return;
-      active = { id: e.pointerId, taken };
-      this.controls.enabled = false;
-      this.canvas.setPointerCapture?.(e.pointerId);
-    };
-    const move = (e: PointerEvent): void => {
-      if (active && e.pointerId === active.id) handlers.move(e, active.taken);
-    };
-    const up = (e: PointerEvent): void => {
-      if (!active || e.pointerId !== active.id) return;
-      const { taken } = active;
-      active = null;
-      this.controls.enabled = true;
-      handlers.end?.(taken);
-    };
-    this.element.addEventListener('pointerdown', down, { capture: true });
-    this.canvas.addEventListener('pointermove', move);
-    this.canvas.addEventListener('pointerup', up);
-    this.canvas.addEventListener('pointercancel', up);
-    return () => {
-      this.element.removeEventListener('pointerdown', down, { capture: true });
-      this.canvas.removeEventListener('pointermove', move);
-      this.canvas.removeEventListener('pointerup', up);
-      this.canvas.removeEventListener('pointercancel', up);
-    };
+  onDrag<T>(drag: ViewDrag<T>): () => void {
+    return this.#drags.add(drag);
   }
 
   /** Moves the camera towards (factor < 1) or away from the target, within the allowed distances. */
@@ -476,6 +449,8 @@ export class View3D {
     this.#stopRestore?.();
     releaseContext(this.#client);
     this.#corners.dispose();
+    this.#drags.dispose();
+    this.#hideHint();
     this.controls.dispose();
     this.element.remove();
   }

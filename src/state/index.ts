@@ -4,7 +4,7 @@ export * from './store';
 export * from './groups';
 export * from './url';
 export * from './derived';
-export { rotationOf, reconcile } from './rotation';
+export { rotationOf, reconcile, rotationKeys } from './rotation';
 export * from './continuity';
 export * from './world';
 export * from './camera';

@@ -63,3 +63,21 @@ export function reconcile(state: LabState): LabState {
   }
   return next;
 }
+
+/**
+ * The mode and the mode's own keys, as given: `setState` with them puts the rotation back exactly
+ * as it was (a drag undone, say), every other representation rewritten from them.
+ */
+export function rotationKeys(
+  state: LabState,
+): Pick<LabState, 'mode'> &
+  Partial<Pick<LabState, 'angles' | 'order' | 'frame' | 'axis' | 'angle' | 'quat'>> {
+  switch (state.mode) {
+    case 'euler':
+      return { mode: 'euler', angles: state.angles, order: state.order, frame: state.frame };
+    case 'axis':
+      return { mode: 'axis', axis: state.axis, angle: state.angle };
+    case 'quat':
+      return { mode: 'quat', quat: state.quat };
+  }
+}

@@ -185,7 +185,6 @@ describe('the compose view', () => {
       expect(Object.keys(at).sort()).toEqual(['x', 'y', 'z']);
       // Each letter's centre at least 10 px inside the view: none is cut by its edge (the y at
       // the top was, until the camera stood further back).
-      console.log('DBG', width, JSON.stringify(at), box.width, box.height);
       for (const [letter, [x, y]] of Object.entries(at)) {
         expect(x, `${letter} at ${width} px`).toBeGreaterThan(10);
         expect(x, `${letter} at ${width} px`).toBeLessThan(box.width - 10);

@@ -8,6 +8,7 @@ import { airyInverse, airyRadius } from '../../core';
 import type { LabState, PerturbShape } from '../../state';
 import { misrepresentationOf, perturbation } from '../../state';
 import { LinePlot, sample } from '../../render/plot';
+import { fingerGestures } from '../../render/fingers';
 import { renderMath } from '../../render/katex';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
@@ -202,14 +203,25 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     const a = Math.max(-0.05, Math.min(0.05, y / u));
     attempt(() => set({ perturb: [Number(a.toFixed(5)), st().perturb[1]] }), report);
   };
-  hPlot.svg.addEventListener('pointerdown', (e) => {
-    dragging = true;
-    hPlot.svg.setPointerCapture(e.pointerId);
-    onDrag(e);
+  // By mouse at once; by finger under the contract (render/fingers.ts): a sideways or held drag,
+  // or a tap, sets a; a steep swipe scrolls the page; a pinch zooms it and puts a back.
+  let before: LabState['perturb'] = st().perturb;
+  fingerGestures(hPlot.svg, {
+    begin(down) {
+      before = st().perturb;
+      dragging = true;
+      onDrag(down);
+      return true;
+    },
+    move: (e) => dragging && onDrag(e),
+    end: () => (dragging = false),
+    cancel() {
+      dragging = false;
+      attempt(() => set({ perturb: before }), report);
+    },
+    tap: (e) => onDrag(e),
   });
-  hPlot.svg.addEventListener('pointermove', (e) => dragging && onDrag(e));
-  hPlot.svg.addEventListener('pointerup', () => (dragging = false));
-  hPlot.svg.style.touchAction = 'none';
+  hPlot.svg.style.touchAction = 'pan-y pinch-zoom';
   hPlot.svg.style.cursor = 'ns-resize';
 
   let curveKey = '';

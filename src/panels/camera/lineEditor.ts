@@ -8,6 +8,8 @@
 import type { Vec2 } from '../../core';
 import type { CameraDerived, CameraLine, LabStore, SceneAxis } from '../../state';
 import { textNumber } from '../../render/tex';
+import { deferTouches } from '../../render/deferTouches';
+import { attempt } from '../controls';
 import { h, svgEl } from '../panel';
 import { AXIS_COLOURS } from './axisColours';
 import { drawCircle, drawExtensions, drawPrincipal, drawVanishingPoints } from './cameraMarks';
@@ -71,6 +73,12 @@ export function createLineEditor(
   );
 
   const element = h('div', { class: 'picture-wrap camera-wrap' }, svg);
+  // A finger draws or moves a line only once it goes sideways or is held (a steep swipe scrolls
+  // the page); should the page or a second finger take it after all, the lines are put back.
+  deferTouches(element, () => {
+    const { lines, principal, circle } = store.state;
+    return () => attempt(() => store.setState({ lines, principal, circle }), report);
+  });
   const loupe = createLoupe(element, () => [pictureLayer, extensions, circleLayer, linesLayer]);
   // Handles, labels and strokes keep their size on screen however wide the picture is drawn:
   // --unit is SVG units per CSS pixel.

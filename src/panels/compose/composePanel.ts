@@ -20,6 +20,7 @@ import { renderMath } from '../../render/katex';
 import { texDegrees, texNumber, texTuple } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { attempt, numberField } from '../controls';
+import { dragPoles } from './poleDrag';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { degrees, sentence, triple } from '../words';
@@ -44,7 +45,7 @@ export function composition(pTurn: Triple, qTurn: Triple) {
 export function createComposePanel({ store, container, report }: PanelContext): Panel {
   const view = new View3D({
     label: 'The unit sphere with the poles P, Q, R, S and the triangle PQR',
-    keys: 'Arrow keys move the pole P over the sphere: up and down change its polar angle, left and right its azimuth, by 5 degrees. Alt + arrow keys move Q the same way. Shift + arrow keys orbit the view.',
+    keys: 'Drag P or Q to move it over the sphere. Arrow keys move the pole P over the sphere: up and down change its polar angle, left and right its azimuth, by 5 degrees. Alt + arrow keys move Q the same way. Shift + arrow keys orbit the view.',
     cameraPosition: [2.75, 2.35, 4.1],
   });
   /** The pole moved last, from the keyboard: said first in the summary. */
@@ -69,6 +70,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
     attempt(() => store.setState({ [key]: [t, phi + d[1], angle] }), report);
   });
   const scene = createComposeScene(view);
+  const stopPoles = dragPoles(view, store, report, (pole) => (lastPole = pole));
   const digits = 4;
 
   const turnFields = (key: 'p' | 'q', names: [string, string, string]) =>
@@ -260,6 +262,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
       );
     },
     destroy() {
+      stopPoles();
       summary.destroy();
       scene.dispose();
       view.destroy();

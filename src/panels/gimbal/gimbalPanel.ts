@@ -12,6 +12,7 @@ import { nearestEuler } from '../../state';
 import type { GimbalScene } from '../../render/gimbalScene';
 import { createGimbalScene } from '../../render/gimbalScene';
 import { View3D } from '../../render/view3d';
+import { pickNear } from '../../render/viewDrags';
 import { texNumber, textNumber } from '../../render/tex';
 import { renderMath } from '../../render/katex';
 import { attempt, numberField, orderAndFrame } from '../controls';
@@ -107,16 +108,23 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
     const v = new Vector3().crossVectors(axis, u);
     return Math.atan2(hit.dot(v), hit.dot(u));
   };
-  type RingDrag = { rotation: number; plane: Plane; last: number; axis: Vector3 };
+  type RingDrag = {
+    rotation: number;
+    plane: Plane;
+    last: number;
+    axis: Vector3;
+    before: LabState['angles'];
+  };
   const stopDrag = view.onDrag<RingDrag>({
     start(e) {
       if (!gimbal) return null;
-      ray(e);
-      const hit = raycaster.intersectObjects(
-        gimbal.rings.map((r) => r.mesh),
-        false,
-      )[0];
+      const meshes = gimbal.rings.map((r) => r.mesh);
+      const hit = pickNear(view.canvas, e, (ndc) => {
+        raycaster.setFromCamera(ndc, view.camera);
+        return raycaster.intersectObjects(meshes, false)[0] ?? null;
+      });
       if (!hit) return null;
+      ray(e);
       const ring = gimbal.rings.find((r) => r.mesh === hit.object)!;
       const axis = new Vector3(
         ...(['X', 'Y', 'Z'].map((l) => (l === st().order[ring.rotation] ? 1 : 0)) as [
@@ -129,7 +137,9 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
         .normalize();
       const plane = new Plane().setFromNormalAndCoplanarPoint(axis, new Vector3(0, 0, 0));
       const a = angleOn(plane, axis);
-      return a === null ? null : { rotation: ring.rotation, plane, last: a, axis };
+      return a === null
+        ? null
+        : { rotation: ring.rotation, plane, last: a, axis, before: st().angles };
     },
     move(e, drag) {
       ray(e);
@@ -142,6 +152,9 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
       lastRing = drag.rotation;
       angles[drag.rotation] = angles[drag.rotation]! + delta / DEG;
       attempt(() => store.setState({ angles: angles as unknown as Vec3 }), report);
+    },
+    cancel(drag) {
+      attempt(() => store.setState({ angles: drag.before }), report);
     },
   });
   view.canvas.addEventListener('keydown', (e) => {

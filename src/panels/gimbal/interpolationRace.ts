@@ -11,6 +11,7 @@ import { createRotationScene } from '../../render/rotationScene';
 import { textNumber } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { h } from '../panel';
+import { touchSlider } from '../touchSlider';
 
 const DEG = Math.PI / 180;
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
@@ -99,7 +100,7 @@ export function createInterpolationRace(store: LabStore): InterpolationRace {
     { class: 'race' },
     h('h3', {}, 'Interpolating: Euler angles linearly (left) against slerp (right)'),
     h('div', { class: 'race-views' }, ...racers.map((r) => r.view.element)),
-    h('div', { class: 'buttons' }, play, scrub, setA, setB),
+    h('div', { class: 'buttons' }, play, touchSlider(scrub), setA, setB),
     interpText,
   );
   return {

@@ -67,18 +67,25 @@ export function createHoverReadout(svg: SVGSVGElement, store: LabStore): HoverRe
     store.setHover((e.target as Element).getAttribute('data-corner'));
     draw();
   };
-  const leave = (): void => {
+  const leave = (e: PointerEvent): void => {
+    // A finger lifted: what it tapped stays shown until the next tap (a finger cannot hover).
+    if (e.pointerType === 'touch') return;
     pointer = null;
     store.setHover(null);
     draw();
   };
+  const tap = (e: PointerEvent): void => {
+    if (e.pointerType === 'touch') move(e);
+  };
   svg.addEventListener('pointermove', move);
+  svg.addEventListener('pointerdown', tap);
   svg.addEventListener('pointerleave', leave);
   return {
     element,
     draw,
     destroy() {
       svg.removeEventListener('pointermove', move);
+      svg.removeEventListener('pointerdown', tap);
       svg.removeEventListener('pointerleave', leave);
     },
   };

@@ -90,8 +90,12 @@ export function createVanishingPoints(): VanishingPoints {
     h(
       'div',
       { class: 'field check' },
-      constructionBox,
-      h('label', { for: constructionId }, 'Carry each family of edges on to its vanishing point'),
+      h(
+        'label',
+        { for: constructionId },
+        constructionBox,
+        'Carry each family of edges on to its vanishing point',
+      ),
     ),
     list.element,
     note,

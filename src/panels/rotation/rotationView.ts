@@ -6,10 +6,12 @@ import { Quaternion, Raycaster, Vector2, Vector3 } from 'three';
 import type { Quat } from '../../core';
 import { quatMultiply, quatNormalize } from '../../core';
 import type { LabStore } from '../../state';
-import { inputForRotation } from '../../state';
+import { inputForRotation, rotationKeys } from '../../state';
 import { arcballTurn, toBall } from '../../render/arcball';
 import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
+import { grabRadius } from '../../render/fingers';
+import { nearestHandle, pickNear } from '../../render/viewDrags';
 import { attempt } from '../controls';
 import { h } from '../panel';
 
@@ -91,13 +93,8 @@ export function createRotationView(
       -((e.clientY - r.top) / r.height) * 2 + 1,
     );
   };
-  const hitsHandle = (e: PointerEvent): boolean => {
-    raycaster.setFromCamera(pointerNdc(e), view.camera);
-    return (
-      scene.axisHandle.parent!.visible &&
-      raycaster.intersectObject(scene.axisHandle, false).length > 0
-    );
-  };
+  const hitsHandle = (e: PointerEvent): boolean =>
+    nearestHandle(view.canvas, view.camera, e, [scene.axisHandle]) !== null;
   /** The point of the unit sphere under the pointer (or the nearest point of its rim). */
   const spherePoint = (e: PointerEvent): Vector3 => {
     raycaster.setFromCamera(pointerNdc(e), view.camera);
@@ -108,17 +105,28 @@ export function createRotationView(
     const t = disc >= 0 ? -b - Math.sqrt(disc) : -b;
     return origin.clone().addScaledVector(direction, t).normalize();
   };
-  const hitsT = (e: PointerEvent): boolean => {
-    raycaster.setFromCamera(pointerNdc(e), view.camera);
-    return raycaster.intersectObject(scene.body, true).some((hit) => hit.object.name === 't');
-  };
+  // The t is large: a press on it, or a finger's edge on it (a third of the reach of a handle).
+  const hitsT = (e: PointerEvent): boolean =>
+    pickNear(
+      view.canvas,
+      e,
+      (ndc) => {
+        raycaster.setFromCamera(ndc, view.camera);
+        return raycaster.intersectObject(scene.body, true).some((hit) => hit.object.name === 't')
+          ? true
+          : null;
+      },
+      grabRadius(e) / 3,
+    ) === true;
   // A drag on the axis handle moves the axis over the sphere; on the t, an arcball turn.
-  type Drag = { kind: 'axis' } | { kind: 't'; start: [number, number]; q0: Quat };
+  type Drag = ({ kind: 'axis' } | { kind: 't'; start: [number, number]; q0: Quat }) & {
+    before: ReturnType<typeof rotationKeys>;
+  };
   const stopDrag = view.onDrag<Drag>({
     start(e) {
       if (hitsHandle(e)) {
         dragging = true;
-        return { kind: 'axis' };
+        return { kind: 'axis', before: rotationKeys(store.state) };
       }
       if (!hitsT(e)) return null;
       dragging = true;
@@ -127,6 +135,7 @@ export function createRotationView(
         kind: 't',
         start: toBall(view.canvas, e.clientX, e.clientY),
         q0: store.derived.quat,
+        before: rotationKeys(store.state),
       };
     },
     move(e, drag) {
@@ -145,6 +154,11 @@ export function createRotationView(
     end() {
       dragging = false;
       view.canvas.classList.remove('dragging');
+    },
+    cancel(drag) {
+      dragging = false;
+      view.canvas.classList.remove('dragging');
+      attempt(() => store.setState(drag.before), report);
     },
   });
   const onHover = (e: PointerEvent): void => {

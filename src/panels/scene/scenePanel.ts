@@ -13,6 +13,7 @@ import { worldOf } from '../../state';
 import { Disposer } from '../../render/axes';
 import { createViewerRig } from '../../render/viewerRig';
 import { View3D } from '../../render/view3d';
+import { nearestHandle } from '../../render/viewDrags';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
@@ -96,7 +97,12 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
 
   // Handles.
   const raycaster = new Raycaster();
-  type Drag = { kind: 'eye' | 'aim' | 'pane'; plane: Plane; vertical: boolean };
+  type Drag = {
+    kind: 'eye' | 'aim' | 'pane';
+    plane: Plane;
+    vertical: boolean;
+    before: Pick<LabState, 'eye' | 'yaw' | 'pitch' | 'd'>;
+  };
   const ndc = (e: PointerEvent): Vector2 => {
     const r = view.canvas.getBoundingClientRect();
     return new Vector2(
@@ -104,23 +110,25 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       -((e.clientY - r.top) / r.height) * 2 + 1,
     );
   };
-  const onDown = (e: PointerEvent): Drag | null => {
-    raycaster.setFromCamera(ndc(e), view.camera);
-    const hit = raycaster.intersectObjects(
-      [rig.eyeHandle, rig.aimHandle, rig.paneHandle],
-      false,
-    )[0];
+  const onDown = (e: PointerEvent, held = false): Drag | null => {
+    const hit = nearestHandle(view.canvas, view.camera, e, [
+      rig.eyeHandle,
+      rig.aimHandle,
+      rig.paneHandle,
+    ]);
     if (!hit) return null;
-    const kind = hit.object.name as Drag['kind'];
+    const kind = hit.name as Drag['kind'];
+    const centre = hit.getWorldPosition(new Vector3());
     const s = st();
     const eye = toThree(s.eye as Vec3);
     const camDir = view.camera.getWorldDirection(new Vector3());
     let plane: Plane;
-    const vertical = kind === 'eye' && e.shiftKey;
+    // Shift with a mouse, a press-and-hold with a finger: the eye goes up and down.
+    const vertical = kind === 'eye' && (e.shiftKey || held);
     if (kind === 'eye' && !vertical)
       plane = new Plane().setFromNormalAndCoplanarPoint(new Vector3(0, 1, 0), eye);
-    else plane = new Plane().setFromNormalAndCoplanarPoint(camDir.clone().negate(), hit.point);
-    return { kind, plane, vertical };
+    else plane = new Plane().setFromNormalAndCoplanarPoint(camDir.clone().negate(), centre);
+    return { kind, plane, vertical, before: { eye: s.eye, yaw: s.yaw, pitch: s.pitch, d: s.d } };
   };
   const onMove = (e: PointerEvent, drag: Drag): void => {
     raycaster.setFromCamera(ndc(e), view.camera);
@@ -156,7 +164,11 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       );
     }
   };
-  const stopDrag = view.onDrag<Drag>({ start: onDown, move: onMove });
+  const stopDrag = view.onDrag<Drag>({
+    start: onDown,
+    move: onMove,
+    cancel: (drag) => attempt(() => store.setState(drag.before), report),
+  });
   view.canvas.addEventListener('keydown', (e) => {
     const s = st();
     const step = e.shiftKey ? 1 : 0.25;
@@ -227,7 +239,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     h(
       'p',
       { class: 'hint' },
-      'Drag empty space to orbit. Drag the black eye to move the viewer (Shift: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
+      'Drag empty space to orbit. Drag the black eye to move the viewer (Shift, or a finger held still first: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
     ),
     readout,
     boxesList,
