@@ -7,6 +7,8 @@ import { scaleLinear } from 'd3-scale';
 import type { ScaleLinear } from 'd3-scale';
 import { select } from 'd3-selection';
 import { line } from 'd3-shape';
+import type { Box, PlotType } from './plotText';
+import { NS, boxOf, labelBox, measured, placeLabel, probeType, typeEpoch } from './plotText';
 
 export interface Series {
   readonly name: string;
@@ -35,50 +37,9 @@ export interface PlotOptions {
   readonly height?: number;
 }
 
-const NS = 'http://www.w3.org/2000/svg';
 /** The ticks' length and the gap between a tick and its label. */
 const TICK = 6;
 const PAD = 5;
-
-interface Box {
-  readonly x: number;
-  readonly y: number;
-  readonly width: number;
-  readonly height: number;
-}
-
-/** An element's box in the plot's units, or null where it is not drawn (no layout). */
-function boxOf(el: SVGGraphicsElement | null): Box | null {
-  if (!el) return null;
-  try {
-    const b = el.getBBox();
-    return b.width > 0 ? { x: b.x, y: b.y, width: b.width, height: b.height } : null;
-  } catch {
-    return null;
-  }
-}
-
-/** A label's box, measured at baseline (x0, y0) anchored at its start, moved to (x, y, anchor). */
-function labelBox(
-  box: Box,
-  x0: number,
-  y0: number,
-  [x, y, anchor]: readonly [number, number, string],
-): Box {
-  return {
-    x: anchor === 'end' ? x - box.width : x + (box.x - x0),
-    y: y + (box.y - y0),
-    width: box.width,
-    height: box.height,
-  };
-}
-
-const overlapArea = (a: Box, b: Box): number =>
-  Math.max(0, Math.min(a.x + a.width, b.x + b.width) - Math.max(a.x, b.x)) *
-  Math.max(0, Math.min(a.y + a.height, b.y + b.height) - Math.max(a.y, b.y));
-
-const within = (a: Box, b: Box): boolean =>
-  a.x >= b.x && a.y >= b.y && a.x + a.width <= b.x + b.width && a.y + a.height <= b.y + b.height;
 
 export class LinePlot {
   readonly element: HTMLElement;
@@ -94,6 +55,17 @@ export class LinePlot {
   #domains: readonly [readonly [number, number], readonly [number, number]];
   #last: { series: readonly Series[]; markers: readonly Marker[] } | null = null;
   #resize: ResizeObserver | null = null;
+  /** The last measure of the page's type, and what it was measured for (see `#measure`). */
+  #type: { key: string; value: PlotType } | null = null;
+  /** Marker labels' sizes, measured once for each type's measure (see `#labelBox`). */
+  readonly #labels = new Map<string, { dx: number; dy: number; width: number; height: number }>();
+  #labelsKey: string | undefined;
+  /** What the frame now drawn shows (null: draw it again), its clip's id, and the data's group. */
+  #frameKey: string | null = null;
+  #clipId = '';
+  #data: SVGGElement | null = null;
+  /** The CSS font of a marker label, read with the type's measure, for measuring its text. */
+  #labelFont: string | null = null;
   readonly #legend: HTMLUListElement;
   #legendKey = '';
 
@@ -162,7 +134,6 @@ export class LinePlot {
   draw(series: readonly Series[], markers: readonly Marker[] = []): void {
     this.#last = { series, markers };
     const root = select(this.svg);
-    root.selectAll('*').remove();
     const yCount = Math.max(3, Math.min(6, Math.round(this.#h / 50)));
     const type = this.#measure(this.y.ticks(yCount).map(this.y.tickFormat(yCount)));
     const m = this.#margin;
@@ -173,7 +144,20 @@ export class LinePlot {
     const padX = Math.max(PAD, 0.8 * type.size - TICK + 1);
     m.bottom = Math.round(TICK + padX + type.tick + 4 + type.title + 2);
     this.setDomains(...this.#domains);
-    const clipId = `clip-${Math.random().toString(36).slice(2)}`;
+    // The frame (clip, axes, titles) is drawn again only when what it shows changed; a drag
+    // redraws the data alone.
+    const frameKey = this.#type
+      ? `${this.#type.key}|${this.#h}|${JSON.stringify(this.#domains)}`
+      : null;
+    if (frameKey !== null && frameKey === this.#frameKey && this.#data?.isConnected) {
+      this.#data.remove();
+      this.#drawData(series, markers);
+      return;
+    }
+    this.#frameKey = frameKey;
+    root.selectAll('*').remove();
+    this.#clipId = `clip-${Math.random().toString(36).slice(2)}`;
+    const clipId = this.#clipId;
     root
       .append('clipPath')
       .attr('id', clipId)
@@ -213,6 +197,15 @@ export class LinePlot {
       )
       .attr('text-anchor', 'middle')
       .text(this.#o.yLabel);
+    this.#drawData(series, markers);
+  }
+
+  /** The series (clipped to the plot), the legend and the markers, in a group of their own. */
+  #drawData(series: readonly Series[], markers: readonly Marker[]): void {
+    const m = this.#margin;
+    const clipId = this.#clipId;
+    const root = select(this.svg).append('g').attr('class', 'plot-data');
+    this.#data = root.node();
     const path = line<readonly [number, number]>()
       .defined((p) => Number.isFinite(p[1]))
       .x((p) => this.x(p[0]))
@@ -254,42 +247,33 @@ export class LinePlot {
         .attr('x', x0)
         .attr('y', y0)
         .text(mk.label);
-      const box = boxOf(text.node());
+      const box = this.#labelBox(text.node(), mk.label, x0, y0);
       if (!box) continue;
-      // Upper or lower right as asked, then the other, then the same on the left; then further
-      // up or down a line at a time; else wherever it overlaps least.
-      const up = cy - 8;
-      const down = cy + 8 + (y0 - box.y);
-      const first = mk.below ? down : up;
-      const second = mk.below ? up : down;
-      const places: [number, number, string][] = [
-        [cx + 8, first, 'start'],
-        [cx + 8, second, 'start'],
-        [cx - 8, first, 'end'],
-        [cx - 8, second, 'end'],
-      ];
-      for (let n = 1; n <= 3; n++)
-        for (const [x, anchor] of [
-          [cx + 8, 'start'],
-          [cx - 8, 'end'],
-        ] as const) {
-          places.push([x, down + n * box.height, anchor]);
-          places.push([x, up - n * box.height, anchor]);
-        }
-      const cost = (place: [number, number, string]): number => {
-        const b = labelBox(box, x0, y0, place);
-        return (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0);
-      };
-      let chosen = places[0]!;
-      let best = Infinity;
-      for (const place of places) {
-        const c = cost(place);
-        if (c < best) [chosen, best] = [place, c];
-        if (c === 0) break;
-      }
+      const chosen = placeLabel(box, x0, y0, cx, cy, mk.below ?? false, taken, inside);
       text.attr('x', chosen[0]).attr('y', chosen[1]).attr('text-anchor', chosen[2]);
       taken.push(labelBox(box, x0, y0, chosen));
     }
+  }
+
+  /**
+   * A marker label's box at (x0, y0). Measuring it lays the page out, so its size and offset are
+   * kept per text for as long as the type's measure is (a drag moves the markers every frame).
+   */
+  #labelBox(node: SVGTextElement | null, label: string, x0: number, y0: number): Box | null {
+    const key = this.#type?.key;
+    if (key !== this.#labelsKey) {
+      this.#labels.clear();
+      this.#labelsKey = key;
+    }
+    let size =
+      this.#labels.get(label) ?? (this.#labelFont ? measured(label, this.#labelFont) : null);
+    if (!size) {
+      const box = boxOf(node);
+      if (!box) return null;
+      size = { dx: box.x - x0, dy: box.y - y0, width: box.width, height: box.height };
+      if (key !== undefined) this.#labels.set(label, size);
+    }
+    return { x: x0 + size.dx, y: y0 + size.dy, width: size.width, height: size.height };
   }
 
   /** One item per series: a short line drawn in its colour and dash, and its name. */
@@ -323,42 +307,18 @@ export class LinePlot {
     );
   }
 
-  /** The page's type as the plot's text will use it, from a probe (estimates if not drawn). */
-  #measure(yTicks: readonly string[]): {
-    widest: number;
-    size: number;
-    tick: number;
-    title: number;
-    descent: number;
-  } {
-    const probe = (cls: string, parent: string | null, text: string) => {
-      const holder = document.createElementNS(NS, 'g');
-      if (parent) holder.setAttribute('class', parent);
-      const t = document.createElementNS(NS, 'text');
-      if (cls) t.setAttribute('class', cls);
-      t.textContent = text;
-      holder.append(t);
-      this.svg.append(holder);
-      const size = parseFloat(getComputedStyle(t).fontSize) || 12;
-      let width: number;
-      try {
-        width = t.getComputedTextLength();
-      } catch {
-        width = 0; // not drawn (jsdom): estimated below
-      }
-      holder.remove();
-      return { size, width: width > 0 ? width : text.length * size * 0.62 };
-    };
-    const ticks = yTicks.map((s) => probe('', 'axis', s));
-    const tick = ticks[0]?.size ?? 12;
-    const title = probe('axis-label', null, 'x').size;
-    return {
-      widest: Math.max(0, ...ticks.map((t) => t.width)),
-      size: tick,
-      tick: tick * 1.2,
-      title: title * 1.2,
-      descent: title * 0.25,
-    };
+  /**
+   * The page's type as the plot's text will use it, from a probe (estimates if not drawn). The
+   * probe forces the browser to lay the page out, so a measure is kept for as long as the plot's
+   * width, its tick labels and the page's fonts stay the same (a drag redraws at every move).
+   */
+  #measure(yTicks: readonly string[]): PlotType {
+    const key = `${this.#w}|${typeEpoch()}|${yTicks.join('|')}`;
+    if (this.#type?.key === key) return this.#type.value;
+    const { value, labelFont, drawn } = probeType(this.svg, yTicks);
+    this.#labelFont = labelFont;
+    this.#type = drawn ? { key, value } : null;
+    return value;
   }
 
   /** The data coordinates under a pointer event. */
