@@ -26,13 +26,16 @@ const KINDS = PANEL_NAMES.filter((n) => n !== 'lab');
 /** A change of height between two neighbouring widths that is looked for to the pixel. */
 const JUMP_PX = 24;
 
+/** The widest part measured on a touch screen (phones and tablets). */
+const LAST_COARSE = 1100;
+
 /** How many panels one page holds at once (a batch of widths). */
 const BATCH = 12;
 
 /** The page the panels are measured in: each in a box of its width, one above the other. */
 const PAGE = `<!doctype html>
 <html lang="en">
-<head><meta charset="utf-8"><title>Panel sizes</title>
+<head><meta charset="utf-8"><meta name="viewport" content="width=device-width"><title>Panel sizes</title>
 <style>body { margin: 0; font: 16px system-ui, sans-serif; } .box { margin: 0 0 40px; }</style>
 <script type="module" src="../perspective-lab.js"></script></head>
 <body></body>
@@ -97,54 +100,57 @@ export async function main(): Promise<void> {
   writeFileSync('dist/bench/sizes.html', PAGE);
   const { base, stop } = await startPreview();
   const browser = await launch();
-  const table: Record<
-    string,
-    { widths: number[]; heights: number[]; title: string; headings: string[] }
-  > = {};
+  type Measured = { widths: number[]; heights: number[]; title: string; headings: string[] };
+  const table: Record<string, Measured & { coarse?: { widths: number[]; heights: number[] } }> = {};
   try {
-    const context = await browser.newContext({
-      viewport: { width: LAST + 40, height: 900 },
-      deviceScaleFactor: 1,
-    });
-    const page = await context.newPage();
-    page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
-    await page.goto(`${base}bench/sizes.html`);
-    const all = widths();
-    const heightsAt = async (kind: string, ws: readonly number[]): Promise<number[]> => {
-      const out: number[] = [];
-      for (let i = 0; i < ws.length; i += BATCH) {
-        const got = await measure(page, kind, ws.slice(i, i + BATCH));
-        out.push(...got.heights);
-      }
-      return out;
-    };
-    for (const kind of KINDS) {
-      const outline = await measure(page, kind, [all[0]!]);
-      const points = new Map<number, number>();
-      (await heightsAt(kind, all)).forEach((h, k) => points.set(all[k]!, h));
-      // Where the height jumps between two widths (a grid takes another column, a container
-      // query switches), find the jump to the pixel, so that no width between is misjudged.
-      for (let round = 0; round < 4; round++) {
-        const sorted = [...points].sort((a, b) => a[0] - b[0]);
-        const mids: number[] = [];
-        for (let k = 0; k + 1 < sorted.length; k++) {
-          const [w0, h0] = sorted[k]!;
-          const [w1, h1] = sorted[k + 1]!;
-          if (w1 - w0 > 1 && Math.abs(h1 - h0) > JUMP_PX) mids.push(Math.round((w0 + w1) / 2));
+    // With a mouse, then on a touch screen (whose controls are taller: styles.css).
+    for (const touch of [false, true]) {
+      const context = await browser.newContext({
+        viewport: { width: LAST + 40, height: 900 },
+        deviceScaleFactor: 1,
+        hasTouch: touch,
+        isMobile: touch,
+      });
+      const page = await context.newPage();
+      page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
+      await page.goto(`${base}bench/sizes.html`);
+      if (touch !== (await page.evaluate(() => matchMedia('(any-pointer: coarse)').matches)))
+        throw new Error('the touch screen was not emulated');
+      const all = widths().filter((w) => !touch || w <= LAST_COARSE);
+      const heightsAt = async (kind: string, ws: readonly number[]): Promise<number[]> => {
+        const out: number[] = [];
+        for (let i = 0; i < ws.length; i += BATCH) {
+          const got = await measure(page, kind, ws.slice(i, i + BATCH));
+          out.push(...got.heights);
         }
-        if (!mids.length) break;
-        (await heightsAt(kind, mids)).forEach((h, k) => points.set(mids[k]!, h));
-      }
-      const sorted = [...points].sort((a, b) => a[0] - b[0]);
-      table[kind] = {
-        widths: sorted.map((p) => p[0]),
-        heights: sorted.map((p) => p[1]),
-        title: outline.title,
-        headings: outline.headings,
+        return out;
       };
-      console.log(
-        `${kind}: ${sorted.length} widths, ${Math.min(...points.values())}–${Math.max(...points.values())} px`,
-      );
+      for (const kind of KINDS) {
+        const outline = await measure(page, kind, [all[0]!]);
+        const points = new Map<number, number>();
+        (await heightsAt(kind, all)).forEach((h, k) => points.set(all[k]!, h));
+        // Where the height jumps between two widths (a grid takes another column, a container
+        // query switches), find the jump to the pixel, so that no width between is misjudged.
+        for (let round = 0; round < 4; round++) {
+          const sorted = [...points].sort((a, b) => a[0] - b[0]);
+          const mids: number[] = [];
+          for (let k = 0; k + 1 < sorted.length; k++) {
+            const [w0, h0] = sorted[k]!;
+            const [w1, h1] = sorted[k + 1]!;
+            if (w1 - w0 > 1 && Math.abs(h1 - h0) > JUMP_PX) mids.push(Math.round((w0 + w1) / 2));
+          }
+          if (!mids.length) break;
+          (await heightsAt(kind, mids)).forEach((h, k) => points.set(mids[k]!, h));
+        }
+        const sorted = [...points].sort((a, b) => a[0] - b[0]);
+        const measured = { widths: sorted.map((p) => p[0]), heights: sorted.map((p) => p[1]) };
+        if (touch) table[kind]!.coarse = measured;
+        else table[kind] = { ...measured, title: outline.title, headings: outline.headings };
+        console.log(
+          `${kind}${touch ? ' (touch)' : ''}: ${sorted.length} widths, ${Math.min(...points.values())}–${Math.max(...points.values())} px`,
+        );
+      }
+      await context.close();
     }
   } finally {
     await browser.close();
@@ -196,6 +202,7 @@ export function writeTable(
         heights: readonly number[];
         title: string;
         headings: readonly string[];
+        coarse?: { widths: readonly number[]; heights: readonly number[] };
       }
     >
   >,
@@ -203,7 +210,11 @@ export function writeTable(
   const body = Object.entries(table)
     .map(([k, t]) => {
       const { widths, heights } = simplify(t.widths, t.heights);
-      return `  ${k}: {\n    title: ${JSON.stringify(t.title)},\n    headings: ${JSON.stringify(t.headings)},\n    widths: [${widths.join(', ')}],\n    heights: [${heights.join(', ')}],\n  },`;
+      const coarse = t.coarse ? simplify(t.coarse.widths, t.coarse.heights) : null;
+      const touch = coarse
+        ? `\n    coarse: { widths: [${coarse.widths.join(', ')}], heights: [${coarse.heights.join(', ')}] },`
+        : '';
+      return `  ${k}: {\n    title: ${JSON.stringify(t.title)},\n    headings: ${JSON.stringify(t.headings)},\n    widths: [${widths.join(', ')}],\n    heights: [${heights.join(', ')}],${touch}\n  },`;
     })
     .join('\n');
   writeFileSync(
@@ -213,7 +224,8 @@ export function writeTable(
  * edit by hand. Each panel kind's title, its section headings, and its height in px at part
  * widths from ${FIRST} to ${LAST} px (measured every ${STEP} px, and to the pixel where the
  * height jumps; kept where linear interpolation between them would miss by more than
- * ${TOLERANCE_PX} px), in its first state with the default styling.
+ * ${TOLERANCE_PX} px), in its first state with the default styling; \`coarse\`: the same on a
+ * touch screen, whose controls are taller (part widths up to ${LAST_COARSE} px).
  */
 import type { PanelOutline } from './placeholder';
 

@@ -14,6 +14,12 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   const prev = bar.querySelector<HTMLButtonElement>('[data-tour="prev"]')!;
   const next = bar.querySelector<HTMLButtonElement>('[data-tour="next"]')!;
   const present = bar.querySelector<HTMLButtonElement>('[data-tour="present"]')!;
+  // What Space does, as a button for a finger: shown on the steps that play something.
+  const playButton = bar.querySelector<HTMLButtonElement>('[data-tour="play"]');
+  // On a touch screen the card speaks of taps, not keys.
+  if (index < 0 && typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches)
+    text.textContent =
+      'Tap ▶ to start; ◀ and ▶ step, Play runs what a step shows, Present fills the screen.';
   // The card starts folded to a small bar and unfolds when the tour starts; the teacher folds
   // and unfolds it at will.
   const fold = bar.querySelector<HTMLButtonElement>('[data-tour="fold"]');
@@ -68,6 +74,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
     if (index_) index_.value = String(index);
     prev.disabled = index === 0;
     next.disabled = index === TOUR.length - 1;
+    if (playButton) playButton.hidden = !step.play;
     bar.dataset.step = step.id;
     history.replaceState(null, '', `${location.pathname}${location.search}#tour=${step.id}`);
   };
@@ -102,6 +109,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   });
 
   prev.addEventListener('click', () => go(index - 1));
+  playButton?.addEventListener('click', () => play());
   next.addEventListener('click', () => go(index + 1));
   present.addEventListener('click', () => togglePresent());
   document.addEventListener('fullscreenchange', () => {

@@ -27,16 +27,31 @@ export interface PanelOutline {
   readonly widths: readonly number[];
   /** The part's height at each of `widths`. */
   readonly heights: readonly number[];
+  /**
+   * The same on a touch screen (`any-pointer: coarse`), whose controls are 44 px tall: its
+   * widths measured and its heights there.
+   */
+  readonly coarse?: { readonly widths: readonly number[]; readonly heights: readonly number[] };
 }
+
+/** Whether the page is on a touch screen, as the panels' styles see it (styles.css). */
+const coarse = (): boolean =>
+  typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
 
 /**
  * The height a part of `kind` will have at `width` px, interpolated between the widths
- * measured (held at the ends beyond them); null for a kind the table does not know.
+ * measured (held at the ends beyond them), on a touch screen or not (`touch`, by default as the
+ * page is); null for a kind the table does not know.
  */
-export function expectedHeight(kind: string, width: number): number | null {
+export function expectedHeight(
+  kind: string,
+  width: number,
+  touch: boolean = coarse(),
+): number | null {
   const outline = PLACEHOLDERS[kind];
-  if (!outline?.heights.length || !(width > 0)) return null;
-  const { widths, heights } = outline;
+  const table = touch && outline?.coarse ? outline.coarse : outline;
+  if (!table?.heights.length || !(width > 0)) return null;
+  const { widths, heights } = table;
   if (width <= widths[0]!) return heights[0]!;
   const i = widths.findIndex((w) => w >= width);
   if (i < 0) return heights[heights.length - 1]!;

@@ -27,6 +27,8 @@ export async function article(
     settle?: boolean;
     /** The loader's script tag with `blocking="render"`, as docs/embed-api.md advises. */
     renderBlocking?: boolean;
+    /** A touch screen (a coarse pointer, as on a phone or a tablet). */
+    touch?: boolean;
     /** Before the page loads (an observer's init script, a throttled network). */
     before?: (page: Page) => Promise<unknown>;
   },
@@ -35,6 +37,8 @@ export async function article(
     viewport: options.viewport ?? { width: 1280, height: 900 },
     colorScheme: options.scheme ?? 'light',
     deviceScaleFactor: 1,
+    hasTouch: options.touch ?? false,
+    isMobile: options.touch ?? false,
   });
   const page = await context.newPage();
   const errors: string[] = [];

@@ -46,81 +46,83 @@ async function readToEnd(page: Page): Promise<void> {
 }
 
 describe('a panel that loads', () => {
-  it('holds, before its code arrives, the height it then has: every kind at three widths', async () => {
-    const widths = [358, 720, 1100];
-    const body = widths
-      .flatMap((w) =>
-        KINDS.map(
-          (k) =>
-            `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
-        ),
-      )
-      .join('\n');
-    let release!: () => void;
-    const held = new Promise<void>((r) => (release = r));
-    const a = await article(browser, {
-      body,
-      settle: false,
-      viewport: { width: 1200, height: 900 },
-      // Each panel's code waits until the placeholders have been measured.
-      before: async (page) => {
-        await page.route(/perspective-lab\/\w+Panel-[\w-]+\.js$/, async (route) => {
-          await held;
-          await route.continue();
-        });
-      },
-    });
-    try {
-      const { page } = a;
-      await page.waitForFunction(
-        (n) =>
-          [...document.querySelectorAll('perspective-lab')].filter((el) =>
-            el.shadowRoot?.querySelector('.part[aria-busy]'),
-          ).length === n,
-        widths.length * KINDS.length,
-      );
-      const heights = (): Promise<number[]> =>
-        page.evaluate(() =>
-          [...document.querySelectorAll('perspective-lab')].map((el) =>
-            Math.round(el.getBoundingClientRect().height),
+  for (const touch of [false, true])
+    it(`holds, before its code arrives, the height it then has: every kind at three widths${touch ? ', on a touch screen (44 px controls)' : ''}`, async () => {
+      const widths = [358, 720, 1100];
+      const body = widths
+        .flatMap((w) =>
+          KINDS.map(
+            (k) =>
+              `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
+          ),
+        )
+        .join('\n');
+      let release!: () => void;
+      const held = new Promise<void>((r) => (release = r));
+      const a = await article(browser, {
+        body,
+        settle: false,
+        viewport: { width: 1200, height: 900 },
+        touch,
+        // Each panel's code waits until the placeholders have been measured.
+        before: async (page) => {
+          await page.route(/perspective-lab\/\w+Panel-[\w-]+\.js$/, async (route) => {
+            await held;
+            await route.continue();
+          });
+        },
+      });
+      try {
+        const { page } = a;
+        await page.waitForFunction(
+          (n) =>
+            [...document.querySelectorAll('perspective-lab')].filter((el) =>
+              el.shadowRoot?.querySelector('.part[aria-busy]'),
+            ).length === n,
+          widths.length * KINDS.length,
+        );
+        const heights = (): Promise<number[]> =>
+          page.evaluate(() =>
+            [...document.querySelectorAll('perspective-lab')].map((el) =>
+              Math.round(el.getBoundingClientRect().height),
+            ),
+          );
+        const before = await heights();
+        release();
+        await page.waitForFunction(() =>
+          [...document.querySelectorAll('perspective-lab')].every(
+            (el) =>
+              el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
           ),
         );
-      const before = await heights();
-      release();
-      await page.waitForFunction(() =>
-        [...document.querySelectorAll('perspective-lab')].every(
-          (el) =>
-            el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
-        ),
-      );
-      await page.evaluate(async () => {
-        await document.fonts.ready;
-        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-      });
-      // The panels' own heights (a part keeps its held height until its panel has filled it).
-      const after = await page.evaluate(() =>
-        [...document.querySelectorAll('perspective-lab')].map((el) => {
-          const part = el.shadowRoot!.querySelector('.part')!;
-          const panel = part.lastElementChild!.getBoundingClientRect().height;
-          const chrome = el.getBoundingClientRect().height - part.getBoundingClientRect().height;
-          return Math.round(panel + chrome);
-        }),
-      );
-      const off = after
-        .map((h, i) => ({
-          panel: `${KINDS[i % KINDS.length]} at ${widths[Math.floor(i / KINDS.length)]} px`,
-          before: before[i]!,
-          after: h,
-        }))
-        .filter((x) => Math.abs(x.after - x.before) > 16);
-      // Within a line of text (the table's widths are 10 px apart, and a line may wrap between
-      // them); else the panels' layout changed since the table was made: `npm run placeholders`.
-      expect(off, JSON.stringify(off)).toEqual([]);
-      expect(a.errors).toEqual([]);
-    } finally {
-      await a.close();
-    }
-  });
+        await page.evaluate(async () => {
+          await document.fonts.ready;
+          await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        });
+        // The panels' own heights (a part keeps its held height until its panel has filled it).
+        const after = await page.evaluate(() =>
+          [...document.querySelectorAll('perspective-lab')].map((el) => {
+            const part = el.shadowRoot!.querySelector('.part')!;
+            const panel = part.lastElementChild!.getBoundingClientRect().height;
+            const chrome = el.getBoundingClientRect().height - part.getBoundingClientRect().height;
+            return Math.round(panel + chrome);
+          }),
+        );
+        const off = after
+          .map((h, i) => ({
+            panel: `${KINDS[i % KINDS.length]} at ${widths[Math.floor(i / KINDS.length)]} px`,
+            before: before[i]!,
+            after: h,
+          }))
+          .filter((x) => Math.abs(x.after - x.before) > 16);
+        // Within a line of text (the table's widths are 10 px apart, and a line may wrap between
+        // them); else the panels' layout changed since the table was made: `npm run placeholders`.
+        expect(off, JSON.stringify(off)).toEqual([]);
+        expect(a.errors).toEqual([]);
+      } finally {
+        await a.close();
+      }
+    });
 
   for (const viewport of [
     { width: 1280, height: 800 },

@@ -24,6 +24,8 @@ const states = (page: Page): Promise<string> =>
     ),
   );
 
+const PHONE_HEIGHT = 915;
+
 const scrollY = (page: Page): Promise<number> => page.evaluate(() => window.scrollY);
 
 /** A page with room to scroll below its one panel, as an article has. */
@@ -433,6 +435,161 @@ describe('targets for fingers', () => {
       } finally {
         await context.close();
       }
+    }
+  });
+});
+
+/**
+ * Every piece of visible text on the page and in its panels drawn under `min` CSS px, as
+ * "where: text (size)": HTML text by its font size, SVG text by its font size times the
+ * drawing's scale on screen. KaTeX's formulas are measured as the formula's base size (their
+ * sub- and superscripts are smaller by design, as in print).
+ */
+async function smallText(page: Page, min: number): Promise<string[]> {
+  return page.evaluate((least) => {
+    const out = new Set<string>();
+    const roots: Array<Document | ShadowRoot> = [document];
+    for (const el of document.querySelectorAll('perspective-lab'))
+      if (el.shadowRoot) roots.push(el.shadowRoot);
+    for (const root of roots) {
+      const walker = document.createTreeWalker(
+        root instanceof Document ? root.body : root,
+        NodeFilter.SHOW_TEXT,
+      );
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const text = n.textContent?.replace(/[\s\u200b]+/g, ' ').trim();
+        const el = n.parentElement;
+        if (!text || !el) continue;
+        // A formula's scripts and fractions are set smaller by design, as in print.
+        if (
+          el.closest(
+            '.katex-mathml, .katex [class*="reset-size"], .katex .msupsub, .katex .mfrac, .visually-hidden, [hidden], title, style, script',
+          )
+        )
+          continue;
+        const box = el.getBoundingClientRect();
+        if (box.width === 0 || box.height === 0) continue;
+        const style = getComputedStyle(el);
+        if (style.visibility === 'hidden' || Number(style.opacity) === 0) continue;
+        let size = parseFloat(style.fontSize);
+        const svg = el instanceof SVGElement ? el.ownerSVGElement : null;
+        if (svg) {
+          const vb = svg.viewBox.baseVal;
+          const shown = svg.getBoundingClientRect().width;
+          if (vb && vb.width > 0 && shown > 0) size *= shown / vb.width;
+        }
+        if (size < least - 0.05)
+          out.add(
+            `${el.closest('[data-readout],[data-field],figure,table,svg,section')?.getAttribute('class') || el.tagName}: ${text.slice(0, 24)} (${size.toFixed(1)} px)`,
+          );
+      }
+    }
+    return [...out];
+  }, min);
+}
+
+describe('legible on a phone', () => {
+  it('no text under 12 px on the lab and the embed demo', async () => {
+    for (const path of ['index.html', 'embed-demo.html']) {
+      const phone = await openPhone(browser, path);
+      try {
+        await whenLoaded(phone.page);
+        expect(await smallText(phone.page, 12), path).toEqual([]);
+      } finally {
+        await phone.close();
+      }
+    }
+  });
+});
+
+describe('the classroom on a phone', () => {
+  for (const [orientation, viewport] of [
+    ['upright', { width: 412, height: 915 }],
+    ['sideways', { width: 915, height: 412 }],
+  ] as const)
+    it(`presents on a phone held ${orientation}: the slide's panel wide, every button of the card in reach`, async () => {
+      const phone = await openPhone(browser, 'index.html#tour=W6', viewport);
+      try {
+        await whenLoaded(phone.page);
+        await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="present"]')));
+        await expect
+          .poll(() => phone.page.evaluate(() => document.body.classList.contains('present')))
+          .toBe(true);
+        await phone.page.waitForTimeout(400);
+        for (let i = 0; i < 3; i++) {
+          const step = await phone.page.locator('#tour').getAttribute('data-step');
+          // Every control of the card is on the screen (none above its top edge).
+          const controls = await phone.page.evaluate(() =>
+            [...document.querySelectorAll('#tour button, #tour select')]
+              .filter((b) => !(b as HTMLElement).hidden && getComputedStyle(b).display !== 'none')
+              .map((b) => {
+                const r = b.getBoundingClientRect();
+                return { name: b.getAttribute('data-tour'), top: r.top, bottom: r.bottom };
+              }),
+          );
+          for (const c of controls) {
+            expect(c.top, `${step}: ${c.name}`).toBeGreaterThanOrEqual(0);
+            expect(c.bottom, `${step}: ${c.name}`).toBeLessThanOrEqual(viewport.height + 0.5);
+          }
+          // The slide's panel has room: most of the width upright, beside the card sideways.
+          const part = await phone.page.evaluate(() => {
+            const p = [
+              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
+            ].find((x) => getComputedStyle(x).display !== 'none')!;
+            const view = p.querySelector('.view3d canvas, svg');
+            return {
+              width: p.getBoundingClientRect().width,
+              view: view ? view.getBoundingClientRect().width : 0,
+            };
+          });
+          const card = (await phone.page.locator('#tour').boundingBox())!;
+          if (orientation === 'upright') {
+            expect(part.width, step!).toBeGreaterThan(viewport.width * 0.9);
+            expect(card.height, `${step}: the card's share of the screen`).toBeLessThan(
+              viewport.height * 0.4,
+            );
+          } else {
+            expect(part.width, step!).toBeGreaterThan(viewport.width * 0.55);
+            expect(card.x, step!).toBeGreaterThan(viewport.width * 0.6);
+          }
+          expect(part.view, `${step}: its picture`).toBeGreaterThan(200);
+          await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="next"]')));
+          await phone.page.waitForTimeout(400);
+        }
+        expect(phone.errors).toEqual([]);
+      } finally {
+        await phone.close();
+      }
+    });
+
+  it('the card starts small, speaks of taps, and plays a step by a button', async () => {
+    const phone = await openPhone(browser, 'index.html');
+    try {
+      await whenLoaded(phone.page);
+      const card = (await phone.page.locator('#tour').boundingBox())!;
+      expect(card.height).toBeLessThan(PHONE_HEIGHT * 0.2);
+      await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="fold"]')));
+      expect(await phone.page.locator('#tour [data-tour="text"]').textContent()).toContain('Tap');
+      // W5 plays Fig 8's construction step by step: Space with a keyboard, Play by touch.
+      await phone.page.locator('#tour [data-tour="index"]').selectOption({ index: 5 });
+      const play = phone.page.locator('#tour [data-tour="play"]');
+      expect(await play.isVisible()).toBe(true);
+      const stepButton = phone.page.locator('perspective-lab [data-action="fig8-step"]');
+      const before = await stepButton.textContent();
+      await tap(phone, await onScreen(play));
+      await expect.poll(() => stepButton.textContent()).not.toBe(before);
+      // The end of the page is never under the card.
+      await phone.page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+      await phone.page.waitForTimeout(200);
+      const last = await phone.page.evaluate(() => {
+        const host = document.querySelector('perspective-lab')!;
+        return host.getBoundingClientRect().bottom;
+      });
+      const top = (await phone.page.locator('#tour').boundingBox())!.y;
+      expect(last).toBeLessThanOrEqual(top + 1);
+      expect(phone.errors).toEqual([]);
+    } finally {
+      await phone.close();
     }
   });
 });

@@ -11,6 +11,7 @@ import { timingEnd, timingStart } from '../../render/timing';
 import { attempt, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
+import { followUnit } from '../svgUnit';
 import { downloadButtons } from '../downloads';
 import { download, standaloneSvg, svgToPng } from '../worksheet';
 import { degrees, viewerWords } from '../words';
@@ -42,6 +43,8 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     points: svgEl('g'),
   };
   svg.append(layers.frame, layers.horizon, layers.lines, layers.extra, layers.points);
+  // Its labels stay legible however narrow the column (styles.css sizes them by --unit).
+  const stopUnit = followUnit(svg);
 
   const projectionControl = segmented<ProjectionName>({
     label: 'Projection',
@@ -328,6 +331,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     },
     destroy() {
       summary.destroy();
+      stopUnit();
       stopHover();
       hover.destroy();
       solid.destroy();

@@ -4,6 +4,7 @@
  * the corner in the 3-D scene.
  */
 import type { LabStore } from '../../state';
+import { overflows } from '../../render/mathScroll';
 import { textNumber } from '../../render/tex';
 import { h } from '../panel';
 import type { TableText } from '../worksheet';
@@ -49,16 +50,29 @@ export function table1Text({ state: s, world, project, toView }: PictureFrame): 
 export function createTable1(store: LabStore, report: (m: string | null) => void): Table1 {
   const table = h('table', { class: 'table1', 'data-readout': 'table1' });
   let last: TableText = { caption: 'Table 1', head: [], rows: [] };
+  const scroller = h(
+    'div',
+    { class: 'table-scroll', tabindex: '0', role: 'region', 'aria-label': 'Table 1' },
+    table,
+  );
+  // Whether it scrolls, said on screen (the `scrolls` cue of styles.css) and to a screen reader.
+  const scrollsNow = (): void => {
+    const scrolls = overflows(scroller);
+    if (scrolls === scroller.classList.contains('scrolls')) return;
+    scroller.classList.toggle('scrolls', scrolls);
+    scroller.setAttribute('aria-label', scrolls ? 'Table 1 (scrolls sideways)' : 'Table 1');
+  };
+  if (typeof ResizeObserver !== 'undefined') {
+    const watch = new ResizeObserver(scrollsNow);
+    watch.observe(scroller);
+    watch.observe(table);
+  }
   const element = h(
     'section',
     { class: 'readout table1-section' },
     h('h3', {}, 'Table 1, live: the top of the blue box'),
     // Nine columns do not fit a phone: the table scrolls, and the keyboard can scroll it.
-    h(
-      'div',
-      { class: 'table-scroll', tabindex: '0', role: 'region', 'aria-label': 'Table 1' },
-      table,
-    ),
+    scroller,
     downloadButtons(
       'Table 1 for a worksheet',
       [
