@@ -6,7 +6,7 @@
  * fingers zoom the view) and never reaches the orbit controls.
  */
 import { Vector2, Vector3 } from 'three';
-import type { Mesh, PerspectiveCamera } from 'three';
+import type { Mesh, PerspectiveCamera, Ray } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { fingerGestures, grabRadius, probeOffsets } from './fingers';
 
@@ -164,12 +164,8 @@ export function pickNear<R>(
 ): R | null {
   const r = canvas.getBoundingClientRect();
   if (r.width === 0 || r.height === 0) return null;
-  const ndc = new Vector2();
   for (const [dx, dy] of radius > 0 ? probeOffsets(radius) : [[0, 0] as const]) {
-    ndc.set(
-      ((e.clientX + dx - r.left) / r.width) * 2 - 1,
-      -((e.clientY + dy - r.top) / r.height) * 2 + 1,
-    );
+    const ndc = pointerNdc(canvas, e, dx, dy);
     const found = test(ndc);
     if (found !== null) return found;
   }
@@ -212,4 +208,28 @@ export function nearestHandle<M extends Mesh>(
     if (gap <= radius && (!best || gap < best.gap)) best = { handle, gap };
   }
   return best?.handle ?? null;
+}
+
+/**
+ * A pointer's place on a canvas in normalised device coordinates (−1 … 1, y up), for a three.js
+ * raycaster; `dx`, `dy` move it by CSS px first.
+ */
+export function pointerNdc(canvas: HTMLCanvasElement, e: PointerEvent, dx = 0, dy = 0): Vector2 {
+  const r = canvas.getBoundingClientRect();
+  return new Vector2(
+    ((e.clientX + dx - r.left) / r.width) * 2 - 1,
+    -((e.clientY + dy - r.top) / r.height) * 2 + 1,
+  );
+}
+
+/**
+ * The point of the unit sphere about the origin where `ray` first meets it or, for a ray that
+ * misses, the nearest point of the sphere's rim as seen along the ray.
+ */
+export function spherePoint(ray: Ray): Vector3 {
+  const { origin, direction } = ray;
+  const b = origin.dot(direction);
+  const disc = b * b - (origin.lengthSq() - 1);
+  const t = disc >= 0 ? -b - Math.sqrt(disc) : -b;
+  return origin.clone().addScaledVector(direction, t).normalize();
 }

@@ -4,7 +4,7 @@
  * script tag for perspective-lab.js written relative to the page's folder.
  */
 import type { Browser, Page, Request } from 'playwright-core';
-import { baseUrl } from './browser';
+import { baseUrl, collectErrors } from './browser';
 
 export interface Article {
   readonly page: Page;
@@ -41,13 +41,8 @@ export async function article(
     isMobile: options.touch ?? false,
   });
   const page = await context.newPage();
-  const errors: string[] = [];
+  const errors = collectErrors(page);
   const requests: Request[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => {
-    if (m.type() === 'error' && !/GPU stall|ReadPixels/.test(m.text()))
-      errors.push(`console: ${m.text()}`);
-  });
   page.on('request', (r) => requests.push(r));
   const path = options.path ?? 'article.html';
   const depth = path.split('/').length - 1;

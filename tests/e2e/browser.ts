@@ -14,6 +14,20 @@ export function baseUrl(): string {
   return inject('baseUrl');
 }
 
+/**
+ * The page's uncaught exceptions and console errors, as they come (software WebGL's notes about
+ * read-backs aside): a test expects none.
+ */
+export function collectErrors(page: Page): string[] {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !/GPU stall|ReadPixels/.test(m.text()))
+      errors.push(`console: ${m.text()}`);
+  });
+  return errors;
+}
+
 /** A page that fails the test on any uncaught exception or console error. */
 export async function openPage(
   browser: Browser,
@@ -24,12 +38,7 @@ export async function openPage(
 ): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => {
-    if (m.type() === 'error' && !/GPU stall|ReadPixels/.test(m.text()))
-      errors.push(`console: ${m.text()}`);
-  });
+  const errors = collectErrors(page);
   await page.goto(new URL(path, baseUrl()).href);
   if (loadAll) await whenLoaded(page);
   return { page, context, errors };

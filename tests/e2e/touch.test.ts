@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { baseUrl, useBrowser, whenLoaded } from './browser';
 import { pixels, differs } from './helpers';
 import type { Phone, Point } from './touch';
-import { onScreen, openPhone, pinch, swipe, tap } from './touch';
+import { onPhone, onScreen, pinch, swipe, tap } from './touch';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -113,8 +113,7 @@ describe('a swipe the page takes as a scroll changes nothing', () => {
   ];
   for (const c of cases) {
     it(`on ${c.label}, from anywhere in it`, async () => {
-      const phone = await openPhone(browser, `index.html?panel=${c.panel}`);
-      try {
+      await onPhone(browser, `index.html?panel=${c.panel}`, async (phone) => {
         await whenLoaded(phone.page);
         await tallPage(phone.page);
         const target = phone.page.locator(`perspective-lab ${c.at}`).first();
@@ -131,16 +130,12 @@ describe('a swipe the page takes as a scroll changes nothing', () => {
           expect(scrolled, `${c.label} at ${f.join(', ')}`).toBeGreaterThan(100);
           expect(changed, `${c.label} at ${f.join(', ')}`).toBe(false);
         }
-        expect(phone.errors).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
     });
   }
 
   it('on every slider’s track, anywhere along it, and on the embed demo’s views', async () => {
-    const phone = await openPhone(browser, 'embed-demo.html');
-    try {
+    await onPhone(browser, 'embed-demo.html', async (phone) => {
       await whenLoaded(phone.page);
       const sliders = phone.page.locator('perspective-lab .slider-wrap');
       const n = await sliders.count();
@@ -160,17 +155,13 @@ describe('a swipe the page takes as a scroll changes nothing', () => {
         expect(scrolled, `view ${i}`).toBeGreaterThan(100);
         expect(changed, `view ${i}`).toBe(false);
       }
-      expect(phone.errors).toEqual([]);
-    } finally {
-      await phone.close();
-    }
+    });
   });
 });
 
 describe('a finger that means the panel', () => {
   it('turns the t by a sideways drag, orbits beside it, and the page stays', async () => {
-    const phone = await openPhone(browser, 'index.html?panel=rotation&preset=eq9');
-    try {
+    await onPhone(browser, 'index.html?panel=rotation&preset=eq9', async (phone) => {
       await whenLoaded(phone.page);
       const canvas = phone.page.locator('perspective-lab .view3d canvas:not(.copy)').first();
       const [centre, corner] = await pointsOf(canvas, [
@@ -188,10 +179,7 @@ describe('a finger that means the panel', () => {
       await swipe(phone, corner!, [corner![0] + 80, corner![1]]);
       expect(await states(phone.page)).toBe(turned);
       expect(differs(shown, await pixels(canvas))).toBe(true);
-      expect(phone.errors).toEqual([]);
-    } finally {
-      await phone.close();
-    }
+    });
   });
 
   it('shapes h on the airy plot by a sideways drag, and draws a camera line', async () => {
@@ -199,8 +187,7 @@ describe('a finger that means the panel', () => {
       ['airy', 'svg[aria-label^="The perturbation"]'],
       ['camera', '.camera-svg'],
     ] as const) {
-      const phone = await openPhone(browser, `index.html?panel=${panel}`);
-      try {
+      await onPhone(browser, `index.html?panel=${panel}`, async (phone) => {
         await whenLoaded(phone.page);
         const [p] = await pointsOf(phone.page.locator(`perspective-lab ${at}`).first(), [
           [0.3, 0.3],
@@ -208,16 +195,12 @@ describe('a finger that means the panel', () => {
         const before = await states(phone.page);
         await swipe(phone, p!, [p![0] + 100, p![1] + 20]);
         expect(await states(phone.page), panel).not.toBe(before);
-        expect(phone.errors).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
     }
   });
 
   it('moves a slider by its thumb dragged sideways, or by a tap on its track', async () => {
-    const phone = await openPhone(browser, 'index.html?panel=rotation&preset=eq9');
-    try {
+    await onPhone(browser, 'index.html?panel=rotation&preset=eq9', async (phone) => {
       await whenLoaded(phone.page);
       const slider = phone.page.locator('perspective-lab .slider-wrap').first();
       const input = slider.locator('input');
@@ -234,15 +217,11 @@ describe('a finger that means the panel', () => {
       const y = box.y + box.height / 2;
       await swipe(phone, [thumb + 6, y], [thumb + 6 + box.width * 0.3, y]);
       expect(Number(await input.inputValue())).toBeGreaterThan(tapped + (max - min) * 0.15);
-      expect(phone.errors).toEqual([]);
-    } finally {
-      await phone.close();
-    }
+    });
   });
 
   it('a tap on the picture shows what is under it, and it stays when the finger lifts', async () => {
-    const phone = await openPhone(browser, 'index.html?panel=picture');
-    try {
+    await onPhone(browser, 'index.html?panel=picture', async (phone) => {
       await whenLoaded(phone.page);
       const picture = phone.page.locator('perspective-lab .picture-svg').first();
       const readout = phone.page.locator('perspective-lab [data-readout="hover"]').first();
@@ -252,10 +231,7 @@ describe('a finger that means the panel', () => {
       await expect
         .poll(async () => (await readout.textContent()) ?? '', { timeout: 5000 })
         .toMatch(/θ|u, v/);
-      expect(phone.errors).toEqual([]);
-    } finally {
-      await phone.close();
-    }
+    });
   });
 
   it('grabs every handle 10 px from its centre, and drags P and Q over the sphere', async () => {
@@ -289,8 +265,7 @@ describe('a finger that means the panel', () => {
       },
     ];
     for (const h of handles) {
-      const phone = await openPhone(browser, `index.html?panel=${h.panel}`);
-      try {
+      await onPhone(browser, `index.html?panel=${h.panel}`, async (phone) => {
         await whenLoaded(phone.page);
         const canvas = phone.page.locator('perspective-lab .view3d canvas:not(.copy)').first();
         await onScreen(canvas);
@@ -330,10 +305,7 @@ describe('a finger that means the panel', () => {
             await anchors(phone.page, canvas, h.attribute, h.key);
           }
         }
-        expect(phone.errors).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
     }
   });
 
@@ -344,8 +316,7 @@ describe('a finger that means the panel', () => {
       ['airy', 'svg[aria-label^="The perturbation"]'],
       ['camera', '.camera-svg'],
     ] as const) {
-      const phone = await openPhone(browser, `index.html?panel=${panel}`);
-      try {
+      await onPhone(browser, `index.html?panel=${panel}`, async (phone) => {
         await whenLoaded(phone.page);
         const target = phone.page.locator(`perspective-lab ${at}`).first();
         const [centre] = await pointsOf(target, [[0.5, 0.5]]);
@@ -361,10 +332,7 @@ describe('a finger that means the panel', () => {
           expect(await scrollY(phone.page)).toBe(y0);
           expect(await phone.page.evaluate(() => visualViewport?.scale ?? 1)).toBe(1);
         }
-        expect(phone.errors).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
     }
   });
 });
@@ -419,13 +387,10 @@ async function smallTargets(page: Page, min: number): Promise<string[]> {
 describe('targets for fingers', () => {
   it('no control under 44 px on a touch screen, none under 24 px with a mouse', async () => {
     for (const path of ['index.html', 'embed-demo.html']) {
-      const phone = await openPhone(browser, path);
-      try {
+      await onPhone(browser, path, async (phone) => {
         await whenLoaded(phone.page);
         expect(await smallTargets(phone.page, 44), `${path} by touch`).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
       const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
       try {
         const page = await context.newPage();
@@ -491,13 +456,10 @@ async function smallText(page: Page, min: number): Promise<string[]> {
 describe('legible on a phone', () => {
   it('no text under 12 px on the lab and the embed demo', async () => {
     for (const path of ['index.html', 'embed-demo.html']) {
-      const phone = await openPhone(browser, path);
-      try {
+      await onPhone(browser, path, async (phone) => {
         await whenLoaded(phone.page);
         expect(await smallText(phone.page, 12), path).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+      });
     }
   });
 });
@@ -508,63 +470,63 @@ describe('the classroom on a phone', () => {
     ['sideways', { width: 915, height: 412 }],
   ] as const)
     it(`presents on a phone held ${orientation}: the slide's panel wide, every button of the card in reach`, async () => {
-      const phone = await openPhone(browser, 'index.html#tour=W6', viewport);
-      try {
-        await whenLoaded(phone.page);
-        await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="present"]')));
-        await expect
-          .poll(() => phone.page.evaluate(() => document.body.classList.contains('present')))
-          .toBe(true);
-        await phone.page.waitForTimeout(400);
-        for (let i = 0; i < 3; i++) {
-          const step = await phone.page.locator('#tour').getAttribute('data-step');
-          // Every control of the card is on the screen (none above its top edge).
-          const controls = await phone.page.evaluate(() =>
-            [...document.querySelectorAll('#tour button, #tour select')]
-              .filter((b) => !(b as HTMLElement).hidden && getComputedStyle(b).display !== 'none')
-              .map((b) => {
-                const r = b.getBoundingClientRect();
-                return { name: b.getAttribute('data-tour'), top: r.top, bottom: r.bottom };
-              }),
-          );
-          for (const c of controls) {
-            expect(c.top, `${step}: ${c.name}`).toBeGreaterThanOrEqual(0);
-            expect(c.bottom, `${step}: ${c.name}`).toBeLessThanOrEqual(viewport.height + 0.5);
-          }
-          // The slide's panel has room: most of the width upright, beside the card sideways.
-          const part = await phone.page.evaluate(() => {
-            const p = [
-              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
-            ].find((x) => getComputedStyle(x).display !== 'none')!;
-            const view = p.querySelector('.view3d canvas, svg');
-            return {
-              width: p.getBoundingClientRect().width,
-              view: view ? view.getBoundingClientRect().width : 0,
-            };
-          });
-          const card = (await phone.page.locator('#tour').boundingBox())!;
-          if (orientation === 'upright') {
-            expect(part.width, step!).toBeGreaterThan(viewport.width * 0.9);
-            expect(card.height, `${step}: the card's share of the screen`).toBeLessThan(
-              viewport.height * 0.4,
-            );
-          } else {
-            expect(part.width, step!).toBeGreaterThan(viewport.width * 0.55);
-            expect(card.x, step!).toBeGreaterThan(viewport.width * 0.6);
-          }
-          expect(part.view, `${step}: its picture`).toBeGreaterThan(200);
-          await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="next"]')));
+      await onPhone(
+        browser,
+        'index.html#tour=W6',
+        async (phone) => {
+          await whenLoaded(phone.page);
+          await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="present"]')));
+          await expect
+            .poll(() => phone.page.evaluate(() => document.body.classList.contains('present')))
+            .toBe(true);
           await phone.page.waitForTimeout(400);
-        }
-        expect(phone.errors).toEqual([]);
-      } finally {
-        await phone.close();
-      }
+          for (let i = 0; i < 3; i++) {
+            const step = await phone.page.locator('#tour').getAttribute('data-step');
+            // Every control of the card is on the screen (none above its top edge).
+            const controls = await phone.page.evaluate(() =>
+              [...document.querySelectorAll('#tour button, #tour select')]
+                .filter((b) => !(b as HTMLElement).hidden && getComputedStyle(b).display !== 'none')
+                .map((b) => {
+                  const r = b.getBoundingClientRect();
+                  return { name: b.getAttribute('data-tour'), top: r.top, bottom: r.bottom };
+                }),
+            );
+            for (const c of controls) {
+              expect(c.top, `${step}: ${c.name}`).toBeGreaterThanOrEqual(0);
+              expect(c.bottom, `${step}: ${c.name}`).toBeLessThanOrEqual(viewport.height + 0.5);
+            }
+            // The slide's panel has room: most of the width upright, beside the card sideways.
+            const part = await phone.page.evaluate(() => {
+              const p = [
+                ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
+              ].find((x) => getComputedStyle(x).display !== 'none')!;
+              const view = p.querySelector('.view3d canvas, svg');
+              return {
+                width: p.getBoundingClientRect().width,
+                view: view ? view.getBoundingClientRect().width : 0,
+              };
+            });
+            const card = (await phone.page.locator('#tour').boundingBox())!;
+            if (orientation === 'upright') {
+              expect(part.width, step!).toBeGreaterThan(viewport.width * 0.9);
+              expect(card.height, `${step}: the card's share of the screen`).toBeLessThan(
+                viewport.height * 0.4,
+              );
+            } else {
+              expect(part.width, step!).toBeGreaterThan(viewport.width * 0.55);
+              expect(card.x, step!).toBeGreaterThan(viewport.width * 0.6);
+            }
+            expect(part.view, `${step}: its picture`).toBeGreaterThan(200);
+            await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="next"]')));
+            await phone.page.waitForTimeout(400);
+          }
+        },
+        viewport,
+      );
     });
 
   it('the card starts small, speaks of taps, and plays a step by a button', async () => {
-    const phone = await openPhone(browser, 'index.html');
-    try {
+    await onPhone(browser, 'index.html', async (phone) => {
       await whenLoaded(phone.page);
       const card = (await phone.page.locator('#tour').boundingBox())!;
       expect(card.height).toBeLessThan(PHONE_HEIGHT * 0.2);
@@ -587,9 +549,6 @@ describe('the classroom on a phone', () => {
       });
       const top = (await phone.page.locator('#tour').boundingBox())!.y;
       expect(last).toBeLessThanOrEqual(top + 1);
-      expect(phone.errors).toEqual([]);
-    } finally {
-      await phone.close();
-    }
+    });
   });
 });

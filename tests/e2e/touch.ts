@@ -4,7 +4,8 @@
  * behave as on a phone. Coordinates are the viewport's CSS pixels.
  */
 import type { Browser, BrowserContext, CDPSession, Locator, Page } from 'playwright-core';
-import { baseUrl } from './browser';
+import { expect } from 'vitest';
+import { baseUrl, collectErrors } from './browser';
 
 export type Point = readonly [number, number];
 
@@ -32,18 +33,32 @@ export async function openPhone(
     isMobile: true,
   });
   const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => {
-    if (m.type() === 'error' && !/GPU stall|ReadPixels/.test(m.text()))
-      errors.push(`console: ${m.text()}`);
-  });
+  const errors = collectErrors(page);
   await page.goto(new URL(path, baseUrl()).href);
   const cdp = await context.newCDPSession(page);
   return { page, context, cdp, errors, close: () => context.close() };
 }
 
 type TouchType = 'touchStart' | 'touchMove' | 'touchEnd' | 'touchCancel';
+
+/**
+ * Runs `use` on a page opened on a phone (`viewport` as `openPhone`), then checks that the page
+ * threw nothing and logged no error, and closes it.
+ */
+export async function onPhone(
+  browser: Browser,
+  path: string,
+  use: (phone: Phone) => Promise<void>,
+  viewport?: { width: number; height: number },
+): Promise<void> {
+  const phone = await openPhone(browser, path, viewport);
+  try {
+    await use(phone);
+    expect(phone.errors).toEqual([]);
+  } finally {
+    await phone.close();
+  }
+}
 
 const touch = (cdp: CDPSession, type: TouchType, points: readonly Point[]): Promise<unknown> =>
   cdp.send('Input.dispatchTouchEvent', {

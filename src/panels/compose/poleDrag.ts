@@ -4,11 +4,12 @@
  * it, and the pole follows the point of the sphere under the pointer (past the rim, the rim's
  * nearest point). The turn's angle stays. A drag the page takes after all is put back.
  */
-import { Raycaster, Vector2, Vector3 } from 'three';
+import { Raycaster, Vector3 } from 'three';
 import type { LabStore } from '../../state';
 import { spherical } from '../../state';
 import { grabRadius } from '../../render/fingers';
 import type { View3D } from '../../render/view3d';
+import { pointerNdc, spherePoint } from '../../render/viewDrags';
 import { attempt } from '../controls';
 
 const DEG = Math.PI / 180;
@@ -46,21 +47,8 @@ export function dragPoles(
     };
   };
   const sphereAt = (e: PointerEvent): Vector3 => {
-    const r = view.canvas.getBoundingClientRect();
-    raycaster.setFromCamera(
-      new Vector2(
-        ((e.clientX - r.left) / r.width) * 2 - 1,
-        -((e.clientY - r.top) / r.height) * 2 + 1,
-      ),
-      view.camera,
-    );
-    const { origin, direction } = raycaster.ray;
-    const b = origin.dot(direction);
-    const disc = b * b - (origin.lengthSq() - 1);
-    return origin
-      .clone()
-      .addScaledVector(direction, disc >= 0 ? -b - Math.sqrt(disc) : -b)
-      .normalize();
+    raycaster.setFromCamera(pointerNdc(view.canvas, e), view.camera);
+    return spherePoint(raycaster.ray);
   };
   // For tests and automation: where the poles are on the canvas.
   const anchors = (): void => {

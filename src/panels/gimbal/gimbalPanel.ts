@@ -12,7 +12,7 @@ import { nearestEuler } from '../../state';
 import type { GimbalScene } from '../../render/gimbalScene';
 import { createGimbalScene } from '../../render/gimbalScene';
 import { View3D } from '../../render/view3d';
-import { pickNear } from '../../render/viewDrags';
+import { pickNear, pointerNdc } from '../../render/viewDrags';
 import { texNumber, textNumber } from '../../render/tex';
 import { renderMath } from '../../render/katex';
 import { attempt, numberField, orderAndFrame } from '../controls';
@@ -89,16 +89,8 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
 
   // Dragging a ring turns it about its own axis: the pointer's angle around that axis.
   const raycaster = new Raycaster();
-  const ray = (e: PointerEvent): void => {
-    const r = view.canvas.getBoundingClientRect();
-    raycaster.setFromCamera(
-      new Vector2(
-        ((e.clientX - r.left) / r.width) * 2 - 1,
-        -((e.clientY - r.top) / r.height) * 2 + 1,
-      ),
-      view.camera,
-    );
-  };
+  const ray = (e: PointerEvent): void =>
+    raycaster.setFromCamera(pointerNdc(view.canvas, e), view.camera);
   const angleOn = (plane: Plane, axis: Vector3): number | null => {
     const hit = raycaster.ray.intersectPlane(plane, new Vector3());
     if (!hit) return null;

@@ -11,7 +11,7 @@ import { arcballTurn, toBall } from '../../render/arcball';
 import { createRotationScene } from '../../render/rotationScene';
 import { View3D } from '../../render/view3d';
 import { grabRadius } from '../../render/fingers';
-import { nearestHandle, pickNear } from '../../render/viewDrags';
+import { nearestHandle, pickNear, pointerNdc, spherePoint } from '../../render/viewDrags';
 import { attempt } from '../controls';
 import { h } from '../panel';
 
@@ -86,24 +86,13 @@ export function createRotationView(
   // A drag that starts on the t (or its axis handle) is ours; elsewhere the view orbits.
   const raycaster = new Raycaster();
   let dragging = false;
-  const pointerNdc = (e: PointerEvent): Vector2 => {
-    const r = view.canvas.getBoundingClientRect();
-    return new Vector2(
-      ((e.clientX - r.left) / r.width) * 2 - 1,
-      -((e.clientY - r.top) / r.height) * 2 + 1,
-    );
-  };
+  const pointerAt = (e: PointerEvent): Vector2 => pointerNdc(view.canvas, e);
   const hitsHandle = (e: PointerEvent): boolean =>
     nearestHandle(view.canvas, view.camera, e, [scene.axisHandle]) !== null;
   /** The point of the unit sphere under the pointer (or the nearest point of its rim). */
-  const spherePoint = (e: PointerEvent): Vector3 => {
-    raycaster.setFromCamera(pointerNdc(e), view.camera);
-    const { origin, direction } = raycaster.ray;
-    const b = origin.dot(direction);
-    const c = origin.lengthSq() - 1;
-    const disc = b * b - c;
-    const t = disc >= 0 ? -b - Math.sqrt(disc) : -b;
-    return origin.clone().addScaledVector(direction, t).normalize();
+  const sphereUnder = (e: PointerEvent): Vector3 => {
+    raycaster.setFromCamera(pointerAt(e), view.camera);
+    return spherePoint(raycaster.ray);
   };
   // The t is large: a press on it, or a finger's edge on it (a third of the reach of a handle).
   const hitsT = (e: PointerEvent): boolean =>
@@ -140,7 +129,7 @@ export function createRotationView(
     },
     move(e, drag) {
       if (drag.kind === 'axis') {
-        const p = spherePoint(e);
+        const p = sphereUnder(e);
         const angle =
           store.state.mode === 'axis' ? store.state.angle : store.derived.axisAngle.angle;
         attempt(() => store.setState({ axis: [p.x, p.y, p.z], angle }), report);

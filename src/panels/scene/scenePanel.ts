@@ -5,7 +5,8 @@
  * tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn
  * and tilt, [ ] change d.
  */
-import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector2, Vector3 } from 'three';
+import type { Vector2 } from 'three';
+import { Mesh, MeshBasicMaterial, Plane, Raycaster, SphereGeometry, Vector3 } from 'three';
 import type { Vec3 } from '../../core';
 import { directionFromViewer, figure6Boxes } from '../../core';
 import type { LabState } from '../../state';
@@ -13,7 +14,7 @@ import { worldOf } from '../../state';
 import { Disposer } from '../../render/axes';
 import { createViewerRig } from '../../render/viewerRig';
 import { View3D } from '../../render/view3d';
-import { nearestHandle } from '../../render/viewDrags';
+import { nearestHandle, pointerNdc } from '../../render/viewDrags';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
@@ -103,13 +104,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     vertical: boolean;
     before: Pick<LabState, 'eye' | 'yaw' | 'pitch' | 'd'>;
   };
-  const ndc = (e: PointerEvent): Vector2 => {
-    const r = view.canvas.getBoundingClientRect();
-    return new Vector2(
-      ((e.clientX - r.left) / r.width) * 2 - 1,
-      -((e.clientY - r.top) / r.height) * 2 + 1,
-    );
-  };
+  const ndc = (e: PointerEvent): Vector2 => pointerNdc(view.canvas, e);
   const onDown = (e: PointerEvent, held = false): Drag | null => {
     const hit = nearestHandle(view.canvas, view.camera, e, [
       rig.eyeHandle,
