@@ -4,7 +4,7 @@
  * then size labels in screen pixels — `max(13px, calc(12px * var(--unit)))` keeps a label at
  * least 12 px on screen however narrow the column, and the drawing's own size where it is wide.
  */
-export function followUnit(svg: SVGSVGElement): () => void {
+export function followUnit(svg: SVGSVGElement, changed?: () => void): () => void {
   if (typeof ResizeObserver === 'undefined') return () => {};
   let last = '';
   const watch = new ResizeObserver((entries) => {
@@ -15,6 +15,7 @@ export function followUnit(svg: SVGSVGElement): () => void {
     if (unit === last) return;
     last = unit;
     svg.style.setProperty('--unit', unit);
+    changed?.();
   });
   watch.observe(svg);
   return () => watch.disconnect();

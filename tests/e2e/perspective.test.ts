@@ -194,6 +194,59 @@ describe('vanishing points you can see (issue 13)', () => {
   });
 });
 
+describe('vanishing points that coincide', () => {
+  it('share one label naming their families, at least 12 px on a phone and clear of the others (issue 26, item 11)', async () => {
+    for (const viewport of [
+      { width: 1200, height: 900 },
+      { width: 375, height: 900 },
+    ]) {
+      // Looking up 30°: the verticals of all three boxes meet at (0, 1.732), above the picture.
+      const { page, context, errors } = await openPage(
+        browser,
+        'index.html?panel=picture&preset=table1&pitch=30',
+        viewport,
+      );
+      const labels = await page.evaluate(() =>
+        [
+          ...document
+            .querySelector('perspective-lab')!
+            .shadowRoot!.querySelectorAll<SVGTextElement>('.picture-svg .vp text'),
+        ].map((t) => {
+          const svg = t.ownerSVGElement!;
+          const scale = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+          const r = t.getBoundingClientRect();
+          return {
+            lines: [...t.querySelectorAll('tspan')].map((s) => s.textContent),
+            px: parseFloat(getComputedStyle(t).fontSize) * scale,
+            box: { x: r.x, y: r.y, w: r.width, h: r.height },
+            inside:
+              r.left >= svg.getBoundingClientRect().left - 1 &&
+              r.right <= svg.getBoundingClientRect().right + 1,
+          };
+        }),
+      );
+      const above = labels.filter((l) => l.lines[0]!.startsWith('(0.000, 1.732)'));
+      expect(above, JSON.stringify(labels)).toHaveLength(1);
+      expect(above[0]!.lines).toEqual([
+        '(0.000, 1.732) off the picture',
+        'green, blue, red verticals',
+      ]);
+      for (const l of labels) {
+        expect(l.px, l.lines.join(' ')).toBeGreaterThanOrEqual(11.95);
+        expect(l.inside, l.lines.join(' ')).toBe(true);
+      }
+      for (let i = 0; i < labels.length; i++)
+        for (let j = i + 1; j < labels.length; j++) {
+          const [a, b] = [labels[i]!.box, labels[j]!.box];
+          const meet = a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+          expect(meet, `${labels[i]!.lines[0]} / ${labels[j]!.lines[0]}`).toBe(false);
+        }
+      expect(errors).toEqual([]);
+      await context.close();
+    }
+  });
+});
+
 describe('the viewer', () => {
   it('dragging the aim and the eye moves the picture exactly as the core projects it', async () => {
     const { page, context, errors } = await open('index.html?panel=lab&preset=table1');

@@ -44,7 +44,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
   };
   svg.append(layers.frame, layers.horizon, layers.lines, layers.extra, layers.points);
   // Its labels stay legible however narrow the column (styles.css sizes them by --unit).
-  const stopUnit = followUnit(svg);
+  const stopUnit = followUnit(svg, () => vanishing.relabel());
 
   const projectionControl = segmented<ProjectionName>({
     label: 'Projection',

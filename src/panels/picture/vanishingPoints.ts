@@ -20,6 +20,30 @@ export interface VanishingPoints {
   readonly element: HTMLElement;
   /** Marks the vanishing points in `layer` and lists them. */
   update(frame: PictureFrame, layer: SVGGElement): void;
+  /** Places the labels again (the picture's scale on screen, and so its labels' size, changed). */
+  relabel(): void;
+}
+
+/**
+ * The families one vanishing point serves, in few words: "green, blue, red verticals" when their
+ * names differ only in their first word, else the names in full, separated by semicolons.
+ */
+export function familyNames(labels: readonly string[]): string {
+  if (labels.length <= 1) return labels[0] ?? '';
+  const words = labels.map((l) => l.split(' '));
+  const tail = words[0]!.slice(1).join(' ');
+  if (tail && words.every((w) => w.length > 1 && w.slice(1).join(' ') === tail))
+    return `${words.map((w) => w[0]).join(', ')} ${tail}`;
+  return labels.join('; ');
+}
+
+/**
+ * How much larger than the picture's 13 px type its labels are drawn, in the picture's units:
+ * at least 12 px on screen however narrow the picture is shown (styles.css, svgUnit.ts).
+ */
+function labelScale(layer: SVGGElement): number {
+  const unit = parseFloat(layer.ownerSVGElement?.style.getPropertyValue('--unit') ?? '');
+  return Number.isFinite(unit) && unit > 0 ? Math.max(1, (12 * unit) / 13) : 1;
 }
 
 /** A rectangle of the picture, in SVG units. */
@@ -113,6 +137,9 @@ export function createVanishingPoints(): VanishingPoints {
       };
       draw(frame, layer);
     },
+    relabel() {
+      redraw?.();
+    },
   };
 
   function draw(frame: PictureFrame, layer: SVGGElement): void {
@@ -181,20 +208,43 @@ export function createVanishingPoints(): VanishingPoints {
       layer.append(g);
     }
 
+    // Families that meet at the same point (the verticals of three boxes looking up) share one
+    // label, which names them all.
+    const k = labelScale(layer);
+    const coordinates = (p: Vec2): string => `(${textNumber(p[0], 3)}, ${textNumber(p[1], 3)})`;
+    const families = new Map<string, string[]>();
+    for (const vp of vps)
+      if (vp.p)
+        families.set(coordinates(vp.p), [...(families.get(coordinates(vp.p)) ?? []), vp.label]);
+    const labelled = new Set<string>();
+    /** A label of one or more lines near (x, y), clear of what is taken, and taken itself. */
+    const label = (lines: readonly string[], x: number, y: number): SVGTextElement => {
+      const w = Math.max(...lines.map((l) => labelWidth(l.length))) * k;
+      const box = placeLabel(x, y, w, LABEL_H * k * lines.length, taken);
+      taken.push(box);
+      const t = svgEl('text', { x: box.x0 + 3 * k, y: box.y0 + (LABEL_H - 4) * k });
+      lines.forEach((line, i) => {
+        const span = svgEl('tspan', { x: box.x0 + 3 * k, dy: i ? LABEL_H * k : 0 });
+        span.textContent = line;
+        t.append(span);
+      });
+      return t;
+    };
     for (const vp of vps) {
       if (!vp.p) continue;
       const x = X(vp.p[0]);
       const y = Y(vp.p[1]);
-      const text = `(${textNumber(vp.p[0], 3)}, ${textNumber(vp.p[1], 3)})`;
+      const text = coordinates(vp.p);
+      const shared = families.get(text)!;
+      const first = !labelled.has(text);
+      labelled.add(text);
+      // The families a shared point serves go on a line of their own.
+      const serves = shared.length > 1 ? [familyNames(shared)] : [];
       const g = svgEl('g', { class: 'vp', 'data-vp': vp.id });
       if (x >= 4 && x <= W - 4 && y >= 4 && y <= H - 4) {
         g.append(svgEl('circle', { cx: x, cy: y, r: 5, fill: vp.color }));
         taken.push({ x0: x - 6, y0: y - 6, x1: x + 6, y1: y + 6 });
-        const box = placeLabel(x, y, labelWidth(text.length), LABEL_H, taken);
-        taken.push(box);
-        const t = svgEl('text', { x: box.x0 + 3, y: box.y1 - 4 });
-        t.textContent = text;
-        g.append(t);
+        if (first) g.append(label([text, ...serves], x, y));
       } else {
         // Off the picture: an arrow at its edge, pointing the way, with the coordinates.
         const arrow = edgeArrow(x, y, W, H, vp.color);
@@ -202,12 +252,7 @@ export function createVanishingPoints(): VanishingPoints {
         g.classList.add('off-frame');
         g.append(arrow.element);
         taken.push({ x0: ex - 14, y0: ey - 14, x1: ex + 14, y1: ey + 14 });
-        const label = `${text} off the picture`;
-        const box = placeLabel(ex, ey, labelWidth(label.length), LABEL_H, taken);
-        taken.push(box);
-        const t = svgEl('text', { x: box.x0 + 3, y: box.y1 - 4 });
-        t.textContent = label;
-        g.append(t);
+        if (first) g.append(label([`${text} off the picture`, ...serves], ex, ey));
       }
       layer.append(g);
     }
