@@ -45,6 +45,9 @@ let viewIds = 0;
 /** How long a view is still before it is drawn again at twice the resolution. */
 const FINE_DELAY_MS = 200;
 
+/** How long a view waits for its context to come back before it draws through the shared one. */
+const PENDING_MS = 600;
+
 /** How long a view is still before what it shows is written out in words. */
 const DESCRIBE_DELAY_MS = 250;
 
@@ -109,6 +112,8 @@ export class View3D {
   #lastDraw = 0;
   /** The renderer whose programs for this scene are compiled (asynchronously, where it can). */
   #compiledFor: unknown = null;
+  /** Since when the view's context has been on its way back (see `drawNow`). */
+  #pendingSince: number | undefined;
   #compiling = false;
   /** Destroyed: a draw asked for before (a program compiled, a heavy draw put off) does nothing. */
   #destroyed = false;
@@ -301,8 +306,18 @@ export class View3D {
       this.#height = this.canvas.clientHeight;
     }
     if (this.#width === 0) return;
-    const own = this.#had2d ? null : contextFor(this.#client, this.canvas);
-    if (own === 'pending') return; // drawn when the context is back
+    let own = this.#had2d ? null : contextFor(this.#client, this.canvas);
+    if (own === 'pending') {
+      // Drawn when the context is back; should the browser be slow to give it back, through the
+      // shared renderer meanwhile: a view never stays blank.
+      this.#pendingSince ??= performance.now();
+      if (performance.now() - this.#pendingSince < PENDING_MS) {
+        this.#dirty = true;
+        setTimeout(() => this.requestDraw(), PENDING_MS);
+        return;
+      }
+      own = null;
+    } else this.#pendingSince = undefined;
     if (own?.lost) {
       this.#message.textContent = PAUSED;
       return;

@@ -204,7 +204,8 @@ describe('the embed demo page', () => {
     expect(kept(end)).toEqual(kept(start));
     expect(end.maxOwnContexts).toBeLessThanOrEqual(8);
     // Every context given back is lost on purpose: no more are live than the views hold.
-    expect(await liveWebglContexts(page)).toBe(end.contexts);
+    // (A context given back is lost a moment later: on a busy machine, after a frame or two.)
+    await expect.poll(() => liveWebglContexts(page), { timeout: 10_000 }).toBe(end.contexts);
     expect(errors).toEqual([]);
     await close();
   });
@@ -412,10 +413,13 @@ describe('WebGL contexts', () => {
       );
     await expect.poll(onScreen).toBe(16);
     await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
-    await a.page.waitForTimeout(500);
-    expect(
-      await a.page.locator('perspective-lab .rotation-view canvas.copy').count(),
-    ).toBeGreaterThanOrEqual(8);
+    // The other eight draw through the shared renderer into copies, a heavy first draw a frame
+    // (view3d.ts): all of them in time, however busy the machine.
+    await expect
+      .poll(() => a.page.locator('perspective-lab .rotation-view canvas.copy').count(), {
+        timeout: 15_000,
+      })
+      .toBeGreaterThanOrEqual(8);
     // The first eight go; the others' next draw takes the contexts freed, on their own canvases.
     await a.page.evaluate(() => {
       const all = [...document.querySelectorAll('perspective-lab')];
@@ -424,13 +428,14 @@ describe('WebGL contexts', () => {
         (el as unknown as { setState(p: unknown): void }).setState({ angles: '5,25,35' });
     });
     await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
-    await a.page.waitForTimeout(500);
     expect(await views.count()).toBe(8);
     for (let i = 0; i < 8; i++)
-      expect(
-        (await pixelCounts(views.nth(i).locator('..'))).ink,
-        `view ${i + 8}, now with a context of its own`,
-      ).toBeGreaterThan(200);
+      await expect
+        .poll(async () => (await pixelCounts(views.nth(i).locator('..'))).ink, {
+          message: `view ${i + 8}, now with a context of its own`,
+          timeout: 15_000,
+        })
+        .toBeGreaterThan(200);
     expect(a.errors).toEqual([]);
     await a.close();
   });
@@ -478,9 +483,13 @@ describe('WebGL contexts', () => {
     const counts = await debug(a.page);
     expect(counts.maxOwnContexts).toBe(0);
     expect(counts.contexts).toBe(1);
-    expect(
-      (await pixelCounts(a.page.locator('perspective-lab .rotation-view').first())).ink,
-    ).toBeGreaterThan(1000);
+    await expect
+      .poll(
+        async () =>
+          (await pixelCounts(a.page.locator('perspective-lab .rotation-view').first())).ink,
+        { timeout: 15_000 },
+      )
+      .toBeGreaterThan(1000);
     expect(a.errors).toEqual([]);
     await a.close();
   });
