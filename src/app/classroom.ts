@@ -66,7 +66,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
           .querySelector<HTMLButtonElement>(`.rotation-panel [data-figure="${step.before}"]`)
           ?.click();
       }
-      requestAnimationFrame(() => el.spotlight(step.target));
+      requestAnimationFrame(() => el.spotlight(step.target, step.slide));
     });
     title.textContent = `${step.id}: ${step.title}`;
     text.textContent = step.text;
@@ -101,7 +101,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   const pointAgain = (): void => {
     const at = index;
     void el.whenSettled().then(() => {
-      if (index === at && at >= 0) el.spotlight(TOUR[at]!.target);
+      if (index === at && at >= 0) el.spotlight(TOUR[at]!.target, TOUR[at]!.slide);
     });
   };
   window.addEventListener('resize', () => {
@@ -167,7 +167,15 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
   if (typeof ResizeObserver !== 'undefined') new ResizeObserver(space).observe(bar);
   space();
 
-  const fromHash = /tour=(W\d+)/.exec(location.hash)?.[1];
-  const start = TOUR.findIndex((s) => s.id === fromHash);
+  // A #tour= link opens its step; one pasted into the address bar of the open page does too.
+  const fromHash = (): number => {
+    const id = /tour=(W\d+)/.exec(location.hash)?.[1];
+    return TOUR.findIndex((s) => s.id === id);
+  };
+  window.addEventListener('hashchange', () => {
+    const to = fromHash();
+    if (to >= 0 && to !== index) go(to);
+  });
+  const start = fromHash();
   if (start >= 0) go(start);
 }

@@ -13,6 +13,8 @@ export interface TourStep {
   readonly state: StateInput;
   /** What to point at, inside the lab's shadow root. */
   readonly target: string;
+  /** What else of the target's part its slide shows, in presentation mode (the target always). */
+  readonly slide?: readonly string[];
   /** A button inside the lab to press when the teacher presses Space (an animation). */
   readonly play?: string;
   /** A figure gallery to open first, if any. */
@@ -33,6 +35,7 @@ export const TOUR: readonly TourStep[] = [
     text: 'Parallel edges meet at (bx/bz, by/bz). The blue box’s two families of horizontal edges vanish at u = √3 and u = −1/√3 on the horizon: perpendicular directions give u_g = −1/u_b.',
     state: { preset: 'table1' },
     target: '.picture-panel [data-readout="vanishing"]',
+    slide: ['.picture-panel .picture-svg'],
   },
   {
     id: 'W3',
@@ -47,6 +50,7 @@ export const TOUR: readonly TourStep[] = [
     text: 'The green box faces us (one vanishing point), the blue and red boxes are turned 30° (two). The red strings are Dürer’s: from each corner of Table 1 to the eye, through the pane.',
     state: { preset: 'table1' },
     target: '.scene-panel [data-readout="boxes"]',
+    slide: ['.scene-panel .view3d'],
   },
   {
     id: 'W5',
@@ -70,6 +74,7 @@ export const TOUR: readonly TourStep[] = [
     text: '45° about z, then 30° about y, then 18° about x. The matrix is the product of the three, last first; its axis is the eigenvector (0.475, 0.357, 0.805) and its angle 60.025° comes from the trace.',
     state: { preset: 'eq9' },
     target: '.rotation-panel [data-readout="matrix"]',
+    slide: ['.rotation-panel .rotation-view'],
   },
   {
     id: 'W7',
@@ -101,6 +106,7 @@ export const TOUR: readonly TourStep[] = [
     text: '+140° about p, then +70° about q, is one turn of 193.5° about r = (0.5806, 0.4882, 0.6516); the angle of the triangle at R is 83.3°. The quaternion product agrees.',
     state: { preset: 'app2' },
     target: '.compose-panel [data-readout="compose-eq17"]',
+    slide: ['.compose-panel .view3d'],
   },
   {
     id: 'W11',

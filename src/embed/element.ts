@@ -4,6 +4,7 @@
  * and never throws into the host page: bad attribute values are reported in the panel and the
  * last valid state stays.
  */
+import { leaveSlides, spotlightIn } from './slide';
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
 import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
 import { setContextMode } from '../render/contextMode';
@@ -181,27 +182,13 @@ export class PerspectiveLabElement extends HTMLElement {
   /**
    * Points at part of the panel for a tour: scrolls it into view and rings it. `selector` is a
    * CSS selector inside the shadow root (e.g. '[data-readout="table1"]'); null clears it.
+   * In presentation mode the part that holds it is shown as a slide, with it and the elements
+   * `keep` names beside it, drawn smaller if need be so that it fits the screen (slide.ts).
    * Returns whether something was found.
    */
-  spotlight(selector: string | null): boolean {
+  spotlight(selector: string | null, keep: readonly string[] = []): boolean {
     const root = this.shadowRoot;
-    if (!root) return false;
-    for (const el of root.querySelectorAll('.spotlight')) el.classList.remove('spotlight');
-    for (const el of root.querySelectorAll('.part.slide')) el.classList.remove('slide');
-    if (!selector) return true;
-    let target: Element | null;
-    try {
-      target = root.querySelector(selector);
-    } catch {
-      return false; // not a valid selector
-    }
-    if (!target) return false;
-    target.classList.add('spotlight');
-    // In presentation mode the part that holds it is the slide: the other parts step aside.
-    target.closest('.part')?.classList.add('slide');
-    const reduce = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
-    target.scrollIntoView({ behavior: reduce ? 'auto' : 'smooth', block: 'center' });
-    return true;
+    return root ? spotlightIn(this, root, selector, keep) : false;
   }
 
   /** Applies what it can of text values (attributes, URLs); returns the refusals. Never throws. */
@@ -259,6 +246,7 @@ export class PerspectiveLabElement extends HTMLElement {
     if (!this.isConnected || !this.#store) return;
     try {
       if (name === 'present') {
+        if (value === null && this.shadowRoot) leaveSlides(this.shadowRoot);
         // Larger type: every formula chooses its form again once the new size is laid out
         // (render/katex.ts listens; the element itself does not load KaTeX).
         window.dispatchEvent(new Event('perspective-lab:refit'));

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { labState } from './helpers';
-import { findOverflow } from './overflow';
+import { findOverflow, offSlide } from './overflow';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -220,6 +220,14 @@ describe('presentation mode', () => {
             { message: `${step}: its target on the screen` },
           )
           .toBe(true);
+        // It fits the screen: nothing of it outside, nothing scrolling (the slide is drawn
+        // smaller if need be, once its formulas are typeset and its figures drawn).
+        await expect
+          .poll(() => page.evaluate(offSlide, 'perspective-lab'), {
+            message: `${step}: the slide fits ${width} × ${height}`,
+            timeout: 10_000,
+          })
+          .toEqual([]);
         // The step's text is beside the panel, not over it.
         const card = (await page.locator('#tour').boundingBox())!;
         const lab = (await page.locator('perspective-lab').boundingBox())!;
@@ -249,6 +257,63 @@ describe('presentation mode', () => {
       await context.close();
     },
   );
+});
+
+describe('slides entered by their own links', () => {
+  it('every step, opened at #tour= and presented, fits 1280 × 720 without scrolling', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html#tour=W1', {
+      width: 1280,
+      height: 720,
+    });
+    for (let n = 1; n <= 15; n++) {
+      if (n > 1) {
+        // A fresh load of the step's own link (a hash change alone would not reload the page).
+        const url = page.url().replace(/#tour=W\d+/, `#tour=W${n}`);
+        await page.goto('about:blank');
+        await page.goto(url);
+      }
+      await page.keyboard.press('p');
+      await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+      await expect
+        .poll(
+          () =>
+            page.evaluate(() => {
+              const r = document
+                .querySelector('perspective-lab')!
+                .shadowRoot!.querySelector('.part.slide .spotlight')
+                ?.getBoundingClientRect();
+              return !!r && r.top >= 0 && r.bottom <= innerHeight;
+            }),
+          { message: `W${n}: its target on the slide`, timeout: 15_000 },
+        )
+        .toBe(true);
+      await expect
+        .poll(() => page.evaluate(offSlide, 'perspective-lab'), {
+          message: `W${n}: the slide fits`,
+          timeout: 10_000,
+        })
+        .toEqual([]);
+      // Nothing else of the lab: one part, and of it the step's target and what it names.
+      expect(
+        await page.evaluate(
+          () =>
+            [
+              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
+            ].filter((p) => getComputedStyle(p).display !== 'none').length,
+        ),
+      ).toBe(1);
+      if (n === 5) {
+        // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
+        expect(
+          await page.locator('perspective-lab svg[data-fig8-panel="C"] [data-fig8-goal]').count(),
+        ).toBe(1);
+        await page.screenshot({ path: shot('slide-W5-direct') });
+      }
+      await page.keyboard.press('Escape');
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });
 
 describe('links and the tour card', () => {

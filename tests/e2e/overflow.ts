@@ -98,3 +98,30 @@ export function findOverflow(selector = 'perspective-lab'): Overflow[] {
   }
   return [...worst.values()];
 }
+
+/**
+ * "A slide never scrolls": what of the shown panel lies outside the window (a formula, a control,
+ * a picture, a table), what inside it scrolls sideways, and whether the page itself is taller
+ * than the window. Runs in the page (pass it to page.evaluate).
+ */
+export function offSlide(selector = 'perspective-lab'): string[] {
+  const found: string[] = [];
+  const host = document.querySelector(selector);
+  const root = host?.shadowRoot;
+  if (!root) return ['no panel'];
+  if (document.documentElement.scrollHeight > innerHeight + 1)
+    found.push(`the page scrolls: ${document.documentElement.scrollHeight} px in ${innerHeight}`);
+  const name = (el: Element): string =>
+    `${el.closest('[data-readout]')?.getAttribute('data-readout') ?? el.tagName.toLowerCase()} "${(el.textContent || el.getAttribute('aria-label') || '').trim().slice(0, 24)}"`;
+  for (const el of root.querySelectorAll('.katex, button, input, select, svg, canvas, table')) {
+    if (el.parentElement?.closest('svg')) continue;
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0 || getComputedStyle(el).visibility === 'hidden') continue;
+    if (r.bottom > innerHeight + 1 || r.right > innerWidth + 1 || r.top < -1 || r.left < -1)
+      found.push(`outside the screen: ${name(el)} at ${Math.round(r.top)}–${Math.round(r.bottom)}`);
+  }
+  for (const el of root.querySelectorAll<HTMLElement>('.math, .table-scroll'))
+    if (el.getBoundingClientRect().height > 0 && el.scrollWidth > el.clientWidth + 1)
+      found.push(`scrolls sideways: ${name(el)}`);
+  return found;
+}

@@ -164,6 +164,18 @@ function drawPicture(svg: SVGSVGElement, v: Fig8Values, step: number, e: CircleI
   const { X, Y, k } = draw.map;
   draw.line(-uNear * 1.1, 0, uNear * 1.1, 0, 'fig8-level');
   draw.label(-uNear * 1.1, 0, 'horizon', 0, y0 < 0 ? -5 : 13);
+  if (step < 4)
+    // What the steps build, faintly, so that the picture is never empty.
+    svg.append(
+      svgEl('ellipse', {
+        cx: X(0),
+        cy: Y(e.c),
+        rx: k * e.a,
+        ry: k * e.b,
+        class: 'fig8-goal',
+        'data-fig8-goal': '',
+      }),
+    );
   if (step >= 1) {
     draw.line(-uNear, vNear, uNear, vNear, 'fig8-ray');
     draw.line(-uNear, vFar, uNear, vFar, 'fig8-ray');
@@ -211,7 +223,7 @@ function drawPicture(svg: SVGSVGElement, v: Fig8Values, step: number, e: CircleI
     draw.dot(0, cImage, 'fig8-c');
     draw.label(0, cImage, 'C′', -6, y0 < 0 ? -5 : 14, 'end');
   }
-  return `The picture (panels C and D)${step >= 1 ? `: the lines v = ${textNumber(vNear, 3)} and ${textNumber(vFar, 3)}, the major axis midway at v = ${textNumber(e.c, 3)} through E` : ', with the horizon'}${step >= 2 ? '; the trapezium, the image of the square' : ''}${step >= 3 ? `; the ends of the major axis at u = ±${textNumber(e.a, 3)}` : ''}${step >= 4 ? `; the ellipse with semi-axes ${textNumber(e.a, 3)} and ${textNumber(e.b, 3)}` : ''}${step >= 5 ? `; the diagonals cross at C′, v = ${textNumber((y0 * d) / z0, 3)}, δ = ${textNumber(e.delta, 3)} from E` : ''}.`;
+  return `The picture (panels C and D)${step >= 1 ? `: the lines v = ${textNumber(vNear, 3)} and ${textNumber(vFar, 3)}, the major axis midway at v = ${textNumber(e.c, 3)} through E` : ', with the horizon and, dashed, the ellipse the steps build'}${step >= 2 ? '; the trapezium, the image of the square' : ''}${step >= 3 ? `; the ends of the major axis at u = ±${textNumber(e.a, 3)}` : ''}${step >= 4 ? `; the ellipse with semi-axes ${textNumber(e.a, 3)} and ${textNumber(e.b, 3)}` : ''}${step >= 5 ? `; the diagonals cross at C′, v = ${textNumber((y0 * d) / z0, 3)}, δ = ${textNumber(e.delta, 3)} from E` : ''}.`;
 }
 
 export interface Fig8Construction {
