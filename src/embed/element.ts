@@ -82,6 +82,7 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @cssprop [--pl-font=system-ui, sans-serif] - Font family of the panel's text (formulas keep KaTeX's fonts).
  * @cssprop [--pl-font-size=15px] - Base font size.
  * @cssprop [--pl-radius=10px] - Corner radius of the panel.
+ * @cssprop [--pl-picture-max-height=none] - The picture panel's picture at most this tall (e.g. `calc(100svh - 80px)`): narrower then, its shape kept.
  *
  * @csspart panel - Each panel's box (the lab has several).
  * @csspart controls - A panel's controls.

@@ -95,6 +95,8 @@ export function numberField(o: NumberFieldOptions): Control {
     spellcheck: 'false',
     name: o.name,
     'data-field': o.name,
+    // An angle in degrees shows up to 11 characters ("-110.682970"): its field holds them all.
+    ...(o.unit === '°' ? { class: 'angle' } : {}),
   });
   const message = h('span', {
     class: 'field-message',

@@ -222,6 +222,10 @@ export class LinePlot {
     }
     this.#drawLegend(series);
     const taken: Box[] = [];
+    // The curves' points on the screen, which a marker's label keeps clear of where it can.
+    const curves: [number, number][] = [];
+    for (const s of series)
+      for (const [x, y] of s.points) if (Number.isFinite(y)) curves.push([this.x(x), this.y(y)]);
     const inside: Box = {
       x: m.left,
       y: m.top,
@@ -249,7 +253,7 @@ export class LinePlot {
         .text(mk.label);
       const box = this.#labelBox(text.node(), mk.label, x0, y0);
       if (!box) continue;
-      const chosen = placeLabel(box, x0, y0, cx, cy, mk.below ?? false, taken, inside);
+      const chosen = placeLabel(box, x0, y0, cx, cy, mk.below ?? false, taken, inside, curves);
       text.attr('x', chosen[0]).attr('y', chosen[1]).attr('text-anchor', chosen[2]);
       taken.push(labelBox(box, x0, y0, chosen));
     }

@@ -158,6 +158,7 @@ export function placeLabel(
   below: boolean,
   taken: readonly Box[],
   inside: Box,
+  curves: readonly (readonly [number, number])[] = [],
 ): [number, number, string] {
   const up = cy - 8;
   const down = cy + 8 + (y0 - box.y);
@@ -179,7 +180,14 @@ export function placeLabel(
     }
   const cost = (place: [number, number, string]): number => {
     const b = labelBox(box, x0, y0, place);
-    return (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0);
+    // Outside the plot is worst; then over another label; then over a curve (each of its
+    // points under the label weighs as a label's corner of 8 × 8 px would).
+    let over = 0;
+    for (const [px, py] of curves)
+      if (px >= b.x && px <= b.x + b.width && py >= b.y && py <= b.y + b.height) over += 64;
+    return (
+      (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0) + over
+    );
   };
   let chosen = places[0]!;
   let best = Infinity;

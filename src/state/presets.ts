@@ -49,7 +49,16 @@ export interface Preset {
 export const PRESETS: Readonly<Record<string, Preset>> = {
   table1: {
     title: 'Fig 6 and Table 1: three boxes from the origin, picture plane at d = 1 (W1, W2, W4)',
-    state: { scene: 'boxes', eye: [0, 0, 0], yaw: 0, pitch: 0, d: 1, projection: 'linear' },
+    state: {
+      scene: 'boxes',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      d: 1,
+      projection: 'linear',
+      // Wide enough for the red box's top (v = 2.5/3): Fig 6 whole in the 4:3 picture.
+      fov: 100,
+    },
   },
   fig7: {
     title: 'Fig 7: the same boxes from 3 m lower, looking up 30° — three-point perspective (W3)',

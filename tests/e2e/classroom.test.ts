@@ -316,6 +316,51 @@ describe('slides entered by their own links', () => {
   });
 });
 
+describe('the picture on a teacher’s screen (issue 26, item 12)', () => {
+  it('fits the height the card leaves at 1280 × 720, and frames the whole of Fig 6', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html?preset=table1', {
+      width: 1280,
+      height: 720,
+    });
+    const svg = page.locator('perspective-lab .picture-panel .picture-wrap > svg');
+    // The link opens at the picture's part; the picture, with its heading, above the card.
+    await expect
+      .poll(
+        async () => {
+          const box = await svg.boundingBox();
+          const card = await page.locator('#tour').boundingBox();
+          return !!box && !!card && box.y >= 0 && box.y + box.height <= card.y + 1;
+        },
+        { timeout: 15_000 },
+      )
+      .toBe(true);
+    const box = (await svg.boundingBox())!;
+    expect(box.width / box.height).toBeCloseTo(4 / 3, 2);
+    // Every line of the three boxes inside the picture: the red box's top too (v = 2.5/3).
+    const outside = await page.evaluate(() => {
+      const root = document.querySelector('perspective-lab')!.shadowRoot!;
+      const picture = root.querySelector<SVGSVGElement>('.picture-wrap > svg')!;
+      const frame = picture.getBoundingClientRect();
+      const lines = [...picture.querySelectorAll<SVGPathElement>('.scene-lines path')];
+      if (lines.length < 3) return -1; // the three boxes not drawn
+      return lines
+        .map((p) => p.getBoundingClientRect())
+        .filter(
+          (r) =>
+            r.width + r.height > 0 &&
+            (r.top < frame.top ||
+              r.bottom > frame.bottom ||
+              r.left < frame.left ||
+              r.right > frame.right),
+        ).length;
+    });
+    expect(outside).toBe(0);
+    expect(await labState(page)).toMatchObject({ fov: 100 });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('links and the tour card', () => {
   it('a link with a preset opens at its part, and the address names the part on screen', async () => {
     const { page, context, errors } = await openPage(

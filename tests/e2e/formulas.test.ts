@@ -400,3 +400,70 @@ describe('formulas', () => {
     await context.close();
   });
 });
+
+describe('fields and labels a teacher reads from afar (issue 26, item 14)', () => {
+  it('an angle field shows its whole value, its ° sits beside it, and r(1)’s label is clear of the curves', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=rotation&mode=axis&axis=1,2,3&angle=-110.68297',
+    );
+    await whenLoaded(page);
+    const psi = page.locator('perspective-lab input[data-field="angle"]');
+    expect(await psi.inputValue()).toBe('-110.68297');
+    // The value is wholly inside its box: nothing scrolled out of sight.
+    expect(await psi.evaluate((el: HTMLInputElement) => el.scrollWidth <= el.clientWidth)).toBe(
+      true,
+    );
+    // Every Euler angle field, at its longest (-105.212319 here), too.
+    for (const f of await page.locator('perspective-lab .field input.angle').all())
+      expect(await f.evaluate((el: HTMLInputElement) => el.scrollWidth <= el.clientWidth)).toBe(
+        true,
+      );
+    // The sudoku's fields: each ° right after its field, not at the far end of the row.
+    await page.evaluate(() => {
+      const root = document.querySelector('perspective-lab')!.shadowRoot!;
+      root.querySelector<HTMLDetailsElement>('details.figures')!.open = true;
+      root.querySelector<HTMLButtonElement>('[data-figure="sudoku"]')!.click();
+    });
+    const gaps = await page.evaluate(() =>
+      [
+        ...document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.querySelectorAll('.sudoku .field:has(.unit)'),
+      ].map((f) => {
+        const input = f.querySelector('input')!.getBoundingClientRect();
+        return f.querySelector('.unit')!.getBoundingClientRect().left - input.right;
+      }),
+    );
+    expect(gaps).toHaveLength(3);
+    for (const gap of gaps) expect(gap).toBeLessThan(14);
+
+    // Fig 22's marker labels: no point of a curve under either.
+    await page.goto(page.url().replace(/\?.*$/, '?panel=airy&preset=table2'));
+    await whenLoaded(page);
+    const under = await page.evaluate(() => {
+      const svg = document
+        .querySelector('perspective-lab')!
+        .shadowRoot!.querySelector('.airy-panel figure.plot svg')!;
+      const labels = [...svg.querySelectorAll<SVGTextElement>('.marker-label')].map((t) => ({
+        text: t.textContent,
+        box: t.getBBox(),
+      }));
+      const found: string[] = [];
+      for (const path of svg.querySelectorAll<SVGPathElement>('path[data-series]')) {
+        const length = path.getTotalLength();
+        for (let s = 0; s <= length; s += 2) {
+          const p = path.getPointAtLength(s);
+          for (const { text, box } of labels)
+            if (p.x > box.x && p.x < box.x + box.width && p.y > box.y && p.y < box.y + box.height)
+              found.push(`${text} over ${path.dataset.series}`);
+        }
+      }
+      return { labels: labels.map((l) => l.text), found: [...new Set(found)] };
+    });
+    expect(under.labels).toEqual(['r(1) = 1.0244', 'r = 1 at θ = 0.9774']);
+    expect(under.found).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});

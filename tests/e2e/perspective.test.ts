@@ -182,7 +182,10 @@ describe('vanishing points you can see (issue 13)', () => {
     await setLabState(page, { fov: 60 });
     const arrow = page.locator('perspective-lab .vp.off-frame[data-vp="blue-0"]');
     await expect.poll(() => arrow.count()).toBe(1);
-    expect(await arrow.locator('text').textContent()).toBe('(1.732, 0.000) off the picture');
+    expect(await arrow.locator('text tspan').allTextContents()).toEqual([
+      '(1.732, 0.000)',
+      'off the picture',
+    ]);
     expect(await arrow.locator('path').count()).toBe(1);
     // Construction lines: each blue right-hand edge carried on to (1.732, 0).
     await page.locator('perspective-lab [data-field="construction"]').check();
@@ -228,7 +231,8 @@ describe('vanishing points that coincide', () => {
       const above = labels.filter((l) => l.lines[0]!.startsWith('(0.000, 1.732)'));
       expect(above, JSON.stringify(labels)).toHaveLength(1);
       expect(above[0]!.lines).toEqual([
-        '(0.000, 1.732) off the picture',
+        '(0.000, 1.732)',
+        'off the picture',
         'green, blue, red verticals',
       ]);
       for (const l of labels) {
@@ -244,6 +248,56 @@ describe('vanishing points that coincide', () => {
       expect(errors).toEqual([]);
       await context.close();
     }
+  });
+});
+
+describe('a vanishing point off the picture', () => {
+  it('is labelled beside its own arrow, never nearer another family’s point (issue 26, item 11)', async () => {
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html?panel=picture&preset=table1',
+      { width: 1280, height: 900 },
+    );
+    // Each label, its arrow or point, in screen px.
+    const marks = await page.evaluate(() =>
+      [
+        ...document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.querySelectorAll<SVGGElement>('.picture-svg .vp'),
+      ].map((g) => {
+        const mark = (g.querySelector('path') ??
+          g.querySelector('circle'))!.getBoundingClientRect();
+        const text = g.querySelector('text')?.getBoundingClientRect();
+        return {
+          id: g.dataset.vp,
+          off: g.classList.contains('off-frame'),
+          label: [...g.querySelectorAll('text tspan')].map((t) => t.textContent).join(' '),
+          at: [mark.x + mark.width / 2, mark.y + mark.height / 2] as [number, number],
+          box: text ? { x: text.x, y: text.y, w: text.width, h: text.height } : null,
+        };
+      }),
+    );
+    /** From a point to the nearest point of a box. */
+    const gap = (p: readonly [number, number], b: { x: number; y: number; w: number; h: number }) =>
+      Math.hypot(
+        Math.max(b.x - p[0], 0, p[0] - b.x - b.w),
+        Math.max(b.y - p[1], 0, p[1] - b.y - b.h),
+      );
+    const off = marks.filter((m) => m.off && m.box);
+    expect(new Set(off.map((m) => m.label))).toEqual(
+      new Set(['(−1.732, 0.000) off the picture', '(1.732, 0.000) off the picture']),
+    );
+    const right = off.find((m) => m.label.startsWith('(1.732'))!;
+    // The blue family's point far to the right: its label ends by its arrow.
+    expect(gap(right.at, right.box!)).toBeLessThan(24);
+    for (const m of off)
+      for (const other of marks.filter((o) => !o.off))
+        expect(
+          gap(m.at, m.box!),
+          `${m.label}: nearer its arrow than ${other.label || other.id}`,
+        ).toBeLessThan(gap(other.at, m.box!));
+    expect(errors).toEqual([]);
+    await context.close();
   });
 });
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { familyNames } from '../../src/panels/picture/vanishingPoints';
+import { familyNames } from '../../src/panels/picture/vpLabels';
 
 describe('familyNames: the families one vanishing point serves, in few words', () => {
   it('says a shared name once', () => {

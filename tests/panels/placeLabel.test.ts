@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { placeLabel } from '../../src/panels/picture/vanishingPoints';
+import { placeLabel } from '../../src/panels/picture/vpLabels';
 
 describe('placeLabel', () => {
   it('keeps every label clear of the others and of the obstacles, inside the picture', () => {

@@ -15,6 +15,8 @@ import { edgeArrow } from '../edgeArrow';
 import { formulaList } from '../formulaList';
 import type { PictureFrame } from './svg';
 import { H, W, svgEl } from './svg';
+import type { Box } from './vpLabels';
+import { LABEL_H, familyNames, labelScale, labelWidth, placeLabel } from './vpLabels';
 
 export interface VanishingPoints {
   readonly element: HTMLElement;
@@ -22,81 +24,6 @@ export interface VanishingPoints {
   update(frame: PictureFrame, layer: SVGGElement): void;
   /** Places the labels again (the picture's scale on screen, and so its labels' size, changed). */
   relabel(): void;
-}
-
-/**
- * The families one vanishing point serves, in few words: "green, blue, red verticals" when their
- * names differ only in their first word, else the names in full, separated by semicolons.
- */
-export function familyNames(labels: readonly string[]): string {
-  if (labels.length <= 1) return labels[0] ?? '';
-  const words = labels.map((l) => l.split(' '));
-  const tail = words[0]!.slice(1).join(' ');
-  if (tail && words.every((w) => w.length > 1 && w.slice(1).join(' ') === tail))
-    return `${words.map((w) => w[0]).join(', ')} ${tail}`;
-  return labels.join('; ');
-}
-
-/**
- * How much larger than the picture's 13 px type its labels are drawn, in the picture's units:
- * at least 12 px on screen however narrow the picture is shown (styles.css, svgUnit.ts).
- */
-function labelScale(layer: SVGGElement): number {
-  const unit = parseFloat(layer.ownerSVGElement?.style.getPropertyValue('--unit') ?? '');
-  return Number.isFinite(unit) && unit > 0 ? Math.max(1, (12 * unit) / 13) : 1;
-}
-
-/** A rectangle of the picture, in SVG units. */
-interface Box {
-  x0: number;
-  y0: number;
-  x1: number;
-  y1: number;
-}
-const overlaps = (a: Box, b: Box): boolean =>
-  a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
-
-/** Width of a label of `n` characters at the picture's 13 px type (generous: no overlap). */
-const labelWidth = (n: number): number => n * 7.6 + 6;
-const LABEL_H = 17;
-
-/**
- * A place for a label of size w × h near (x, y): the first of the candidate offsets, in rings
- * of growing distance, that stays inside the picture and clear of `taken`. Falls back to the
- * first candidate inside the picture.
- */
-export function placeLabel(
-  x: number,
-  y: number,
-  w: number,
-  h: number,
-  taken: readonly Box[],
-  bounds: Box = { x0: 0, y0: 0, x1: W, y1: H },
-): Box {
-  const candidates: Box[] = [];
-  for (const r of [8, 22, 40, 64, 96, 140, 200]) {
-    for (const [dx, dy] of [
-      [1, -1],
-      [-1, -1],
-      [1, 1],
-      [-1, 1],
-      [1, 0],
-      [-1, 0],
-      [0, -1],
-      [0, 1],
-    ] as const) {
-      const x0 = dx > 0 ? x + r : dx < 0 ? x - r - w : x - w / 2;
-      const y0 = dy > 0 ? y + r : dy < 0 ? y - r - h : y - h / 2;
-      const box = { x0, y0, x1: x0 + w, y1: y0 + h };
-      if (box.x0 < bounds.x0 || box.y0 < bounds.y0 || box.x1 > bounds.x1 || box.y1 > bounds.y1)
-        continue;
-      candidates.push(box);
-      if (!taken.some((t) => overlaps(t, box))) return box;
-    }
-  }
-  const x0 = Math.min(bounds.x1 - w, Math.max(bounds.x0, x + 8));
-  const y0 = Math.min(bounds.y1 - h, Math.max(bounds.y0, y - 8 - h));
-  return candidates[0] ?? { x0, y0, x1: x0 + w, y1: y0 + h };
 }
 
 export function createVanishingPoints(): VanishingPoints {
@@ -171,7 +98,8 @@ export function createVanishingPoints(): VanishingPoints {
         byColour.set(line.color, b);
       }
     }
-    taken.push(...byColour.values());
+    // The drawing: kept clear of, though a label that must stay by its arrow may cross it.
+    const drawing = [...byColour.values()];
 
     // The construction: each edge of a family carried on, faintly, to its vanishing point.
     if (constructionBox.checked && s.projection === 'linear') {
@@ -218,19 +146,49 @@ export function createVanishingPoints(): VanishingPoints {
         families.set(coordinates(vp.p), [...(families.get(coordinates(vp.p)) ?? []), vp.label]);
     const labelled = new Set<string>();
     /** A label of one or more lines near (x, y), clear of what is taken, and taken itself. */
-    const label = (lines: readonly string[], x: number, y: number): SVGTextElement => {
+    const label = (
+      lines: readonly string[],
+      x: number,
+      y: number,
+      beside = false,
+    ): SVGTextElement => {
       const w = Math.max(...lines.map((l) => labelWidth(l.length))) * k;
-      const box = placeLabel(x, y, w, LABEL_H * k * lines.length, taken);
+      const height = LABEL_H * k * lines.length;
+      const box = placeLabel(x, y, w, height, taken, undefined, drawing, beside ? 22 : Infinity);
       taken.push(box);
-      const t = svgEl('text', { x: box.x0 + 3 * k, y: box.y0 + (LABEL_H - 4) * k });
+      // A label left of its point ends at its point's side (its width is generous: the text
+      // hugs the point, not the far end of its box).
+      const left = box.x1 <= x;
+      const tx = left ? box.x1 - 3 * k : box.x0 + 3 * k;
+      const t = svgEl('text', {
+        x: tx,
+        y: box.y0 + (LABEL_H - 4) * k,
+        ...(left ? { 'text-anchor': 'end' } : {}),
+      });
       lines.forEach((line, i) => {
-        const span = svgEl('tspan', { x: box.x0 + 3 * k, dy: i ? LABEL_H * k : 0 });
+        const span = svgEl('tspan', { x: tx, dy: i ? LABEL_H * k : 0 });
         span.textContent = line;
         t.append(span);
       });
       return t;
     };
-    for (const vp of vps) {
+    const onPicture = (vp: (typeof vps)[number]): boolean => {
+      const x = X(vp.p![0]);
+      const y = Y(vp.p![1]);
+      return x >= 4 && x <= W - 4 && y >= 4 && y <= H - 4;
+    };
+    // Points off the picture are labelled first: their labels have only the room beside their
+    // arrows at the edge, a point inside has room all round.
+    const order = vps.filter((vp) => vp.p);
+    order.sort((a, b) => Number(onPicture(a)) - Number(onPicture(b)));
+    // No label covers a point, whichever is labelled first.
+    for (const vp of order)
+      if (onPicture(vp)) {
+        const x = X(vp.p![0]);
+        const y = Y(vp.p![1]);
+        taken.push({ x0: x - 6, y0: y - 6, x1: x + 6, y1: y + 6 });
+      }
+    for (const vp of order) {
       if (!vp.p) continue;
       const x = X(vp.p[0]);
       const y = Y(vp.p[1]);
@@ -241,9 +199,8 @@ export function createVanishingPoints(): VanishingPoints {
       // The families a shared point serves go on a line of their own.
       const serves = shared.length > 1 ? [familyNames(shared)] : [];
       const g = svgEl('g', { class: 'vp', 'data-vp': vp.id });
-      if (x >= 4 && x <= W - 4 && y >= 4 && y <= H - 4) {
+      if (onPicture(vp)) {
         g.append(svgEl('circle', { cx: x, cy: y, r: 5, fill: vp.color }));
-        taken.push({ x0: x - 6, y0: y - 6, x1: x + 6, y1: y + 6 });
         if (first) g.append(label([text, ...serves], x, y));
       } else {
         // Off the picture: an arrow at its edge, pointing the way, with the coordinates.
@@ -251,8 +208,13 @@ export function createVanishingPoints(): VanishingPoints {
         const [ex, ey] = arrow.at;
         g.classList.add('off-frame');
         g.append(arrow.element);
+        // Its label beside its own arrow (placed before the arrow is taken, from the arrow's
+        // inner end), in two short lines, so that it never reaches a point further in.
+        const inward = Math.hypot(W / 2 - ex, H / 2 - ey) || 1;
+        const ix = ex + (8 * (W / 2 - ex)) / inward;
+        const iy = ey + (8 * (H / 2 - ey)) / inward;
+        if (first) g.append(label([text, 'off the picture', ...serves], ix, iy, true));
         taken.push({ x0: ex - 14, y0: ey - 14, x1: ex + 14, y1: ey + 14 });
-        if (first) g.append(label([`${text} off the picture`, ...serves], ex, ey));
       }
       layer.append(g);
     }
