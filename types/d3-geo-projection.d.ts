@@ -5,3 +5,13 @@ declare module 'd3-geo-projection' {
   };
   export function geoAiryRaw(beta: number): RawProjection;
 }
+
+// d3-geo's raw azimuthal maps, the peer oracle of the picture sphere's family (azimuthalMaps.ts).
+declare module 'd3-geo' {
+  export type GeoRawProjection = (lambda: number, phi: number) => [number, number];
+  export const geoGnomonicRaw: GeoRawProjection;
+  export const geoStereographicRaw: GeoRawProjection;
+  export const geoAzimuthalEquidistantRaw: GeoRawProjection;
+  export const geoAzimuthalEqualAreaRaw: GeoRawProjection;
+  export const geoOrthographicRaw: GeoRawProjection;
+}

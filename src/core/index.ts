@@ -75,6 +75,15 @@ export {
   projectLinear,
   vanishingPoint,
 } from './perspective';
+export type { RadialDistortionFit } from './lens';
+export { distortPoint, fitRadialDistortion, undistortPoint, undistortRadius } from './lens';
+export type { AzimuthalProjection } from './azimuthalMaps';
+export {
+  AZIMUTHAL_PROJECTIONS,
+  azimuthalScaleErrors,
+  projectionMisrepresentation,
+  projectionRadius,
+} from './azimuthalMaps';
 export type { AiryErrors, AiryMisrepresentationOptions } from './airy';
 export {
   airyErrors,
