@@ -57,6 +57,8 @@ interface Manifest {
 }
 
 const SOURCE = 'src/embed/element.ts';
+/** The module the package ships the element in: what the manifest names (it is in the tarball). */
+const MODULE = 'dist/perspective-lab.js';
 
 /** The text of a JSDoc comment, without its stars. */
 function clean(comment: string): string {
@@ -128,7 +130,7 @@ export function buildManifest(source = readFileSync(SOURCE, 'utf8')): Manifest {
     modules: [
       {
         kind: 'javascript-module',
-        path: SOURCE,
+        path: MODULE,
         declarations: [
           {
             kind: 'class',
@@ -149,12 +151,12 @@ export function buildManifest(source = readFileSync(SOURCE, 'utf8')): Manifest {
           {
             kind: 'js',
             name: 'PerspectiveLabElement',
-            declaration: { name: 'PerspectiveLabElement', module: SOURCE },
+            declaration: { name: 'PerspectiveLabElement', module: MODULE },
           },
           {
             kind: 'custom-element-definition',
             name: 'perspective-lab',
-            declaration: { name: 'PerspectiveLabElement', module: SOURCE },
+            declaration: { name: 'PerspectiveLabElement', module: MODULE },
           },
         ],
       },

@@ -2,11 +2,37 @@
 // The last step of `npm run build`: what the npm package adds to the built files — TypeScript
 // declarations (dist/types) and the Custom Elements Manifest (dist/custom-elements.json).
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { runnerImport } from 'vite';
 
 rmSync('dist/types', { recursive: true, force: true });
 execFileSync('node_modules/.bin/tsc', ['-p', 'tsconfig.types.json'], { stdio: 'inherit' });
+
+// Declarations that resolve under `module: nodenext` too: every relative import names its file
+// (`./quat.js`, `./state/index.js`), as Node's ESM resolution requires.
+function withExtensions(file) {
+  const text = readFileSync(file, 'utf8');
+  const fixed = text.replace(
+    /(from\s+|import\(\s*)(['"])(\.{1,2}\/[^'"]+?)\2/g,
+    (whole, lead, quote, spec) => {
+      if (/\.(js|mjs|cjs|json)$/.test(spec)) return whole;
+      const base = join(dirname(file), spec);
+      if (existsSync(`${base}.d.ts`)) return `${lead}${quote}${spec}.js${quote}`;
+      if (existsSync(join(base, 'index.d.ts'))) return `${lead}${quote}${spec}/index.js${quote}`;
+      return whole;
+    },
+  );
+  if (fixed !== text) writeFileSync(file, fixed);
+}
+const walk = (dir) => {
+  for (const entry of readdirSync(dir, { withFileTypes: true })) {
+    const path = join(dir, entry.name);
+    if (entry.isDirectory()) walk(path);
+    else if (entry.name.endsWith('.d.ts')) withExtensions(path);
+  }
+};
+walk('dist/types');
 const { module } = await runnerImport('/scripts/manifest.ts');
 mkdirSync('dist', { recursive: true });
 writeFileSync('dist/custom-elements.json', `${JSON.stringify(module.buildManifest(), null, 2)}\n`);

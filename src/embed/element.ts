@@ -29,6 +29,16 @@ export type Theme = 'auto' | 'light' | 'dark';
 const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
 
 /**
+ * What the element is built on: HTMLElement in a browser; where there is no DOM (a server build
+ * importing the package: Astro, Next.js, SvelteKit) a bare class, so that importing defines
+ * nothing and throws nothing.
+ */
+const ElementBase: typeof HTMLElement =
+  typeof HTMLElement === 'undefined'
+    ? (Object as unknown as typeof HTMLElement) // a class of nothing: never constructed there
+    : HTMLElement;
+
+/**
  * An interactive figure of the article: one panel (or the whole lab) with its controls, views
  * and live readouts.
  *
@@ -92,7 +102,7 @@ const THEMES: readonly Theme[] = ['auto', 'light', 'dark'];
  * @csspart plot - A plot of the airy panel.
  * @csspart status - The line that reports bad attribute values.
  */
-export class PerspectiveLabElement extends HTMLElement {
+export class PerspectiveLabElement extends ElementBase {
   static #mounted = 0;
 
   /** Counts for leak tests and diagnostics: live views, mounted panels, groups, WebGL contexts. */
@@ -385,10 +395,15 @@ declare global {
   interface HTMLElementTagNameMap {
     'perspective-lab': PerspectiveLabElement;
   }
+  interface HTMLElementEventMap {
+    /** `<perspective-lab>`: after every change from any source; `detail` is the new state. */
+    statechange: CustomEvent<LabState>;
+  }
 }
 
-/** Defines `<perspective-lab>` once per page. */
+/** Defines `<perspective-lab>` once per page; where there is no DOM, does nothing. */
 export function definePerspectiveLab(): void {
+  if (typeof customElements === 'undefined') return;
   if (!customElements.get('perspective-lab'))
     customElements.define('perspective-lab', PerspectiveLabElement);
 }

@@ -8,6 +8,7 @@ import type { Theme } from './element';
 import { definePerspectiveLab } from './element';
 
 export { PerspectiveLabElement, definePerspectiveLab } from './element';
+export { setAssetPath } from '../render/assetPath';
 export type { Theme } from './element';
 export type { Derived, LabState, PanelName, StateInput, StateKey } from '../state';
 

@@ -10,6 +10,13 @@
 const SLIDE_MARGIN = 28;
 /** A slide is never drawn smaller than this: below it, type on a projector is lost. */
 const MIN_SCALE = 0.45;
+/**
+ * Narrower than this (a phone), a slide is never drawn smaller: its type would be too small to
+ * read in the hand, and a finger scrolls it (the card stays in reach at the screen's edge).
+ */
+const MIN_FIT_WIDTH = 600;
+/** Nor on a screen lower than this (a phone held sideways): the card beside it, a finger scrolls. */
+const MIN_FIT_HEIGHT = 500;
 
 const slides = new WeakMap<ShadowRoot, ResizeObserver>();
 
@@ -103,6 +110,11 @@ function fitSlide(host: HTMLElement, part: HTMLElement): void {
   if (!host.hasAttribute('present') || !part.isConnected) return;
   const zoom = parseFloat(part.style.zoom) || 1;
   const room = part.parentElement?.clientWidth ?? part.getBoundingClientRect().width;
+  if (room < MIN_FIT_WIDTH || innerHeight < MIN_FIT_HEIGHT) {
+    part.style.removeProperty('zoom');
+    part.style.removeProperty('width');
+    return;
+  }
   let width = part.style.width ? parseFloat(part.style.width) : room;
   // Two steps wider at most: a layout whose columns do not grow with its width gains nothing.
   const widened = Number(part.dataset.widened ?? 0);

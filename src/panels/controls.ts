@@ -95,8 +95,9 @@ export function numberField(o: NumberFieldOptions): Control {
     spellcheck: 'false',
     name: o.name,
     'data-field': o.name,
-    // An angle in degrees shows up to 11 characters ("-110.682970"): its field holds them all.
-    ...(o.unit === '°' ? { class: 'angle' } : {}),
+    // An angle with a slider (−180° to 360°) shows up to 11 characters ("-110.682970"): its
+    // field holds them all.
+    ...(o.unit === '°' && o.slider ? { class: 'angle' } : {}),
   });
   const message = h('span', {
     class: 'field-message',

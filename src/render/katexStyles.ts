@@ -5,26 +5,58 @@
  * and the browser fetches only those of glyphs it draws.
  */
 import katexCss from 'katex/dist/katex.min.css?inline';
+import { onAssetPath, withAssetPath } from './assetPath';
 
-/** KaTeX's rules, less its @font-face rules (those go to the document). */
-export const katexRules = withoutFontFaces(katexCss);
+const FONT_FACE = /@font-face\s*{[^}]*}/g;
 
-let fontsRegistered = false;
+/**
+ * The element's own names for KaTeX's font families: its @font-face rules are the document's, and
+ * a page with its own KaTeX (another version, other files) must keep drawing with its own faces.
+ */
+export const FONT_PREFIX = 'PerspectiveLab-';
+
+/** `css` with every KaTeX font family renamed (`KaTeX_Main` → `PerspectiveLab-KaTeX_Main`). */
+export function renameFontFamilies(css: string): string {
+  // Only in font and font-family values: the font files' own names (in url()) stay as they are.
+  return css.replace(/font(?:-family)?\s*:\s*([^;}]*)/g, (rule: string, names: string) =>
+    rule.replace(names, names.replace(/(["']?)KaTeX_/g, `$1${FONT_PREFIX}KaTeX_`)),
+  );
+}
+
+/** KaTeX's rules, less its @font-face rules (those go to the document), its families renamed. */
+export const katexRules = renameFontFamilies(withoutFontFaces(katexCss));
+
+/** The font faces' stylesheet once registered: a constructed sheet, or a <style>. */
+let registered: CSSStyleSheet | HTMLStyleElement | null = null;
+
+/** KaTeX's font faces, under the element's own family names, from the asset path if one is set. */
+function fontFaceCss(): string {
+  return fontFaces(katexCss)
+    .map((face) => withAssetPath(renameFontFamilies(face)))
+    .join('\n');
+}
 
 /** Registers KaTeX's font faces in the host document (once per page). */
 export function registerKatexFonts(doc: Document = document): void {
-  if (fontsRegistered) return;
-  fontsRegistered = true;
-  const css = fontFaces(katexCss).join('\n');
+  if (registered) return;
+  const css = fontFaceCss();
   // A constructed stylesheet: allowed under a strict Content-Security-Policy (no 'unsafe-inline').
   const sheet = constructSheet(css);
-  if (sheet) doc.adoptedStyleSheets = [...doc.adoptedStyleSheets, sheet];
-  else {
+  if (sheet) {
+    doc.adoptedStyleSheets = [...doc.adoptedStyleSheets, sheet];
+    registered = sheet;
+  } else {
     const style = doc.createElement('style');
     style.dataset.perspectiveLab = 'katex-fonts';
     style.textContent = css;
     doc.head.append(style);
+    registered = style;
   }
+  // setAssetPath after the first element: the faces follow.
+  onAssetPath(() => {
+    if (registered instanceof HTMLStyleElement) registered.textContent = fontFaceCss();
+    else registered?.replaceSync(fontFaceCss());
+  });
 }
 
 /** A constructed stylesheet of `css`, or null where the browser cannot make one. */
@@ -37,8 +69,6 @@ export function constructSheet(css: string): CSSStyleSheet | null {
     return null;
   }
 }
-
-const FONT_FACE = /@font-face\s*{[^}]*}/g;
 
 /**
  * The @font-face rules of a stylesheet. (A function of its argument on purpose: Vite 8's

@@ -180,14 +180,13 @@ export function placeLabel(
     }
   const cost = (place: [number, number, string]): number => {
     const b = labelBox(box, x0, y0, place);
-    // Outside the plot is worst; then over another label; then over a curve (each of its
-    // points under the label weighs as a label's corner of 8 × 8 px would).
+    // Outside the plot is worst; then over another label (any overlap at all); then over a
+    // curve, by how many of its points lie under the label.
     let over = 0;
     for (const [px, py] of curves)
-      if (px >= b.x && px <= b.x + b.width && py >= b.y && py <= b.y + b.height) over += 64;
-    return (
-      (within(b, inside) ? 0 : 1e6) + taken.reduce((sum, t) => sum + overlapArea(t, b), 0) + over
-    );
+      if (px >= b.x && px <= b.x + b.width && py >= b.y && py <= b.y + b.height) over += 1;
+    const labels = taken.reduce((sum, t) => sum + overlapArea(t, b), 0);
+    return (within(b, inside) ? 0 : 1e9) + (labels > 0 ? 1e6 + labels : 0) + over;
   };
   let chosen = places[0]!;
   let best = Infinity;

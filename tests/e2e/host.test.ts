@@ -274,3 +274,69 @@ describe('weight: only what a panel needs', () => {
     await context.close();
   });
 });
+
+describe('in other people’s pages (issue 27)', () => {
+  it('a page with its own KaTeX keeps its own fonts; the element draws with its own', async () => {
+    const katexDist = resolve('node_modules/katex/dist');
+    const { default: katex } = await import('katex');
+    const formula = katex.renderToString('a^2 + b^2 = c^2', { output: 'html' });
+    const { page, requests, errors, close } = await article(browser, {
+      head: '<link rel="stylesheet" href="host-katex/katex.min.css">',
+      body: `<p id="host-math">${formula}</p><perspective-lab panel="rotation" preset="eq9"></perspective-lab>`,
+      before: (p) =>
+        p.route('**/host-katex/**', (route) => {
+          const path = new URL(route.request().url()).pathname.replace(/^.*\/host-katex\//, '');
+          return route.fulfill({ path: resolve(katexDist, path) });
+        }),
+    });
+    const fonts = await page.evaluate(async () => {
+      await document.fonts.ready;
+      const host = getComputedStyle(document.querySelector('#host-math .katex')!).fontFamily;
+      const ours = getComputedStyle(
+        document.querySelector('perspective-lab')!.shadowRoot!.querySelector('.katex')!,
+      ).fontFamily;
+      const loaded = [...document.fonts]
+        .filter((f) => f.status === 'loaded')
+        .map((f) => f.family.replace(/["']/g, ''));
+      return { host, ours, loaded: [...new Set(loaded)] };
+    });
+    expect(fonts.host).toMatch(/^"?KaTeX_Main/);
+    expect(fonts.ours).toMatch(/^"?PerspectiveLab-KaTeX_Main/);
+    // Each drew with its own faces: the host's from its folder, the element's from its own.
+    expect(fonts.loaded).toContain('KaTeX_Main');
+    expect(fonts.loaded).toContain('PerspectiveLab-KaTeX_Main');
+    const woff = requests.map((r) => r.url()).filter((u) => u.endsWith('.woff2'));
+    expect(woff.some((u) => u.includes('/host-katex/fonts/KaTeX_Main'))).toBe(true);
+    expect(woff.some((u) => u.includes('/perspective-lab/KaTeX_Main'))).toBe(true);
+    expect(requests.every((r) => !r.failure())).toBe(true);
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it('setAssetPath: the fonts come from where the page says, with no failed request', async () => {
+    const dist = resolve('dist/perspective-lab');
+    const { page, requests, errors, close } = await article(browser, {
+      head: `<script type="module">import { setAssetPath } from './perspective-lab.js'; setAssetPath('/moved-fonts');</script>`,
+      body: '<perspective-lab panel="rotation" preset="eq9"></perspective-lab>',
+      before: (p) =>
+        p.route('**/moved-fonts/**', (route) =>
+          route.fulfill({
+            path: resolve(dist, new URL(route.request().url()).pathname.split('/').pop()!),
+          }),
+        ),
+    });
+    const loaded = await page.evaluate(async () => {
+      await document.fonts.ready;
+      return [...document.fonts]
+        .filter((f) => f.status === 'loaded')
+        .map((f) => f.family.replace(/["']/g, ''));
+    });
+    expect(loaded).toContain('PerspectiveLab-KaTeX_Main');
+    const woff = requests.map((r) => new URL(r.url()).pathname).filter((u) => u.endsWith('.woff2'));
+    expect(woff.length).toBeGreaterThan(0);
+    expect(woff.every((u) => u.startsWith('/moved-fonts/'))).toBe(true);
+    expect(requests.every((r) => !r.failure())).toBe(true);
+    expect(errors).toEqual([]);
+    await close();
+  });
+});

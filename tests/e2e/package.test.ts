@@ -32,10 +32,30 @@ const attributes: PerspectiveLabAttributes = { panel: 'rotation', theme: 'dark',
 // @ts-expect-error: no such panel
 const wrong: PerspectiveLabAttributes = { panel: 'nonsense' };
 const m = eulerToMatrix([Math.PI / 4, Math.PI / 6, Math.PI / 10], 'ZYX', 'extrinsic');
+// statechange is a CustomEvent whose detail is the state (HTMLElementEventMap).
+el.addEventListener('statechange', (e) => {
+  const order: string = e.detail.order;
+  void order;
+});
 el.addEventListener('statechange', () => {
   document.body.dataset.checked = [m[0][0].toFixed(3), state.order, attributes.panel, angle > 0, !!wrong].join(' ');
 });
 el.setState({ angles: [45, 30, 18.5] });
+`;
+
+/** Imported where there is no DOM (a server build): defines nothing, throws nothing. */
+const SERVER = `const lab = await import('perspective-lab');
+console.log(JSON.stringify({ exports: Object.keys(lab).sort(), elements: typeof customElements }));
+`;
+
+/** A Node project under module nodenext, checking the core's declarations without skipLibCheck. */
+const NODENEXT = `import { eulerToMatrix, projectionRadius } from 'perspective-lab/core';
+import type { Mat3 } from 'perspective-lab/core';
+const m: Mat3 = eulerToMatrix([0.1, 0.2, 0.3], 'ZYX', 'extrinsic');
+const r: number = projectionRadius('stereographic', 1);
+// @ts-expect-error: not a map of the family
+projectionRadius('mercator', 1);
+console.log(m[0][0], r);
 `;
 
 const CORE = `import { eulerToMatrix, quatFromAxisAngle } from 'perspective-lab/core';
@@ -96,6 +116,42 @@ describe('the npm package', () => {
       );
       expect(core.q[0]).toBeCloseTo(Math.SQRT1_2, 15);
       expect(core.dom).toBe('undefined');
+
+      // The element's module in Node, as a server build imports it (issue 27).
+      writeFileSync(join(site, 'server.mjs'), SERVER);
+      expect(JSON.parse(run('node', ['server.mjs'], site))).toEqual({
+        exports: ['PerspectiveLabElement', 'definePerspectiveLab', 'setAssetPath'],
+        elements: 'undefined',
+      });
+
+      // The core's declarations under module nodenext, without skipLibCheck (issue 27).
+      const nodenext = join(site, 'nodenext');
+      mkdirSync(nodenext);
+      writeFileSync(join(nodenext, 'main.ts'), NODENEXT);
+      writeFileSync(
+        join(nodenext, 'tsconfig.json'),
+        JSON.stringify({
+          compilerOptions: {
+            target: 'ES2022',
+            module: 'nodenext',
+            moduleResolution: 'nodenext',
+            strict: true,
+            noEmit: true,
+            skipLibCheck: false,
+            types: [],
+            typeRoots: [],
+          },
+          files: ['main.ts'],
+        }),
+      );
+      writeFileSync(join(nodenext, 'package.json'), JSON.stringify({ type: 'module' }));
+      try {
+        run(bin('tsc'), ['-p', 'tsconfig.json'], nodenext);
+      } catch (e) {
+        throw new Error(`nodenext: ${(e as { stdout?: string }).stdout ?? String(e)}`, {
+          cause: e,
+        });
+      }
 
       // The declarations: a strict TypeScript project type-checks against them.
       writeFileSync(join(site, 'main.ts'), MAIN);
@@ -163,6 +219,13 @@ describe('the npm package', () => {
             .querySelector('perspective-lab')
             ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
       );
+      // The formulas draw with the element's own font families (a host's KaTeX keeps its own).
+      const families = await page.evaluate(async () => {
+        await document.fonts.ready;
+        return [...new Set([...document.fonts].map((f) => f.family.replace(/["']/g, '')))];
+      });
+      expect(families).toContain('PerspectiveLab-KaTeX_Main');
+      expect(families.filter((f) => f.startsWith('KaTeX_'))).toEqual([]);
       expect(errors).toEqual([]);
       await context.close();
     } finally {

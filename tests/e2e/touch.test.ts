@@ -500,11 +500,11 @@ describe('the classroom on a phone', () => {
               const p = [
                 ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
               ].find((x) => getComputedStyle(x).display !== 'none')!;
-              const view = p.querySelector('.view3d canvas, svg');
-              return {
-                width: p.getBoundingClientRect().width,
-                view: view ? view.getBoundingClientRect().width : 0,
-              };
+              // The widest picture on the slide (what the slide hides measures 0).
+              const views = [...p.querySelectorAll('canvas, svg, img')].map(
+                (v) => v.getBoundingClientRect().width,
+              );
+              return { width: p.getBoundingClientRect().width, view: Math.max(0, ...views) };
             });
             const card = (await phone.page.locator('#tour').boundingBox())!;
             if (orientation === 'upright') {
