@@ -2,9 +2,19 @@
  * What the panels display, computed from the state by the core (embed-api.md, `derived`).
  * Angles in degrees; matrices as three rows.
  */
-import type { Complex2x2, Mat3, Q8ArticleName, Q8Element, Quat, Vec3 } from '../core';
+import type {
+  AzimuthalProjection,
+  Complex2x2,
+  Mat3,
+  Q8ArticleName,
+  Q8Element,
+  Quat,
+  Vec3,
+} from '../core';
 import {
+  AZIMUTHAL_PROJECTIONS,
   airyMisrepresentation,
+  projectionMisrepresentation,
   cycleNotation,
   directionFromViewer,
   gimbalLockMeasure,
@@ -47,6 +57,17 @@ export interface Derived {
   readonly stereo: { readonly left: Triple; readonly right: Triple };
   /** The camera panel: the viewer recovered from the drawn lines (computed on first read). */
   readonly camera: CameraDerived;
+  /**
+   * The airy panel: Airy's measure (Table 2's integral) of every azimuthal map at the panel's
+   * θmax, and of Airy's form balanced at β = θmax (computed on first read).
+   */
+  readonly comparison: readonly ComparisonRow[];
+}
+
+/** One map of the picture sphere on Airy's measure: null where its r(θ) diverges inside the cap. */
+export interface ComparisonRow {
+  readonly projection: AzimuthalProjection | 'airy-balanced';
+  readonly total: number | null;
 }
 
 export interface Q8Derived {
@@ -120,6 +141,29 @@ export function misrepresentationOf(state: LabState): number {
 }
 
 /**
+ * Every azimuthal map's ∫₀^θmax Q sin θ dθ at the state's θmax (`airy` with the state's balance
+ * radius), then Airy's form balanced over the whole cap (β = θmax); null where r diverges
+ * inside the cap (linear perspective at θmax ≥ 90°) or the map ends before it (orthographic
+ * beyond 90°).
+ */
+export function comparisonOf(state: LabState): readonly ComparisonRow[] {
+  const tm = state.thetaMax * DEG;
+  const total = (kind: AzimuthalProjection, beta: number): number | null => {
+    if (kind === 'orthographic' && tm > Math.PI / 2) return null;
+    const v = projectionMisrepresentation(kind, tm, beta);
+    return Number.isFinite(v) ? v : null;
+  };
+  const rows: ComparisonRow[] = AZIMUTHAL_PROJECTIONS.map((projection) =>
+    Object.freeze({
+      projection,
+      total: total(projection, projection === 'airy' ? state.balance * DEG : 0),
+    }),
+  );
+  rows.push(Object.freeze({ projection: 'airy-balanced' as const, total: total('airy', tm) }));
+  return Object.freeze(rows);
+}
+
+/**
  * What the panels display for a state. `cameraHalfWidth` is the half-width, in picture units, of
  * the frame the camera panel's lines are drawn in (1 for a photo; by default the group's own
  * picture).
@@ -133,6 +177,7 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
   let camera: CameraDerived | undefined;
   let q8: Q8Derived | undefined;
   let stereo: ReturnType<typeof eyesOf> | undefined;
+  let comparison: readonly ComparisonRow[] | undefined;
   const out = {
     matrix: freezeMatrix(matrix),
     quat: Object.freeze([...q]) as unknown as Quat,
@@ -166,6 +211,10 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
   Object.defineProperty(out, 'misrepresentation', {
     enumerable: true,
     get: () => (misrepresentation ??= misrepresentationOf(state)),
+  });
+  Object.defineProperty(out, 'comparison', {
+    enumerable: true,
+    get: () => (comparison ??= comparisonOf(state)),
   });
   Object.defineProperty(out, 'camera', {
     enumerable: true,

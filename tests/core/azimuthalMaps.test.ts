@@ -127,6 +127,29 @@ describe('projectionMisrepresentation', () => {
     }
   });
 
+  it('gives every total of note 12 at θmax = 1, π/2, 3π/4', () => {
+    const caps = [1, Math.PI / 2, (3 * Math.PI) / 4];
+    const note12: [AzimuthalProjection, number, (number | null)[]][] = [
+      ['airy', 0, [0.00726, 0.13325, 3.0601]],
+      ['equidistant', 0, [0.004884, 0.08058, 1.2264]],
+      ['equal-area', 0, [0.004917, 0.06929, 0.7792]],
+      ['stereographic', 0, [0.02383, 0.4548, 11.359]],
+      ['orthographic', 0, [0.03238, 0.3333, null]],
+      ['linear', 0, [0.6173, Infinity, Infinity]],
+    ];
+    for (const [kind, , values] of note12)
+      values.forEach((v, i) => {
+        if (v === null) return;
+        const got = projectionMisrepresentation(kind, caps[i]!);
+        if (v === Infinity) expect(got).toBe(Infinity);
+        else expect(got / v, `${kind} at ${caps[i]}`).toBeCloseTo(1, 3);
+      });
+    // Airy balanced over the cap (β = θmax): 0.002604, 0.03909, 0.4407.
+    [0.002604, 0.03909, 0.4407].forEach((v, i) =>
+      expect(projectionMisrepresentation('airy', caps[i]!, caps[i]!) / v).toBeCloseTo(1, 3),
+    );
+  });
+
   it('airy is airyMisrepresentation, and Table 2’s first row', () => {
     expect(projectionMisrepresentation('airy', 1)).toBe(airyMisrepresentation(1));
     expect(projectionMisrepresentation('airy', 2, 0.5)).toBe(

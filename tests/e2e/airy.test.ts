@@ -238,3 +238,50 @@ describe('plots', () => {
     }
   });
 });
+
+describe('the picture sphere’s family on Airy’s measure (issue 29, note 12)', () => {
+  it('a folded section, built when opened, whose table follows θmax; derived.comparison agrees', async () => {
+    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const lab = page.locator('perspective-lab');
+    const section = lab.locator('details[data-section="map-comparison"]');
+    // Folded and not yet built: the panel's first paint is as it was.
+    expect(await section.locator('table').count()).toBe(0);
+    await section.locator('summary').click();
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
+      ).setState({ thetaMax: 180 / Math.PI }),
+    );
+    const cell = (p: string) =>
+      lab.locator(`table.comparison tr[data-projection="${p}"] td`).nth(1);
+    await expect.poll(() => cell('airy').textContent()).toBe('0.007260');
+    expect(await cell('equidistant').textContent()).toBe('0.004884');
+    expect(await cell('equal-area').textContent()).toBe('0.004917');
+    expect(await cell('airy-balanced').textContent()).toBe('0.002604 (least)');
+    expect(await lab.locator('table.comparison tr.best').getAttribute('data-projection')).toBe(
+      'airy-balanced',
+    );
+    // θmax to 90°: linear perspective's total runs off; the table follows at once.
+    await page.evaluate(() =>
+      (
+        document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
+      ).setState({ thetaMax: 90 }),
+    );
+    await expect.poll(() => cell('linear').textContent()).toBe('∞ (r runs off at 90°)');
+    expect(await cell('airy').textContent()).toBe('0.1333');
+    expect(await cell('airy-balanced').textContent()).toBe('0.03909 (least)');
+    const comparison = await page.evaluate(
+      () =>
+        (
+          document.querySelector('perspective-lab') as unknown as {
+            derived: { comparison: { projection: string; total: number | null }[] };
+          }
+        ).derived.comparison,
+    );
+    expect(comparison.find((r) => r.projection === 'linear')!.total).toBeNull();
+    expect(comparison.find((r) => r.projection === 'equal-area')!.total).toBeCloseTo(0.06929, 5);
+    expect(await lab.locator('[data-readout="note12"]').textContent()).toContain('note 12');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});

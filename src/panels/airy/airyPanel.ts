@@ -8,7 +8,6 @@ import { airyInverse, airyRadius } from '../../core';
 import type { LabState, PerturbShape } from '../../state';
 import { misrepresentationOf, perturbation } from '../../state';
 import { LinePlot, sample } from '../../render/plot';
-import { fingerGestures } from '../../render/fingers';
 import { renderMath } from '../../render/katex';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, selectField } from '../controls';
@@ -17,6 +16,8 @@ import { changeGate, h, liveSummary } from '../panel';
 import { degrees, spoken } from '../words';
 import { AIRY_COLOURS, createMapPlots } from './mapPlots';
 import { createTable2 } from './table2';
+import { createMapComparison } from './mapComparison';
+import { shapeByDrag } from './hPlotDrag';
 import { drawTissot } from './tissot';
 
 const DEG = Math.PI / 180;
@@ -88,6 +89,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
 
   const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
   const table2 = createTable2(set, report);
+  const comparison = createMapComparison();
 
   const free = h('div', { class: 'free-edge', 'data-readout': 'free-edge' });
   const freeButton = h(
@@ -161,6 +163,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       table2,
     ),
     h('section', { class: 'readout' }, h('h3', {}, 'A map whose edge is free (note 7)'), free),
+    comparison.element,
     h(
       'section',
       { class: 'readout' },
@@ -187,42 +190,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     { display: true },
   );
 
-  // Drag on the h plot to set the amplitude a (the value of h where it is largest).
-  let dragging = false;
-  const shapeAt = (theta: number): number => {
-    const s = st();
-    const unit = perturbation({ ...s, perturb: [1, s.perturb[1]] })!;
-    return unit(theta);
-  };
-  const onDrag = (e: PointerEvent): void => {
-    const [thetaPlot, y] = hPlot.dataAt(e);
-    const tm = st().thetaMax * DEG;
-    const theta = Math.max(1e-3, Math.min(tm - 1e-3, thetaPlot));
-    const u = shapeAt(theta);
-    if (Math.abs(u) < 0.2) return; // too near a zero of h to read an amplitude
-    const a = Math.max(-0.05, Math.min(0.05, y / u));
-    attempt(() => set({ perturb: [Number(a.toFixed(5)), st().perturb[1]] }), report);
-  };
-  // By mouse at once; by finger under the contract (render/fingers.ts): a sideways or held drag,
-  // or a tap, sets a; a steep swipe scrolls the page; a pinch zooms it and puts a back.
-  let before: LabState['perturb'] = st().perturb;
-  fingerGestures(hPlot.svg, {
-    begin(down) {
-      before = st().perturb;
-      dragging = true;
-      onDrag(down);
-      return true;
-    },
-    move: (e) => dragging && onDrag(e),
-    end: () => (dragging = false),
-    cancel() {
-      dragging = false;
-      attempt(() => set({ perturb: before }), report);
-    },
-    tap: (e) => onDrag(e),
-  });
-  hPlot.svg.style.touchAction = 'pan-y pinch-zoom';
-  hPlot.svg.style.cursor = 'ns-resize';
+  shapeByDrag(hPlot, st, set, report);
 
   let curveKey = '';
   let curve: [number, number][] = [];
@@ -242,6 +210,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
       const tm = s.thetaMax * DEG;
 
       mapPlots.draw(s);
+      comparison.update(() => store.derived.comparison, s.thetaMax);
 
       // Table 2 for the current state.
       const value = store.derived.misrepresentation;

@@ -1,0 +1,115 @@
+/**
+ * The picture sphere's family on Airy's own measure (§1, §4, note 12): a table of ∫ Q sin θ dθ
+ * for every azimuthal map at the panel's θmax (derived.comparison), live as θmax is dragged, the
+ * least marked. It sits in a section folded until the reader opens it, built on first opening:
+ * the panel's first paint and its size stay as they were.
+ */
+import type { ComparisonRow } from '../../state';
+import { h } from '../panel';
+
+/** Each row's name and r(θ), in words a reader can say. */
+const NAMES: Record<ComparisonRow['projection'], readonly [string, string]> = {
+  linear: ['linear perspective (gnomonic)', 'tan θ'],
+  stereographic: ['stereographic (angles kept)', '2 tan(θ/2)'],
+  equidistant: ['equidistant (distances from the centre kept)', 'θ'],
+  'equal-area': ['Lambert’s equal-area (areas kept)', '2 sin(θ/2)'],
+  orthographic: ['orthographic (the sphere from afar)', 'sin θ'],
+  airy: ['Airy, the panel’s β (Eq 26 at β = 0)', 'Eq 26'],
+  'airy-balanced': ['Airy balanced over the whole cap (β = θmax)', 'Airy 1861'],
+};
+
+export interface MapComparison {
+  readonly element: HTMLElement;
+  /**
+   * Shows the rows for θmax (degrees) if the section is open; else keeps how to get them, for
+   * when it opens (they cost seven integrals: none while it is folded).
+   */
+  update(rows: () => readonly ComparisonRow[], thetaMax: number): void;
+}
+
+export function createMapComparison(): MapComparison {
+  const details = h(
+    'details',
+    { class: 'figures map-comparison', 'data-section': 'map-comparison' },
+    h('summary', {}, 'The whole family of maps on Airy’s measure (§1, §4, note 12)'),
+  );
+  let body: HTMLTableSectionElement | null = null;
+  let caption: HTMLElement | null = null;
+  let last: { rows: () => readonly ComparisonRow[]; thetaMax: number } | null = null;
+
+  const build = (): void => {
+    body = h('tbody');
+    caption = h('p', { class: 'readout-text', 'data-readout': 'comparison-lead' });
+    details.append(
+      caption,
+      h(
+        'div',
+        { class: 'table-scroll' },
+        h(
+          'table',
+          { class: 'table2 comparison', 'data-readout': 'comparison' },
+          h(
+            'caption',
+            { class: 'visually-hidden' },
+            'Airy’s misrepresentation of each map of the sphere of directions at the panel’s θmax',
+          ),
+          h(
+            'thead',
+            {},
+            h('tr', {}, h('th', {}, 'map'), h('th', {}, 'r(θ)'), h('th', {}, '∫ Q sin θ dθ')),
+          ),
+          body,
+        ),
+      ),
+      h(
+        'p',
+        { class: 'erratum', 'data-readout': 'note12' },
+        'The article places Eq 26 among the cartographers’ maps; on its own measure two of them do better. At θmax = 1 rad, π/2 and 3π/4 the equidistant map (r = θ) and Lambert’s equal-area map both misrepresent less than Eq 26 (at 1 rad, 0.00488 and 0.00492 against 0.00726). What balances best is Airy’s 1861 formula with its balance radius at the edge shown (β = θmax), which beats every map here: 0.002604 at 1 rad. Table 2’s perturbations all vanish at θmax, so they hold the edge fixed and cannot find this (note 7); the “balance of errors” belongs to Airy’s formula, not to Eq 26 as printed (note 12).',
+      ),
+    );
+  };
+
+  const fill = (): void => {
+    if (!body || !caption || !last) return;
+    const rows = last.rows();
+    const { thetaMax } = last;
+    const totals = rows.map((r) => r.total).filter((t): t is number => t !== null);
+    const least = Math.min(...totals);
+    body.replaceChildren(
+      ...rows.map((r) => {
+        const [name, radius] = NAMES[r.projection];
+        const best = r.total === least;
+        return h(
+          'tr',
+          { 'data-projection': r.projection, ...(best ? { class: 'best' } : {}) },
+          h('th', { scope: 'row' }, name),
+          h('td', {}, radius),
+          h(
+            'td',
+            {},
+            r.total === null
+              ? r.projection === 'linear'
+                ? '∞ (r runs off at 90°)'
+                : '— (the map ends at 90°)'
+              : `${r.total.toPrecision(4)}${best ? ' (least)' : ''}`,
+          ),
+        );
+      }),
+    );
+    caption.textContent = `∫ Q(θ) sin θ dθ from 0 to θmax (Eq 23–24) for each map, at θmax = ${Number(thetaMax.toFixed(2))}° (the panel’s edge of the map; drag θmax above and the table follows).`;
+  };
+
+  details.addEventListener('toggle', () => {
+    if (!details.open) return;
+    if (!body) build();
+    fill();
+  });
+
+  return {
+    element: details,
+    update(rows, thetaMax) {
+      last = { rows, thetaMax };
+      if (details.open) fill();
+    },
+  };
+}
