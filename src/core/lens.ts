@@ -16,6 +16,14 @@ function checkVec2(p: unknown, name: string): Vec2 {
   return p as unknown as Vec2;
 }
 
+/** The checked arguments of the two maps, as p's offset from the principal point. */
+function fromPrincipal(p: Vec2, k1: number, principal: Vec2): [du: number, dv: number] {
+  checkVec2(p, 'point');
+  checkFinite(k1, 'k1');
+  checkVec2(principal, 'principal');
+  return [p[0] - principal[0], p[1] - principal[1]];
+}
+
 /**
  * Where the pinhole image point `p` appears through a lens with radial coefficient `k1`:
  * principal + (p − principal)·(1 + k1·ρ²), ρ = |p − principal|. Non-finite input is a
@@ -23,11 +31,7 @@ function checkVec2(p: unknown, name: string): Vec2 {
  * all the same, inwards; `undistortPoint` refuses their images.)
  */
 export function distortPoint(p: Vec2, k1: number, principal: Vec2 = [0, 0]): Vec2 {
-  checkVec2(p, 'point');
-  checkFinite(k1, 'k1');
-  checkVec2(principal, 'principal');
-  const du = p[0] - principal[0];
-  const dv = p[1] - principal[1];
+  const [du, dv] = fromPrincipal(p, k1, principal);
   const s = 1 + k1 * (du * du + dv * dv);
   return [principal[0] + du * s, principal[1] + dv * s];
 }
@@ -75,11 +79,7 @@ export function undistortRadius(rho: number, k1: number): number | null {
  * exists (k1 < 0, p beyond the image of the fold at ρ_u = 1/√(−3k1)) or on non-finite input.
  */
 export function undistortPoint(p: Vec2, k1: number, principal: Vec2 = [0, 0]): Vec2 {
-  checkVec2(p, 'point');
-  checkFinite(k1, 'k1');
-  checkVec2(principal, 'principal');
-  const du = p[0] - principal[0];
-  const dv = p[1] - principal[1];
+  const [du, dv] = fromPrincipal(p, k1, principal);
   const rho = Math.hypot(du, dv);
   const ru = undistortRadius(rho, k1);
   if (ru === null)

@@ -2,13 +2,21 @@
  * Classroom use: the guided tour through W1–W15 and presentation mode, driven from the keyboard.
  */
 import { describe, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { labState } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
+
+/** The lab's parts shown (a slide shows one; out of presentation, all eight). */
+const shownParts = (page: Page): Promise<(string | null)[]> =>
+  page.evaluate(() =>
+    [...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part')]
+      .filter((p) => getComputedStyle(p).display !== 'none')
+      .map((p) => p.getAttribute('data-part')),
+  );
 
 describe('the guided tour', () => {
   it('shows each step as its own link does, reached from any other by the step menu', async () => {
@@ -196,11 +204,7 @@ describe('presentation mode', () => {
         if (i) await page.keyboard.press('ArrowRight');
         await page.waitForTimeout(250);
         const step = await page.locator('#tour').getAttribute('data-step');
-        const parts = await page.evaluate(() =>
-          [...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part')]
-            .filter((p) => getComputedStyle(p).display !== 'none')
-            .map((p) => p.getAttribute('data-part')),
-        );
+        const parts = await shownParts(page);
         expect(parts, `${step}: one panel on the slide`).toHaveLength(1);
         expect(
           await page.evaluate(findOverflow, 'perspective-lab'),
@@ -242,14 +246,7 @@ describe('presentation mode', () => {
         return;
       }
       await page.keyboard.press('Escape');
-      expect(
-        await page.evaluate(
-          () =>
-            [
-              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
-            ].filter((p) => getComputedStyle(p).display !== 'none').length,
-        ),
-      ).toBe(8);
+      expect((await shownParts(page)).length).toBe(8);
       // The index goes straight to a step.
       await page.locator('#tour [data-tour="index"]').selectOption({ index: 12 });
       expect(await page.locator('#tour').getAttribute('data-step')).toBe('W12');
@@ -294,14 +291,7 @@ describe('slides entered by their own links', () => {
         })
         .toEqual([]);
       // Nothing else of the lab: one part, and of it the step's target and what it names.
-      expect(
-        await page.evaluate(
-          () =>
-            [
-              ...document.querySelector('perspective-lab')!.shadowRoot!.querySelectorAll('.part'),
-            ].filter((p) => getComputedStyle(p).display !== 'none').length,
-        ),
-      ).toBe(1);
+      expect((await shownParts(page)).length).toBe(1);
       if (n === 5) {
         // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
         expect(

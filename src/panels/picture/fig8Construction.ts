@@ -164,18 +164,11 @@ function drawPicture(svg: SVGSVGElement, v: Fig8Values, step: number, e: CircleI
   const { X, Y, k } = draw.map;
   draw.line(-uNear * 1.1, 0, uNear * 1.1, 0, 'fig8-level');
   draw.label(-uNear * 1.1, 0, 'horizon', 0, y0 < 0 ? -5 : 13);
-  if (step < 4)
-    // What the steps build, faintly, so that the picture is never empty.
-    svg.append(
-      svgEl('ellipse', {
-        cx: X(0),
-        cy: Y(e.c),
-        rx: k * e.a,
-        ry: k * e.b,
-        class: 'fig8-goal',
-        'data-fig8-goal': '',
-      }),
-    );
+  /** The circle's image, the ellipse of semi-axes a and b about E. */
+  const ellipse = (attrs: Record<string, string>): SVGElement =>
+    svgEl('ellipse', { cx: X(0), cy: Y(e.c), rx: k * e.a, ry: k * e.b, ...attrs });
+  // What the steps build, faintly, so that the picture is never empty.
+  if (step < 4) svg.append(ellipse({ class: 'fig8-goal', 'data-fig8-goal': '' }));
   if (step >= 1) {
     draw.line(-uNear, vNear, uNear, vNear, 'fig8-ray');
     draw.line(-uNear, vFar, uNear, vFar, 'fig8-ray');
@@ -206,15 +199,7 @@ function drawPicture(svg: SVGSVGElement, v: Fig8Values, step: number, e: CircleI
   if (step >= 4) {
     draw.line(-e.a, vNear, -e.a, vFar, 'fig8-guide');
     draw.line(e.a, vNear, e.a, vFar, 'fig8-guide');
-    svg.append(
-      svgEl('ellipse', {
-        cx: X(0),
-        cy: Y(e.c),
-        rx: k * e.a,
-        ry: k * e.b,
-        class: 'fig8-ellipse',
-      }),
-    );
+    svg.append(ellipse({ class: 'fig8-ellipse' }));
   }
   if (step >= 5) {
     draw.line(-uNear, vNear, uFar, vFar, 'fig8-ray');
