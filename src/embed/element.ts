@@ -81,7 +81,7 @@ const ElementBase: typeof HTMLElement =
  * @attr {string} principal - The camera panel's principal point when fewer than three directions have lines: `centre` or `u,v`.
  * @attr {string} circle - The camera panel's five points on the image of a circle lying flat, `u1,v1,…,u5,v5` (an addition).
  *
- * @fires {CustomEvent<LabState>} statechange - After every change from any source; `detail` is the new state. Bubbles and is composed.
+ * @fires {CustomEvent<LabState>} statechange - Once with the initial state when the element joins the page, then after every change from any source; `detail` is the state. Bubbles and is composed.
  *
  * @cssprop [--pl-accent=#1f5fbf (dark #8ab4ff)] - Accent: selected buttons, focus rings, the edited representation.
  * @cssprop [--pl-ink=#1d1d1f (dark #e8e6e1)] - Text colour.
@@ -340,10 +340,20 @@ export class PerspectiveLabElement extends ElementBase {
     if (Object.keys(own).length) this.#applyAttributes(own);
     this.#unsubscribe = this.#store.subscribe((state) => {
       this.#panel?.update();
-      this.dispatchEvent(
-        new CustomEvent('statechange', { detail: state, bubbles: true, composed: true }),
-      );
+      this.#announce(state);
     });
+    // The initial state, once, for a host that keeps its own copy (a framework's listener,
+    // attached before the element joined the page, hears it): after this task's attributes.
+    const store = this.#store;
+    queueMicrotask(() => {
+      if (this.#store === store) this.#announce(store.state);
+    });
+  }
+
+  #announce(state: LabState): void {
+    this.dispatchEvent(
+      new CustomEvent('statechange', { detail: state, bubbles: true, composed: true }),
+    );
   }
 
   #applyAttributes(input: Record<string, string>): void {

@@ -132,6 +132,20 @@ describe('the embed demo page', () => {
         }),
     );
     expect(detail).toBe(7);
+    // A host that keeps its own copy hears the initial state once, its attributes applied.
+    const initial = await page.evaluate(
+      () =>
+        new Promise<unknown[]>((resolve) => {
+          const heard: unknown[] = [];
+          const el = document.createElement('perspective-lab');
+          el.setAttribute('panel', 'q8');
+          el.setAttribute('element', '-k');
+          el.addEventListener('statechange', (e) => heard.push((e as CustomEvent).detail.element));
+          document.body.append(el);
+          setTimeout(() => resolve(heard), 300);
+        }),
+    );
+    expect(initial).toEqual(['-k']);
     await close();
   });
 
