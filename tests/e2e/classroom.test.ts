@@ -3,7 +3,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { openPage, readoutTex, shot, useBrowser } from './browser';
+import { openPage, readoutTex, shot, useBrowser, whenLoaded } from './browser';
 import { labState } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
@@ -253,57 +253,69 @@ describe('presentation mode', () => {
       expect(errors).toEqual([]);
       await context.close();
     },
+    // Fifteen steps on one page: a busy 2-core machine takes up to three times as long.
+    120_000,
   );
 });
 
 describe('slides entered by their own links', () => {
-  it('every step, opened at #tour= and presented, fits 1280 × 720 without scrolling', async () => {
-    const { page, context, errors } = await openPage(browser, 'index.html#tour=W1', {
-      width: 1280,
-      height: 720,
-    });
-    for (let n = 1; n <= 15; n++) {
-      if (n > 1) {
-        // A fresh load of the step's own link (a hash change alone would not reload the page).
-        const url = page.url().replace(/#tour=W\d+/, `#tour=W${n}`);
-        await page.goto('about:blank');
-        await page.goto(url);
+  // Five steps a test, each a fresh page load of its own link: about 3 s a step on an idle
+  // 2-core machine, so a busy one has room.
+  it.each([
+    [1, 5],
+    [6, 10],
+    [11, 15],
+  ])(
+    'steps W%i–W%i, each opened at its #tour= link and presented, fit 1280 × 720 without scrolling',
+    async (from, to) => {
+      const { page, context, errors } = await openPage(browser, `index.html#tour=W${from}`, {
+        width: 1280,
+        height: 720,
+      });
+      for (let n = from; n <= to; n++) {
+        if (n > from) {
+          // A fresh load of the step's own link (a hash change alone would not reload the page).
+          const url = page.url().replace(/#tour=W\d+/, `#tour=W${n}`);
+          await page.goto('about:blank');
+          await page.goto(url);
+        }
+        await page.keyboard.press('p');
+        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+        await expect
+          .poll(
+            () =>
+              page.evaluate(() => {
+                const r = document
+                  .querySelector('perspective-lab')!
+                  .shadowRoot!.querySelector('.part.slide .spotlight')
+                  ?.getBoundingClientRect();
+                return !!r && r.top >= 0 && r.bottom <= innerHeight;
+              }),
+            { message: `W${n}: its target on the slide`, timeout: 15_000 },
+          )
+          .toBe(true);
+        await expect
+          .poll(() => page.evaluate(offSlide, 'perspective-lab'), {
+            message: `W${n}: the slide fits`,
+            timeout: 10_000,
+          })
+          .toEqual([]);
+        // Nothing else of the lab: one part, and of it the step's target and what it names.
+        expect((await shownParts(page)).length).toBe(1);
+        if (n === 5) {
+          // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
+          expect(
+            await page.locator('perspective-lab svg[data-fig8-panel="C"] [data-fig8-goal]').count(),
+          ).toBe(1);
+          await page.screenshot({ path: shot('slide-W5-direct') });
+        }
+        await page.keyboard.press('Escape');
       }
-      await page.keyboard.press('p');
-      await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
-      await expect
-        .poll(
-          () =>
-            page.evaluate(() => {
-              const r = document
-                .querySelector('perspective-lab')!
-                .shadowRoot!.querySelector('.part.slide .spotlight')
-                ?.getBoundingClientRect();
-              return !!r && r.top >= 0 && r.bottom <= innerHeight;
-            }),
-          { message: `W${n}: its target on the slide`, timeout: 15_000 },
-        )
-        .toBe(true);
-      await expect
-        .poll(() => page.evaluate(offSlide, 'perspective-lab'), {
-          message: `W${n}: the slide fits`,
-          timeout: 10_000,
-        })
-        .toEqual([]);
-      // Nothing else of the lab: one part, and of it the step's target and what it names.
-      expect((await shownParts(page)).length).toBe(1);
-      if (n === 5) {
-        // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
-        expect(
-          await page.locator('perspective-lab svg[data-fig8-panel="C"] [data-fig8-goal]').count(),
-        ).toBe(1);
-        await page.screenshot({ path: shot('slide-W5-direct') });
-      }
-      await page.keyboard.press('Escape');
-    }
-    expect(errors).toEqual([]);
-    await context.close();
-  });
+      expect(errors).toEqual([]);
+      await context.close();
+    },
+    120_000,
+  );
 });
 
 describe('the picture on a teacher’s screen (issue 26, item 12)', () => {
@@ -371,6 +383,9 @@ describe('links and the tour card', () => {
     // Table 1 is in the picture part, three screens down: the link opens there.
     await expect.poll(() => top('picture')).toBeLessThan(5);
     expect(await top('picture')).toBeGreaterThan(-5);
+    // (Once the parts near it have loaded: the picture fits the screen in index.html, so its
+    // part may end shorter than the height reserved for it, which is an embed's.)
+    await whenLoaded(page);
     // Scrolled to the camera part, the address bar's link says so …
     await page.evaluate(() =>
       document
