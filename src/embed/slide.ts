@@ -20,6 +20,12 @@ const MIN_FIT_HEIGHT = 500;
 
 const slides = new WeakMap<ShadowRoot, ResizeObserver>();
 
+/** A slide drawn at its own size again: no zoom, no width of its own. */
+function drawnAsIs(part: HTMLElement): void {
+  part.style.removeProperty('zoom');
+  part.style.removeProperty('width');
+}
+
 /** Clears what `spotlight` marked. */
 function clear(root: ShadowRoot): void {
   for (const el of root.querySelectorAll('.spotlight')) el.classList.remove('spotlight');
@@ -28,8 +34,7 @@ function clear(root: ShadowRoot): void {
   for (const el of root.querySelectorAll<HTMLElement>('.part.slide')) {
     el.classList.remove('slide');
     delete el.dataset.widened;
-    el.style.removeProperty('zoom');
-    el.style.removeProperty('width');
+    drawnAsIs(el);
   }
   slides.get(root)?.disconnect();
   slides.delete(root);
@@ -111,8 +116,7 @@ function fitSlide(host: HTMLElement, part: HTMLElement): void {
   const zoom = parseFloat(part.style.zoom) || 1;
   const room = part.parentElement?.clientWidth ?? part.getBoundingClientRect().width;
   if (room < MIN_FIT_WIDTH || innerHeight < MIN_FIT_HEIGHT) {
-    part.style.removeProperty('zoom');
-    part.style.removeProperty('width');
+    drawnAsIs(part);
     return;
   }
   let width = part.style.width ? parseFloat(part.style.width) : room;
@@ -130,8 +134,7 @@ function fitSlide(host: HTMLElement, part: HTMLElement): void {
   )
     return;
   if (scale >= 1 && width <= room) {
-    part.style.removeProperty('zoom');
-    part.style.removeProperty('width');
+    drawnAsIs(part);
     return;
   }
   part.style.width = `${width}px`;
@@ -142,8 +145,7 @@ function fitSlide(host: HTMLElement, part: HTMLElement): void {
 export function leaveSlides(root: ShadowRoot): void {
   for (const el of root.querySelectorAll<HTMLElement>('.part.slide')) {
     delete el.dataset.widened;
-    el.style.removeProperty('zoom');
-    el.style.removeProperty('width');
+    drawnAsIs(el);
   }
   slides.get(root)?.disconnect();
   slides.delete(root);

@@ -223,9 +223,11 @@ export class LinePlot {
     this.#drawLegend(series);
     const taken: Box[] = [];
     // The curves' points on the screen, which a marker's label keeps clear of where it can.
+    // (Only where a marker has a label to place: most redraws of a drag have none.)
     const curves: [number, number][] = [];
-    for (const s of series)
-      for (const [x, y] of s.points) if (Number.isFinite(y)) curves.push([this.x(x), this.y(y)]);
+    if (markers.some((mk) => mk.label))
+      for (const s of series)
+        for (const [x, y] of s.points) if (Number.isFinite(y)) curves.push([this.x(x), this.y(y)]);
     const inside: Box = {
       x: m.left,
       y: m.top,
