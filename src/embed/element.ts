@@ -77,8 +77,9 @@ const ElementBase: typeof HTMLElement =
  * @attr {string} times - The q8 panel's right-hand factor of the product shown, named as for `element`.
  * @attr {off|parallel|cross|anaglyph} stereo - Two eyes (§1): one eye, a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph.
  * @attr {string} separation - The distance between the eyes in metres, in (0, 1] (default 0.065).
- * @attr {string} lines - The camera panel's drawn lines, `x:u1,v1,u2,v2;z:…`, each along the scene's x, y or z, in picture coordinates.
+ * @attr {string} lines - The camera panel's drawn lines, `x:u1,v1,u2,v2[,u3,v3…];z:…`, each two or more points along one straight edge of the scene's x, y or z, in picture coordinates.
  * @attr {string} principal - The camera panel's principal point when fewer than three directions have lines: `centre` or `u,v`.
+ * @attr {string} lens - The camera panel's lens: `none`, `fit` (k₁ from lines of three or more points) or a number k₁ (radial distortion ρ(1 + k₁ρ²), in picture units).
  * @attr {string} circle - The camera panel's five points on the image of a circle lying flat, `u1,v1,…,u5,v5` (an addition).
  *
  * @fires {CustomEvent<LabState>} statechange - Once with the initial state when the element joins the page, then after every change from any source; `detail` is the state. Bubbles and is composed.

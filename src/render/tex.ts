@@ -16,6 +16,16 @@ export function textNumber(x: number, digits: number): string {
   return texNumber(x, digits).replace('-', '−');
 }
 
+/**
+ * A spread such as a standard deviation, to `digits` significant figures as plain text (0.0012,
+ * 3.4, 120): the value's own scale decides the decimals.
+ */
+export function textSpread(x: number, digits = 2): string {
+  if (!Number.isFinite(x)) return '∞';
+  if (x === 0) return '0';
+  return String(Number(x.toPrecision(digits))).replace(/e([+-])/, ' × 10^$1');
+}
+
 /** A row vector (a, b, c). */
 export function texTuple(v: readonly number[], digits: number): string {
   return `\\left(${v.map((x) => texNumber(x, digits)).join(',\\ ')}\\right)`;

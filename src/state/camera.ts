@@ -1,7 +1,8 @@
 /**
- * The camera panel's derived values (embed-api.md, `derived.camera`): the vanishing point of
- * each scene direction's drawn lines, in least squares, and the viewer they give back (§2
- * turned round: Eq 3 and Eq 4), with what stands in the way said in words.
+ * The camera panel's derived values (embed-api.md, `derived.camera`): each drawn line's points
+ * corrected for the lens and fitted by a straight line, the vanishing point of each scene
+ * direction's lines in least squares, and the viewer they give back (§2 turned round: Eq 3 and
+ * Eq 4), with how sure it is and what stands in the way, in words.
  */
 import type { Vec2 } from '../core';
 import {
@@ -10,7 +11,17 @@ import {
   vanishingPointOfLines,
   viewerFromVanishingPoints,
 } from '../core';
-import type { CameraLine, LabState, SceneAxis } from './keys';
+import { distance, flagsOf } from './cameraFlags';
+import type { LensDerived, StraightLine } from './cameraLens';
+import { corrected, lensOf, straighten } from './cameraLens';
+import type { CameraUncertainty } from './cameraUncertainty';
+import { UNKNOWN_UNCERTAINTY, solveCamera, uncertaintyOf } from './cameraUncertainty';
+import { offCentreOf, warningsOf } from './cameraWarnings';
+import type { LabState, SceneAxis } from './keys';
+
+export type { LensDerived, StraightLine } from './cameraLens';
+export type { CameraUncertainty } from './cameraUncertainty';
+export { OFF_CENTRE } from './cameraWarnings';
 
 const DEG = Math.PI / 180;
 export const SCENE_AXES: readonly SceneAxis[] = ['x', 'y', 'z'];
@@ -33,7 +44,13 @@ export interface CameraDerived {
   readonly principal: Vec2;
   /** The horizontal field of view of the picture's frame, in degrees. */
   readonly fov: number | null;
-  /** Additions: how each direction's lines meet, the unit direction of parallel ones, */
+  /** The lens: the k₁ in use and the corrected points' rms distance from their lines. */
+  readonly lens: LensDerived;
+  /** One standard deviation of d, yaw, pitch, roll and fov (computed on first read). */
+  readonly uncertainty: CameraUncertainty;
+  /** Additions: each line's points corrected for the lens and its fitted straight line, */
+  readonly straight: readonly StraightLine[];
+  /** how each direction's lines meet, the unit direction of parallel ones, */
   readonly status: { readonly [A in SceneAxis]: DirectionStatus };
   readonly infinity: { readonly [A in SceneAxis]: Vec2 | null };
   /** each line's distance from its direction's point, and whether it is far from the others, */
@@ -47,6 +64,13 @@ export interface CameraDerived {
     readonly residual: number | null;
     readonly problem: string | null;
   };
+  /**
+   * how far d moves if the assumed principal point is off centre by OFF_CENTRE of the frame's
+   * width, in any direction (null with three directions, where it is computed, or no viewer),
+   */
+  readonly offCentre: number | null;
+  /** where the answer is fragile, in words, */
+  readonly warnings: readonly string[];
   /** and why no viewer could be recovered, in words (null when one was). */
   readonly problem: string | null;
 }
@@ -56,65 +80,10 @@ export function ownHalfWidth(state: LabState): number {
   return state.d * Math.tan(Math.min(state.fov / 2, 85) * DEG);
 }
 
-/** The distance of the line through a and b from the point p. */
-function distance(line: CameraLine, p: Vec2): number {
-  const du = line.to[0] - line.from[0];
-  const dv = line.to[1] - line.from[1];
-  return Math.abs(du * (p[1] - line.from[1]) - dv * (p[0] - line.from[0])) / Math.hypot(du, dv);
-}
-
-/**
- * How far a line's ends would have to move for it to pass through p: its turn from p (its
- * distance from p over p's distance from its middle) times half its length. Comparable across
- * long and short lines and near and far vanishing points, like the hand's error in placing ends.
- */
-function endMiss(line: CameraLine, p: Vec2): number {
-  const mid: Vec2 = [(line.from[0] + line.to[0]) / 2, (line.from[1] + line.to[1]) / 2];
-  const half = Math.hypot(line.to[0] - line.from[0], line.to[1] - line.from[1]) / 2;
-  return (distance(line, p) / Math.max(1e-12, Math.hypot(mid[0] - p[0], mid[1] - p[1]))) * half;
-}
-
-/**
- * Lines far from the others of their direction, judged by how far their ends miss (`endMiss`).
- * Leave each out in turn: the line whose absence lets the others meet best is flagged when its
- * ends miss the others' vanishing point by more than 1.5 % of the frame's half-width and four
- * times the others' own root-mean-square miss; then the rest are looked at again, while three
- * remain. Of three lines any two meet exactly, so there the one that misses most is flagged
- * only if it misses by twice as much as the next.
- */
-function flagsOf(lines: readonly CameraLine[], halfWidth: number): boolean[] {
-  const flags = lines.map(() => false);
-  const floor = 0.015 * halfWidth;
-  let rest = lines.map((_, i) => i);
-  while (rest.length >= 3) {
-    const misses = rest.map((i) => {
-      const others = rest.filter((k) => k !== i);
-      const r = vanishingPointOfLines(others.map((k) => [lines[k]!.from, lines[k]!.to] as const));
-      if (!r.point) return { i, miss: 0, spread: 0 };
-      const p = r.point;
-      const spread = Math.sqrt(
-        others.reduce((sum, k) => sum + endMiss(lines[k]!, p) ** 2, 0) / others.length,
-      );
-      return { i, miss: endMiss(lines[i]!, p), spread };
-    });
-    let pick: (typeof misses)[number];
-    let far: boolean;
-    if (rest.length > 3) {
-      pick = misses.reduce((a, b) => (b.spread < a.spread ? b : a));
-      far = pick.miss > floor && pick.miss > 4 * pick.spread;
-    } else {
-      const byMiss = [...misses].sort((a, b) => b.miss - a.miss);
-      pick = byMiss[0]!;
-      far = pick.miss > floor && pick.miss > 2 * byMiss[1]!.miss;
-    }
-    if (!far) break;
-    flags[pick.i] = true;
-    rest = rest.filter((k) => k !== pick.i);
-  }
-  return flags;
-}
-
-const message = (e: unknown): string => (e instanceof Error ? e.message : String(e));
+const message = (e: unknown): string => {
+  if (e instanceof RangeError) return e.message;
+  throw e;
+};
 
 /** The widest field of view a viewer recovered from lines may have, degrees (a fisheye's). */
 export const MAX_LENS_FOV = 175;
@@ -124,8 +93,27 @@ export const MAX_LENS_FOV = 175;
  * either side of its centre (the group's own picture unless a photo is open).
  */
 export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): CameraDerived {
-  const byAxis = (a: SceneAxis): { line: CameraLine; index: number }[] =>
-    state.lines.map((line, index) => ({ line, index })).filter((l) => l.line.dir === a);
+  const given: Vec2 =
+    state.principal === 'centre' ? [0, 0] : [state.principal[0], state.principal[1]];
+  // The lens's centre is the principal point as given (the orthocentre depends on the corrected lines).
+  const lens = lensOf(state.lines, state.lens, given);
+  const correctedAt = (k1: number): Vec2[][] | null => {
+    const out: Vec2[][] = [];
+    for (const l of state.lines) {
+      const pts = corrected(l, k1, given);
+      if (!pts) return null;
+      out.push(pts);
+    }
+    return out;
+  };
+  const points = correctedAt(lens.k1);
+  const straight: StraightLine[] = (points ?? state.lines.map((l) => l.points as Vec2[])).map(
+    straighten,
+  );
+  const byAxis = (a: SceneAxis): { line: StraightLine; index: number }[] =>
+    straight
+      .map((line, index) => ({ line, index }))
+      .filter(({ index }) => state.lines[index]!.dir === a);
   const vps: Record<SceneAxis, Vec2 | null> = { x: null, y: null, z: null };
   const rms: Record<SceneAxis, number | null> = { x: null, y: null, z: null };
   const status: Record<SceneAxis, DirectionStatus> = { x: 'missing', y: 'missing', z: 'missing' };
@@ -149,23 +137,22 @@ export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): Came
     status[a] = 'finite';
     vps[a] = r.point;
     const p = r.point;
-    const res = mine.map(({ line }) => distance(line, p));
     const flags = flagsOf(
       mine.map(({ line }) => line),
       halfWidth,
     );
-    mine.forEach(({ index }, k) => {
-      residuals[index] = res[k]!;
+    mine.forEach(({ line, index }, k) => {
+      residuals[index] = distance(line, p);
       flagged[index] = flags[k]!;
     });
   }
   const finite = SCENE_AXES.filter((a) => vps[a]);
-  const given: Vec2 =
-    state.principal === 'centre' ? [0, 0] : [state.principal[0], state.principal[1]];
   let viewer: ReturnType<typeof viewerFromVanishingPoints> | null = null;
   let problem: string | null = null;
   if (state.lines.length === 0) {
     problem = 'No lines yet: draw some along the picture’s edges, or trace a box.';
+  } else if (!points) {
+    problem = lens.problem;
   } else if (finite.length < 2) {
     const why = SCENE_AXES.map((a) =>
       status[a] === 'missing'
@@ -192,23 +179,58 @@ export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): Came
     }
   }
   const d = viewer?.d ?? null;
-  return Object.freeze({
+  const principal = viewer ? viewer.principal : given;
+  const dirs = state.lines.map((l) => l.dir);
+  const along = straight.map((line, i) => ({ dir: dirs[i]!, line }));
+  let uncertainty: CameraUncertainty | undefined;
+  const out = {
     vanishingPoints: Object.freeze(vps),
     rms: Object.freeze(rms),
     d,
     yaw: viewer ? viewer.yaw / DEG : null,
     pitch: viewer ? viewer.pitch / DEG : null,
     roll: viewer ? viewer.roll / DEG : null,
-    principal: viewer ? viewer.principal : given,
+    principal,
     fov: d === null ? null : (2 * Math.atan(halfWidth / d)) / DEG,
+    lens: Object.freeze(lens),
+    uncertainty: UNKNOWN_UNCERTAINTY,
+    straight: Object.freeze(straight),
     status: Object.freeze(status),
     infinity: Object.freeze(infinity),
     residuals: Object.freeze(residuals),
     flagged: Object.freeze(flagged),
     halfWidth,
-    circle: Object.freeze(circleOf(state, vps, viewer?.principal ?? given)),
+    circle: Object.freeze(circleOf(state, vps, principal)),
+    offCentre:
+      viewer && finite.length < 3
+        ? offCentreOf(
+            (p) => solveCamera(along, p, halfWidth)?.values[0] ?? null,
+            given,
+            viewer.d,
+            halfWidth,
+          )
+        : null,
+    warnings: Object.freeze(
+      viewer ? warningsOf({ vps, principal, halfWidth, straight, dirs, lens }) : [],
+    ),
     problem,
+  };
+  // The uncertainty moves every point in turn: computed only when read.
+  Object.defineProperty(out, 'uncertainty', {
+    enumerable: true,
+    get: () =>
+      (uncertainty ??= viewer
+        ? uncertaintyOf(
+            dirs,
+            correctedAt,
+            lens.k1,
+            lens.fitted && lens.sigma !== null ? lens.sigma : null,
+            given,
+            halfWidth,
+          )
+        : UNKNOWN_UNCERTAINTY),
   });
+  return Object.freeze(out) as CameraDerived;
 }
 
 /** d from the reference circle: its five points, the horizon through x's and z's vanishing points. */

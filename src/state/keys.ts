@@ -6,6 +6,13 @@
  */
 import type { EulerFrame, EulerOrder, Q8Element } from '../core';
 import { EULER_ORDERS, Q8_ELEMENTS, q8Parse } from '../core';
+import type { CameraLine, CameraLineInput, LensSetting } from './cameraKeys';
+import { cameraLines, formatLines, lensSetting } from './cameraKeys';
+import { choice, fail, nonZero, numbers, one } from './parseValue';
+
+export type { CameraLine, CameraLineInput, LensSetting, SceneAxis } from './cameraKeys';
+export { MAX_K1, MAX_LINES, MAX_POINTS, cameraLine } from './cameraKeys';
+export { show } from './parseValue';
 
 export type Mode = 'euler' | 'axis' | 'quat';
 export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';
@@ -15,15 +22,6 @@ export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
 /** Two eyes (§1): one (the article's), a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph. */
 export type StereoMode = 'off' | 'parallel' | 'cross' | 'anaglyph';
-/** A scene direction that a drawn line follows (the camera panel). */
-export type SceneAxis = 'x' | 'y' | 'z';
-/** A line drawn over the picture along an edge parallel to a scene axis, in picture coordinates. */
-export interface CameraLine {
-  readonly dir: SceneAxis;
-  readonly from: readonly [number, number];
-  readonly to: readonly [number, number];
-}
-
 /** The state of a panel group. Angles in degrees. */
 export interface LabState {
   readonly mode: Mode;
@@ -63,6 +61,8 @@ export interface LabState {
   readonly lines: readonly CameraLine[];
   /** The camera panel: the principal point when fewer than three directions have lines. */
   readonly principal: 'centre' | readonly [number, number];
+  /** The camera panel: the photo's radial lens distortion, none, fitted or a given k₁. */
+  readonly lens: LensSetting;
   /** The camera panel (an addition): five points on the image of a circle lying flat, or none. */
   readonly circle: readonly number[];
 }
@@ -70,7 +70,11 @@ export interface LabState {
 export type StateKey = keyof LabState;
 
 /** A change to the state: typed values or their text forms (as in attributes and URLs). */
-export type StateInput = { readonly [K in StateKey]?: LabState[K] | string } & {
+export type StateInput = {
+  readonly [K in Exclude<StateKey, 'lines'>]?: LabState[K] | string;
+} & {
+  /** Lines as stored, or typed by their points or their two ends. */
+  readonly lines?: readonly (CameraLine | CameraLineInput)[] | string;
   readonly preset?: string;
 };
 
@@ -103,89 +107,13 @@ const DEFAULTS: LabState = {
   separation: 0.065,
   lines: [],
   principal: 'centre',
+  lens: 'none',
   circle: [],
 };
 export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
 
-/** At most this many lines: enough for any picture, few enough to redraw at once. */
-export const MAX_LINES = 60;
-
 /** The keys in the order they are written to a URL. */
 export const STATE_KEYS: readonly StateKey[] = Object.keys(DEFAULT_STATE) as StateKey[];
-
-/** Largest magnitude accepted for a coordinate or an angle: beyond it nothing is drawable. */
-const MAX_MAGNITUDE = 1e6;
-
-function fail(key: string, what: string, got: unknown): never {
-  throw new RangeError(`${key}: ${what}, got ${show(got)}`);
-}
-
-/** A safe, short rendering of a bad value for a message (shown as text, never as markup). */
-export function show(value: unknown): string {
-  if (typeof value === 'string') {
-    const s = value.length > 32 ? `${value.slice(0, 32)}…` : value;
-    return `"${s}"`;
-  }
-  if (Array.isArray(value))
-    return `[${value.slice(0, 5).map(show).join(', ')}${value.length > 5 ? ', …' : ''}]`;
-  if (typeof value === 'number') return Object.is(value, -0) ? '0' : String(value);
-  if (value === null || value === undefined) return String(value);
-  return typeof value;
-}
-
-/** Parses one number written by a person: "45", " -1.5 ", "1e-3"; not "", "1,5" or "0x1". */
-function parseNumber(key: string, text: string): number {
-  const t = text.trim();
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) fail(key, 'expected a number', text);
-  return Number(t);
-}
-
-function checkNumber(
-  key: string,
-  value: unknown,
-  min = -MAX_MAGNITUDE,
-  max = MAX_MAGNITUDE,
-): number {
-  if (typeof value !== 'number' || !Number.isFinite(value))
-    fail(key, 'expected a finite number', value);
-  if (value < min || value > max) fail(key, `expected a number from ${min} to ${max}`, value);
-  return value === 0 ? 0 : value; // no −0 in the state
-}
-
-function numbers(key: string, value: unknown, count: number): number[] {
-  let list: unknown[];
-  if (typeof value === 'string') {
-    const parts = value.split(',');
-    if (parts.length !== count) fail(key, `expected ${count} numbers separated by commas`, value);
-    list = parts.map((p) => parseNumber(key, p));
-  } else if (Array.isArray(value)) {
-    if (value.length !== count) fail(key, `expected ${count} numbers`, value);
-    list = value;
-  } else {
-    fail(key, `expected ${count} numbers`, value);
-  }
-  return list.map((x) => checkNumber(key, x));
-}
-
-function one(key: string, value: unknown, min?: number, max?: number): number {
-  const x = typeof value === 'string' ? parseNumber(key, value) : value;
-  return checkNumber(key, x, min, max);
-}
-
-function choice<T extends string>(key: string, value: unknown, options: readonly T[]): T {
-  const v = typeof value === 'string' ? value.trim() : value;
-  if (typeof v !== 'string' || !(options as readonly string[]).includes(v)) {
-    fail(key, `expected one of ${options.join(', ')}`, value);
-  }
-  return v as T;
-}
-
-function nonZero(key: string, v: number[]): number[] {
-  if (v.every((x) => x === 0)) fail(key, 'must not be all zeros', v.join(','));
-  const n = Math.hypot(...v);
-  if (!(n > 1e-12)) fail(key, 'is too short to give a direction', v.join(','));
-  return v;
-}
 
 /** An element of Q8, in either of its names (`-k` or the article's `A3B`); stored as `-k`. */
 function q8Element(key: string, value: unknown): Q8Element {
@@ -208,68 +136,6 @@ function turn(key: string, value: unknown): Triple {
   if (theta < 0 || theta > 180)
     fail(key, 'expected the polar angle θ (first number) from 0 to 180', value);
   return [theta, phi, angle];
-}
-
-/** `x:u1,v1,u2,v2;z:…`, or typed lines; a line's two ends must differ. */
-function cameraLines(value: unknown): readonly CameraLine[] {
-  const key = 'lines';
-  let raw: { dir: unknown; nums: unknown[] }[];
-  if (typeof value === 'string') {
-    const t = value.trim();
-    raw =
-      t === ''
-        ? []
-        : t.split(';').map((part, i) => {
-            const m = /^\s*([a-zA-Z]*)\s*:(.*)$/.exec(part);
-            if (!m)
-              fail(
-                key,
-                `line ${i + 1}: expected a direction and four numbers, x:u1,v1,u2,v2`,
-                part,
-              );
-            const nums = m[2]!.split(',');
-            if (nums.length !== 4)
-              fail(key, `line ${i + 1}: expected four numbers u1,v1,u2,v2`, part);
-            return { dir: m[1]!.toLowerCase(), nums: nums.map((n) => parseNumber(key, n)) };
-          });
-  } else if (Array.isArray(value)) {
-    raw = value.map((l: unknown, i) => {
-      const line = l as Partial<CameraLine> | null;
-      if (!line || typeof line !== 'object' || !Array.isArray(line.from) || !Array.isArray(line.to))
-        fail(key, `line ${i + 1}: expected { dir, from: [u, v], to: [u, v] }`, l);
-      if (line.from.length !== 2 || line.to.length !== 2)
-        fail(key, `line ${i + 1}: expected two numbers at each end`, l);
-      return { dir: line.dir, nums: [...line.from, ...line.to] };
-    });
-  } else {
-    return fail(key, 'expected lines x:u1,v1,u2,v2;…', value);
-  }
-  if (raw.length > MAX_LINES)
-    fail(key, `expected at most ${MAX_LINES} lines`, `${raw.length} lines`);
-  return Object.freeze(
-    raw.map(({ dir, nums }, i) => {
-      if (dir !== 'x' && dir !== 'y' && dir !== 'z')
-        fail(key, `line ${i + 1}: expected the direction x, y or z`, dir);
-      const [u1, v1, u2, v2] = nums.map((x) => checkNumber(key, x)) as [
-        number,
-        number,
-        number,
-        number,
-      ];
-      if (u1 === u2 && v1 === v2)
-        fail(key, `line ${i + 1} has two equal ends: a line needs two points`, `${u1},${v1}`);
-      return Object.freeze({
-        dir,
-        from: Object.freeze([u1, v1] as const),
-        to: Object.freeze([u2, v2] as const),
-      });
-    }),
-  );
-}
-
-/** The text form of drawn lines, as in a URL. */
-export function formatLines(lines: readonly CameraLine[]): string {
-  return lines.map((l) => `${l.dir}:${[...l.from, ...l.to].map(formatNumber).join(',')}`).join(';');
 }
 
 export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K] } = {
@@ -329,6 +195,7 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
     return b;
   },
   lines: cameraLines,
+  lens: lensSetting,
   principal: (v) => {
     if (typeof v === 'string' && v.trim() === 'centre') return 'centre';
     return numbers('principal', v, 2) as unknown as readonly [number, number];
@@ -351,7 +218,7 @@ export function isStateKey(key: string): key is StateKey {
 /** The text form of a value, as written to attributes and URLs. */
 export function formatValue(value: LabState[StateKey]): string {
   if (Array.isArray(value) && value.some((x) => typeof x === 'object'))
-    return formatLines(value as readonly CameraLine[]);
+    return formatLines(value as readonly CameraLine[], formatNumber);
   if (Array.isArray(value)) return value.map(formatNumber).join(',');
   if (typeof value === 'number') return formatNumber(value);
   return String(value);

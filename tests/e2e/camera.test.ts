@@ -12,6 +12,7 @@ import type { Browser, Page } from 'playwright-core';
 import type { CameraDerived } from '../../src/state';
 import { openPage, shot, useBrowser } from './browser';
 import { centre, labState, setLabState } from './helpers';
+import { photographed } from '../state/photographed';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -344,7 +345,7 @@ describe('the camera panel', () => {
         return e instanceof RangeError ? e.message : String(e);
       }
     });
-    expect(thrown).toMatch(/^lines: line 1: expected four numbers/);
+    expect(thrown).toMatch(/^lines: line 1: expected two or more points u,v/);
     expect((await labState(page)).lines).toEqual(drawn);
     // Too few vanishing points, said in words.
     await setLabState(page, { lines: 'x:0,0,1,0;x:0,1,1,1;z:0,0,1,1;z:1,0,0,1' });
@@ -388,6 +389,140 @@ describe('the camera panel', () => {
     expect(json.threejs.aspect).toBeCloseTo(380 / 280, 9);
     expect(json.threejs.fov).toBeCloseTo((2 * Math.atan(280 / 380) * 180) / Math.PI, 6);
     expect(Math.hypot(...json.threejs.quaternion)).toBeCloseTo(1, 12);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('lines of many points and the lens (issue 28)', () => {
+  const asText = (lines: ReturnType<typeof photographed>): string =>
+    lines
+      .map(
+        (l) =>
+          `${l.dir}:${('points' in l ? l.points : [l.from, l.to])
+            .flat()
+            .map((x) => Number(x.toPrecision(10)))
+            .join(',')}`,
+      )
+      .join(';');
+
+  it('fits a barrel lens from bent edges, draws them as curves and straightened, and gives the camera with its ±', async () => {
+    const lines = photographed({
+      yaw: 25,
+      pitch: -15,
+      d: 1.3,
+      k1: -0.05,
+      n: 6,
+      noise: 0.0005,
+      seed: 5,
+    });
+    const { page, context, errors } = await openPage(
+      browser,
+      `index.html?panel=camera&yaw=25&pitch=-15&d=1.3&lens=fit&lines=${asText(lines)}`,
+    );
+    const lab = page.locator('perspective-lab');
+    const c = await camera(page);
+    expect(c.lens.fitted).toBe(true);
+    expect(Math.abs(c.lens.k1 + 0.05)).toBeLessThan(3 * c.lens.sigma! + 1e-4);
+    const u = c.uncertainty;
+    expect(u.d).toBeGreaterThan(0);
+    expect(Math.abs(c.d! - 1.3)).toBeLessThan(4 * u.d!);
+    expect(Math.abs(c.yaw! - 25)).toBeLessThan(4 * u.yaw!);
+    // On screen: the fitted k₁ with its ±, and ± beside the viewer's numbers.
+    expect(await lab.locator('[data-readout="camera-lens"]').innerText()).toMatch(
+      /^Fitted: k₁ = −0\.0\d{3} ± [\d.]+ \(barrel\); the corrected points lie [\d.]+/,
+    );
+    expect(await shown(page, 'd')).toMatch(/^1\.\d{5} ± 0\.\d+$/);
+    expect(await shown(page, 'yaw')).toMatch(/^2\d\.\d{3}° ± [\d.]+°$/);
+    // Each edge is drawn as the lens bends a straight line (a curve through its points), and
+    // dashed and straight as corrected, until asked not to.
+    const path = await lab.locator('[data-line="0"] .stroke').getAttribute('d');
+    expect(path!.match(/L/g)).toHaveLength(32);
+    expect(await lab.locator('[data-corrected]').count()).toBe(lines.length);
+    expect(await lab.locator('[data-handle^="0:"]').count()).toBe(6);
+    await page.screenshot({ path: shot('camera-lens'), fullPage: true });
+    await lab.locator('[data-field="lens-corrected"]').uncheck();
+    expect(await lab.locator('[data-corrected]').count()).toBe(0);
+    // None: the same bent lines give a different camera, and no straight edges.
+    await lab.locator('[data-field="lens:none"]').click();
+    const pinhole = await camera(page);
+    expect(pinhole.lens.k1).toBe(0);
+    expect(Math.abs(pinhole.d! - c.d!)).toBeGreaterThan(0.01);
+    expect(pinhole.lens.rms!).toBeGreaterThan(c.lens.rms!);
+    // As given: starts from the fitted value; a typed k₁ is taken, a bad one refused.
+    await lab.locator('[data-field="lens:fit"]').click();
+    await lab.locator('[data-field="lens:given"]').click();
+    expect((await labState(page)).lens).toBeCloseTo(c.lens.k1, 5);
+    const field = lab.locator('input[data-field="lens-k1"]');
+    await field.fill('-0.05');
+    await field.press('Enter');
+    expect((await labState(page)).lens).toBe(-0.05);
+    await field.fill('9');
+    await field.press('Enter');
+    expect((await labState(page)).lens).toBe(-0.05);
+    expect(await lab.locator('[data-message-for="lens-k1"]').innerText()).toMatch(
+      /^k₁: expected a number from -5 to 5/,
+    );
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('traces a line of many points by clicks, adds and removes points from the keyboard', async () => {
+    const { page, context, errors } = await openPage(browser, 'index.html?panel=camera');
+    const lab = page.locator('perspective-lab');
+    const svg = (await lab.locator('.camera-svg').boundingBox())!;
+    const at = (fx: number, fy: number): [number, number] => [
+      svg.x + svg.width * fx,
+      svg.y + svg.height * fy,
+    ];
+    // Three clicks along an edge: the first waits, the second makes the line, the third adds.
+    await page.mouse.click(...at(0.2, 0.7));
+    expect(await lab.locator('[data-pending]').count()).toBe(1);
+    expect((await labState(page)).lines).toHaveLength(0);
+    await page.mouse.click(...at(0.8, 0.7));
+    await page.mouse.click(...at(0.5, 0.72));
+    let lines = (await labState(page)).lines;
+    expect(lines).toHaveLength(1);
+    expect(lines[0]!.dir).toBe('x');
+    expect(lines[0]!.points).toHaveLength(3);
+    // In order along the line: the third click went between the two ends.
+    expect(lines[0]!.points[1]![0]).toBeGreaterThan(lines[0]!.points[0]![0]);
+    expect(lines[0]!.points[1]![0]).toBeLessThan(lines[0]!.points[2]![0]);
+    // Escape ends it: the next two clicks make a new line, of the tool's direction.
+    await page.keyboard.press('Escape');
+    await lab.locator('[data-field="camera-tool:y"]').click();
+    await page.mouse.click(...at(0.3, 0.2));
+    await page.mouse.click(...at(0.32, 0.5));
+    lines = (await labState(page)).lines;
+    expect(lines.map((l) => [l.dir, l.points.length])).toEqual([
+      ['x', 3],
+      ['y', 2],
+    ]);
+    // A click on a line's point goes on adding to that line.
+    await lab.locator('[data-handle="0:to"]').click();
+    await page.mouse.click(...at(0.65, 0.71));
+    expect((await labState(page)).lines[0]!.points).toHaveLength(4);
+    // Keyboard: + adds a point beside the focused one, Delete removes a point, then the line.
+    await lab.locator('[data-handle="1:from"]').focus();
+    await page.keyboard.press('+');
+    lines = (await labState(page)).lines;
+    expect(lines[1]!.points).toHaveLength(3);
+    expect(
+      await page.evaluate(() =>
+        document
+          .querySelector('perspective-lab')!
+          .shadowRoot!.activeElement?.getAttribute('data-handle'),
+      ),
+    ).toBe('1:1');
+    await page.keyboard.press('ArrowLeft');
+    expect((await labState(page)).lines[1]!.points[1]![0]).toBeLessThan(lines[1]!.points[1]![0]);
+    await page.keyboard.press('Delete');
+    expect((await labState(page)).lines[1]!.points).toHaveLength(2);
+    await lab.locator('[data-handle="1:to"]').focus();
+    await page.keyboard.press('Delete');
+    expect((await labState(page)).lines).toHaveLength(1);
+    // The line of four points reads back from its link.
+    await expect.poll(() => page.url()).toMatch(/lines=x:[-\d.e]+(,[-\d.e]+){7}(&|$)/);
     expect(errors).toEqual([]);
     await context.close();
   });

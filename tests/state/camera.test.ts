@@ -6,13 +6,16 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec2, Vec3 } from '../../src/core';
 import { figure6Boxes, projectLinear, toViewer } from '../../src/core';
-import type { CameraLine } from '../../src/state';
+import type { SceneAxis } from '../../src/state';
+
+/** A line typed by its two ends. */
+type Drawn = { readonly dir: SceneAxis; readonly from: Vec2; readonly to: Vec2 };
 import { LabStore, cameraOf, formatValue, queryFromState, readQuery } from '../../src/state';
 
 const DEG = Math.PI / 180;
 
 /** Lines along the green box's edges (the scene's axes) as a viewer at the origin sees them. */
-function greenLines(yaw: number, pitch: number, d: number): CameraLine[] {
+function greenLines(yaw: number, pitch: number, d: number): Drawn[] {
   const green = figure6Boxes()[0]!;
   const dirOf = (a: Vec3, b: Vec3): 'x' | 'y' | 'z' =>
     a[0] !== b[0] ? 'x' : a[1] !== b[1] ? 'y' : 'z';
@@ -28,9 +31,33 @@ describe('the lines key', () => {
   it('reads and writes x:u1,v1,u2,v2;… and survives a URL', () => {
     const store = new LabStore({ lines: 'x:0,0,1,0.5; Z:-1,0.25,0,1e-3;y:0.5,-1,0.5,1' });
     expect(store.state.lines).toEqual([
-      { dir: 'x', from: [0, 0], to: [1, 0.5] },
-      { dir: 'z', from: [-1, 0.25], to: [0, 0.001] },
-      { dir: 'y', from: [0.5, -1], to: [0.5, 1] },
+      {
+        dir: 'x',
+        from: [0, 0],
+        to: [1, 0.5],
+        points: [
+          [0, 0],
+          [1, 0.5],
+        ],
+      },
+      {
+        dir: 'z',
+        from: [-1, 0.25],
+        to: [0, 0.001],
+        points: [
+          [-1, 0.25],
+          [0, 0.001],
+        ],
+      },
+      {
+        dir: 'y',
+        from: [0.5, -1],
+        to: [0.5, 1],
+        points: [
+          [0.5, -1],
+          [0.5, 1],
+        ],
+      },
     ]);
     expect(formatValue(store.state.lines)).toBe('x:0,0,1,0.5;z:-1,0.25,0,0.001;y:0.5,-1,0.5,1');
     const q = queryFromState(store.state, 'camera');
@@ -70,7 +97,7 @@ describe('the lines key', () => {
 
   it('takes typed lines, and a change of one end is a change', () => {
     const store = new LabStore();
-    const lines: CameraLine[] = [{ dir: 'x', from: [0, 0], to: [1, 0] }];
+    const lines: Drawn[] = [{ dir: 'x', from: [0, 0], to: [1, 0] }];
     expect(store.setState({ lines })).toBe(true);
     expect(store.setState({ lines: [{ dir: 'x', from: [0, 0], to: [1, 0] }] })).toBe(false);
     expect(store.setState({ lines: [{ dir: 'x', from: [0, 0], to: [1, 0.1] }] })).toBe(true);
@@ -162,7 +189,7 @@ describe('derived.camera', () => {
 
   it('refuses a viewer no lens could be: a field of view past 175° (a vanishing point at the principal point)', () => {
     // x's lines meet at (e, 0), z's at (−1, 0): Eq 4 gives d² = e, so d → 0 and the view → 180°.
-    const linesMeeting = (e: number): CameraLine[] => [
+    const linesMeeting = (e: number): Drawn[] => [
       { dir: 'x', from: [e + 0.5, 0.5], to: [e + 1, 1] },
       { dir: 'x', from: [e + 0.5, -0.5], to: [e + 1, -1] },
       { dir: 'z', from: [-0.5, 0.25], to: [0, 0.5] },

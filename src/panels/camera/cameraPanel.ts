@@ -20,6 +20,7 @@ import { ownFrame, photoFrame } from './frame';
 import type { Tool } from './lineEditor';
 import { createCameraReadouts } from './cameraReadouts';
 import { createLineEditor } from './lineEditor';
+import { createLensSection } from './lensSection';
 import { drawOwnPicture, lineToAdd, platePicks, shaken, traceBox } from './ownPicture';
 import type { Photo } from './photo';
 import { closePhoto, openPhoto } from './photo';
@@ -50,6 +51,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     get: () => tool,
     set: (t) => {
       tool = t;
+      editor.endTrace();
       toolControl.update();
     },
     report,
@@ -183,7 +185,8 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
   );
 
   const readouts = createCameraReadouts();
-  const { dirTable, lineList, viewerList, eq4, problem, circleNote } = readouts;
+  const { dirTable, lineList, viewerList, eq4, problem, warnings, circleNote } = readouts;
+  const lens = createLensSection(store, report, (on) => editor.showCorrected(on));
 
   const summary = liveSummary(() => root);
   const root = h(
@@ -222,7 +225,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     h(
       'p',
       { class: 'hint' },
-      'Drag a line’s ends (a loupe shows what is under them); click a line to change its direction. From the keyboard: Tab to an end, then the arrow keys (Shift: farther, Alt: finer), x / y / z for the direction, Delete to remove it.',
+      'Drag a line’s points (a loupe shows what is under them); click a line to change its direction. Click along an edge to trace a line of many points, and click a line’s point to go on adding points to it; Enter or Escape ends it. From the keyboard: Tab to a point, then the arrow keys (Shift: farther, Alt: finer), + for a point beside it, x / y / z for the direction, Delete to remove it.',
     ),
     h(
       'div',
@@ -244,6 +247,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       { class: 'readout' },
       h('h3', {}, 'The viewer'),
       viewerList,
+      warnings,
       eq4,
       h('div', { class: 'buttons' }, applyButton, exportButton),
       h(
@@ -252,6 +256,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
         'The group’s viewer has no roll and keeps its eye: applying sets its yaw, pitch and d (and, for a photo, the field of view that frames it).',
       ),
     ),
+    lens.element,
     h(
       'section',
       { class: 'readout' },
@@ -323,6 +328,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     }
     editor.update(f, c);
     readouts.show(c, st().lines, photo !== null);
+    lens.update(c);
     showState(c);
     summary.say(
       c.d === null || c.yaw === null || c.pitch === null || c.roll === null
@@ -339,7 +345,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
   });
   const mine = changeGate(() => {
     const s = st();
-    return [s.lines, s.principal, s.circle, s.scene, s.eye, s.yaw, s.pitch, s.d, s.fov];
+    return [s.lines, s.principal, s.lens, s.circle, s.scene, s.eye, s.yaw, s.pitch, s.d, s.fov];
   });
   return {
     update() {

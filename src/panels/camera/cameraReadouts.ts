@@ -5,9 +5,9 @@
  * way; and the circle's independent d beside the vanishing points' d.
  */
 import type { CameraDerived, CameraLine, SceneAxis } from '../../state';
-import { SCENE_AXES } from '../../state';
+import { OFF_CENTRE, SCENE_AXES } from '../../state';
 import { renderMath } from '../../render/katex';
-import { texNumber, textNumber } from '../../render/tex';
+import { texNumber, textNumber, textSpread } from '../../render/tex';
 import { h } from '../panel';
 
 const DIR_NAMES: Readonly<Record<SceneAxis, string>> = {
@@ -22,6 +22,7 @@ export interface CameraReadouts {
   readonly viewerList: HTMLElement;
   readonly eq4: HTMLElement;
   readonly problem: HTMLElement;
+  readonly warnings: HTMLUListElement;
   readonly circleNote: HTMLElement;
   show(c: CameraDerived, lines: readonly CameraLine[], photo: boolean): void;
 }
@@ -35,6 +36,7 @@ export function createCameraReadouts(): CameraReadouts {
     'data-readout': 'camera-problem',
   });
   const circleNote = h('p', { class: 'readout-text', 'data-readout': 'camera-circle' });
+  const warnings = h('ul', { class: 'camera-warnings', 'data-readout': 'camera-warnings' });
   const lineList = h('ol', { class: 'camera-lines', 'data-readout': 'camera-lines' });
 
   const fmt = (x: number | null, digits = 4): string => (x === null ? '—' : textNumber(x, digits));
@@ -111,14 +113,47 @@ export function createCameraReadouts(): CameraReadouts {
       h('dt', {}, dt),
       h('dd', { 'data-camera-value': key }, dd),
     ];
-    const deg = (x: number | null) => (x === null ? '—' : `${textNumber(x, 3)}°`);
+    const spread = c.d === null ? null : c.uncertainty;
+    // Lines that meet exactly (traced by the app) leave nothing to be unsure of: no ± 0.
+    const exact = spread !== null && spread.d !== null && spread.d <= 1e-9 * c.d!;
+    const u = exact ? null : spread;
+    // One standard deviation, from the points' scatter about their lines (and a fitted k₁).
+    const pm = (s: number | null | undefined, unit = ''): string =>
+      s === null || s === undefined ? '' : ` ± ${textSpread(s)}${unit}`;
+    const deg = (x: number | null, s?: number | null) =>
+      x === null ? '—' : `${textNumber(x, 3)}°${pm(s, '°')}`;
     viewerList.replaceChildren(
-      ...item('d', fmt(c.d, 5) + (photo && c.d !== null ? ' half-widths' : ''), 'd'),
-      ...item('yaw', deg(c.yaw), 'yaw'),
-      ...item('pitch', deg(c.pitch), 'pitch'),
-      ...item('roll', deg(c.roll), 'roll'),
+      ...item('d', fmt(c.d, 5) + pm(u?.d) + (photo && c.d !== null ? ' half-widths' : ''), 'd'),
+      ...item('yaw', deg(c.yaw, u?.yaw), 'yaw'),
+      ...item('pitch', deg(c.pitch, u?.pitch), 'pitch'),
+      ...item('roll', deg(c.roll, u?.roll), 'roll'),
       ...item('principal point', `(${fmt(c.principal[0])}, ${fmt(c.principal[1])})`, 'principal'),
-      ...item('horizontal field of view', deg(c.fov), 'fov'),
+      ...item('horizontal field of view', deg(c.fov, u?.fov), 'fov'),
+    );
+    const notes: string[] = [];
+    const loose: string[] = [];
+    if (c.d !== null && u && u.d !== null && u.d / c.d > 0.1)
+      loose.push(
+        `d is known only to ± ${textSpread((100 * u.d) / c.d)} % from these lines: longer lines, more of them, or points placed more carefully (the loupe helps) narrow it.`,
+      );
+    if (exact)
+      notes.push('The lines meet their vanishing points exactly (as the app traced them): no ±.');
+    else if (c.d !== null && u && u.d === null)
+      notes.push(
+        'No ± yet: these lines fix the camera exactly, with nothing left over to show how far they scatter. A third line in a direction, or a third point on a line, gives one.',
+      );
+    else if (c.d !== null)
+      notes.push(
+        '± is one standard deviation, from how far the points scatter about lines through their vanishing points' +
+          (c.lens.fitted ? ' and from the fitted k₁.' : '.'),
+      );
+    if (c.offCentre !== null && c.d !== null)
+      notes.push(
+        `The principal point is assumed, not measured: were it ${textNumber(100 * OFF_CENTRE, 2)} % of the width off centre (as a phone's can be), d would move by up to ${textSpread(c.offCentre)} (${textSpread((100 * c.offCentre) / c.d)} %). Lines in all three directions measure it.`,
+      );
+    warnings.replaceChildren(
+      ...[...c.warnings, ...loose].map((w) => h('li', { class: 'flag' }, w)),
+      ...notes.map((n) => h('li', { class: 'note' }, n)),
     );
     const x = c.vanishingPoints.x;
     const z = c.vanishingPoints.z;
@@ -161,6 +196,7 @@ export function createCameraReadouts(): CameraReadouts {
     viewerList,
     eq4,
     problem,
+    warnings,
     circleNote,
     show(c, lines, photo) {
       showDirections(c, lines);

@@ -1,18 +1,21 @@
 /**
- * The camera panel's picture with the learner's lines over it: each line has two end handles
- * to drag (with a loupe for precise placement) or to move from the keyboard, its scene
- * direction shown by colour and changed by a click, and a faint extension to its direction's
- * vanishing point. A drag on empty picture draws a new line; in circle mode a click places one
- * of the reference circle's five points.
+ * The camera panel's picture with the learner's lines over it: each line has a handle on each
+ * of its points to drag (with a loupe for precise placement) or to move from the keyboard, its
+ * scene direction shown by colour and changed by a click, and a faint extension to its
+ * direction's vanishing point. A drag on empty picture draws a new line; clicks along an edge
+ * trace a line of many points (a click on a line's point goes on adding to that line; Enter or
+ * Escape ends it); in circle mode a click places one of the reference circle's five points.
  */
 import type { Vec2 } from '../../core';
 import type { CameraDerived, CameraLine, LabStore, SceneAxis } from '../../state';
-import { textNumber } from '../../render/tex';
+import { MAX_POINTS, cameraLine } from '../../state';
 import { deferTouches } from '../../render/deferTouches';
 import { attempt } from '../controls';
 import { h, svgEl } from '../panel';
-import { AXIS_COLOURS } from './axisColours';
 import { drawCircle, drawExtensions, drawPrincipal, drawVanishingPoints } from './cameraMarks';
+import type { PointKey } from './lineMarks';
+import { drawCorrected, drawLines, parseHandle, pointIndex } from './lineMarks';
+import { withPoint, withoutPoint } from './linePoints';
 import type { CameraFrame } from './frame';
 import { createLoupe } from './loupe';
 
@@ -29,11 +32,15 @@ export interface LineEditor {
   /** The group's scene drawn over a photo, when asked. */
   readonly overlayLayer: SVGGElement;
   update(frame: CameraFrame, camera: CameraDerived): void;
+  /** Stops adding clicked points to a line (a new click starts a new one). */
+  endTrace(): void;
+  /** Whether the lines are also drawn as the lens corrects them. */
+  showCorrected(on: boolean): void;
   destroy(): void;
 }
 
 type Grab =
-  | { kind: 'end'; line: number; end: 'from' | 'to' }
+  | { kind: 'end'; line: number; key: PointKey; moved: boolean }
   | { kind: 'new'; start: Vec2; line: number | null }
   | { kind: 'principal' };
 
@@ -54,6 +61,8 @@ export function createLineEditor(
   const pictureLayer = layer('cam-picture');
   const overlayLayer = layer('cam-overlay');
   const extensions = layer('cam-extensions');
+  const correctedLayer = layer('cam-corrected');
+  const pendingLayer = layer('cam-pending');
   const linesLayer = layer('cam-lines');
   const circleLayer = layer('cam-circle');
   const vpLayer = layer('cam-vps');
@@ -65,12 +74,18 @@ export function createLineEditor(
     overlayLayer,
     frameRect,
     extensions,
+    correctedLayer,
     circleLayer,
     linesLayer,
     vpLayer,
     principalLayer,
     handlesLayer,
+    pendingLayer,
   );
+  /** The line that clicks on empty picture add points to, or the first point of one to come. */
+  let tracing: number | null = null;
+  let pending: Vec2 | null = null;
+  let corrected = true;
 
   const element = h('div', { class: 'picture-wrap camera-wrap' }, svg);
   // A finger draws or moves a line only once it goes sideways or is held (a steep swipe scrolls
@@ -103,8 +118,47 @@ export function createLineEditor(
       return false;
     }
   };
-  const moved = (i: number, end: 'from' | 'to', p: Vec2): CameraLine[] =>
-    store.state.lines.map((l, k) => (k === i ? { ...l, [end]: p } : l));
+  const moved = (i: number, key: PointKey, p: Vec2): CameraLine[] =>
+    store.state.lines.map((l, k) =>
+      k === i
+        ? cameraLine(
+            l.dir,
+            l.points.map((q, j) => (j === pointIndex(l, key) ? p : q)),
+          )
+        : l,
+    );
+  /** A click on empty picture while tracing: the first point, the second (a new line), or one more. */
+  const tracePoint = (p: Vec2, dir: SceneAxis): void => {
+    const lines = store.state.lines;
+    const line = tracing === null ? undefined : lines[tracing];
+    if (line) {
+      if (line.points.length >= MAX_POINTS)
+        return report(
+          `A line takes at most ${MAX_POINTS} points: start another (Enter ends this one).`,
+        );
+      setLines(lines.map((l, k) => (k === tracing ? withPoint(l, p) : l)));
+    } else if (pending) {
+      if (setLines([...lines, cameraLine(dir, [pending, p])])) tracing = lines.length;
+      pending = null;
+    } else {
+      tracing = null;
+      pending = p;
+      drawPending();
+    }
+  };
+  const drawPending = (): void => {
+    pendingLayer.replaceChildren();
+    if (!pending || !frame) return;
+    pendingLayer.append(
+      svgEl('circle', {
+        cx: frame.X(pending[0]),
+        cy: frame.Y(pending[1]),
+        r: 5,
+        class: 'pending-point',
+        'data-pending': '',
+      }),
+    );
+  };
 
   /** The picture point under a pointer event. */
   const pointAt = (e: PointerEvent | MouseEvent): Vec2 | null => {
@@ -134,8 +188,8 @@ export function createLineEditor(
     const handle = target.closest('[data-handle]');
     const line = target.closest('[data-line]');
     if (handle) {
-      const [i, end] = handle.getAttribute('data-handle')!.split(':') as [string, 'from' | 'to'];
-      grab = { kind: 'end', line: Number(i), end };
+      const { line: i, key } = parseHandle(handle.getAttribute('data-handle')!);
+      grab = { kind: 'end', line: i, key, moved: false };
       (handle as SVGElement).focus({ preventScroll: true });
     } else if (target.closest('[data-principal]')) {
       grab = { kind: 'principal' };
@@ -150,8 +204,9 @@ export function createLineEditor(
         report(err instanceof Error ? err.message : String(err));
       }
       return;
-    } else if (line) {
-      // A click on a line changes its direction (on pointerup, if it did not move).
+    } else if (line && Number(line.getAttribute('data-line')) !== tracing) {
+      // A click on a line changes its direction (on pointerup, if it did not move); on the line
+      // being traced, it adds a point there like a click beside it.
       grab = null;
       downAt = p;
       pointerId = e.pointerId;
@@ -170,7 +225,7 @@ export function createLineEditor(
     if (!p) return;
     const q = round(p);
     if (grab.kind === 'end') {
-      setLines(moved(grab.line, grab.end, q));
+      if (setLines(moved(grab.line, grab.key, q))) grab.moved = true;
     } else if (grab.kind === 'principal') {
       try {
         store.setState({ principal: q });
@@ -184,8 +239,12 @@ export function createLineEditor(
         const dir = tool();
         const lines = store.state.lines;
         if (dir === 'circle') return;
-        if (setLines([...lines, { dir, from: grab.start, to: q }]))
+        if (setLines([...lines, cameraLine(dir, [grab.start, q])])) {
           grab = { ...grab, line: lines.length };
+          tracing = null;
+          pending = null;
+          drawPending();
+        }
       } else {
         setLines(moved(grab.line, 'to', q));
       }
@@ -197,6 +256,16 @@ export function createLineEditor(
 
   const release = (e: PointerEvent): void => {
     if (e.pointerId !== pointerId) return;
+    if (grab?.kind === 'end' && !grab.moved && e.type === 'pointerup') {
+      // A click on a line's point: clicks on empty picture now add points to that line.
+      tracing = grab.line;
+      pending = null;
+      drawPending();
+      if (frame && camera) draw(frame, camera);
+    } else if (grab?.kind === 'new' && grab.line === null && e.type === 'pointerup') {
+      const dir = tool();
+      if (dir !== 'circle') tracePoint(grab.start, dir);
+    }
     if (!grab && downAt) {
       const p = pointAt(e);
       const line = (e.target as Element).closest?.('[data-line]');
@@ -241,17 +310,35 @@ export function createLineEditor(
       }
       return;
     }
-    const [is, end] = handle!.getAttribute('data-handle')!.split(':') as [string, 'from' | 'to'];
-    const i = Number(is);
+    const { line: i, key } = parseHandle(handle!.getAttribute('data-handle')!);
     const lines = store.state.lines;
     const line = lines[i];
     if (!line) return;
+    const k = pointIndex(line, key);
     if (delta) {
       e.preventDefault();
       e.stopPropagation();
-      const p = line[end];
+      const p = line.points[k]!;
       const q = round([p[0] + delta[0], p[1] + delta[1]]);
-      if (setLines(moved(i, end, q))) showLoupe(frame.X(q[0]), frame.Y(q[1]));
+      if (setLines(moved(i, key, q))) showLoupe(frame.X(q[0]), frame.Y(q[1]));
+    } else if (e.key === '+' || e.key === '=' || e.key === 'Insert') {
+      // A new point beside this one: halfway to the next (or, from the last, as far beyond).
+      e.preventDefault();
+      e.stopPropagation();
+      if (line.points.length >= MAX_POINTS)
+        return report(`A line takes at most ${MAX_POINTS} points.`);
+      const p = line.points[k]!;
+      const o = line.points[k + 1] ?? line.points[k - 1]!;
+      const at = k + 1 < line.points.length ? k + 1 : k;
+      const q = round(
+        k + 1 < line.points.length
+          ? [(p[0] + o[0]) / 2, (p[1] + o[1]) / 2]
+          : [2 * p[0] - o[0], 2 * p[1] - o[1]],
+      );
+      const next = [...line.points.slice(0, at), q, ...line.points.slice(at)];
+      // The redraw may come within the change: say first where focus goes.
+      refocus = `${i}:${at === next.length - 1 ? 'to' : at}`;
+      if (!setLines(lines.map((l, j) => (j === i ? cameraLine(l.dir, next) : l)))) refocus = null;
     } else if (e.key === 'x' || e.key === 'y' || e.key === 'z') {
       e.preventDefault();
       e.stopPropagation();
@@ -259,9 +346,33 @@ export function createLineEditor(
     } else if (e.key === 'Delete' || e.key === 'Backspace') {
       e.preventDefault();
       e.stopPropagation();
-      setLines(lines.filter((_, k) => k !== i));
+      if (line.points.length > 2) {
+        refocus = `${i}:${k === 0 ? 'from' : k >= line.points.length - 2 ? 'to' : k}`;
+        if (!setLines(lines.map((l, j) => (j === i ? withoutPoint(l, k) : l)))) refocus = null;
+      } else {
+        if (tracing === i) tracing = null;
+        else if (tracing !== null && tracing > i) tracing -= 1;
+        setLines(lines.filter((_, j) => j !== i));
+      }
     }
   });
+  svg.addEventListener('keydown', (e) => {
+    // Enter or Escape ends a line being traced by clicks.
+    if ((e.key === 'Escape' || e.key === 'Enter') && (tracing !== null || pending)) {
+      if (e.key === 'Enter' && (e.target as Element).closest?.('[data-handle]') === null) return;
+      endTrace();
+      e.stopPropagation();
+    }
+  });
+  const endTrace = (): void => {
+    if (tracing === null && !pending) return;
+    tracing = null;
+    pending = null;
+    drawPending();
+    if (frame && camera) draw(frame, camera);
+  };
+  /** A handle to give focus to after the next redraw (a point added or removed from the keyboard). */
+  let refocus: string | null = null;
   svg.addEventListener('focusout', () => {
     // A redraw replaces the handles and gives focus back; only a real move away hides the loupe.
     setTimeout(() => {
@@ -276,74 +387,41 @@ export function createLineEditor(
     return a && svg.contains(a) ? a.getAttribute('data-handle') : null;
   };
 
+  function draw(f: CameraFrame, cam: CameraDerived): void {
+    frame = f;
+    camera = cam;
+    svg.setAttribute('viewBox', `0 0 ${f.width} ${f.height}`);
+    const w = svg.getBoundingClientRect().width;
+    if (w > 0) svg.style.setProperty('--unit', String(f.width / w));
+    frameRect.setAttribute('x', String(f.X(-f.halfWidth)));
+    frameRect.setAttribute('y', String(f.Y(f.halfHeight)));
+    frameRect.setAttribute('width', String(2 * f.k * f.halfWidth));
+    frameRect.setAttribute('height', String(2 * f.k * f.halfHeight));
+    const keep = refocus ?? focusedHandle();
+    refocus = null;
+    const lines = store.state.lines;
+    if (tracing !== null && !lines[tracing]) tracing = null;
+    drawExtensions(extensions, f, cam, lines);
+    drawLines(linesLayer, handlesLayer, f, cam, lines, tracing);
+    if (corrected) drawCorrected(correctedLayer, f, cam, lines);
+    else correctedLayer.replaceChildren();
+    drawVanishingPoints(vpLayer, f, cam);
+    drawPrincipal(principalLayer, f, cam);
+    drawCircle(circleLayer, f, store.state.circle);
+    drawPending();
+    if (keep) (handlesLayer.querySelector(`[data-handle="${keep}"]`) as SVGElement | null)?.focus();
+    loupe.refresh(f);
+  }
+
   return {
     element,
     pictureLayer,
     overlayLayer,
-    update(f, cam) {
-      frame = f;
-      camera = cam;
-      svg.setAttribute('viewBox', `0 0 ${f.width} ${f.height}`);
-      const w = svg.getBoundingClientRect().width;
-      if (w > 0) svg.style.setProperty('--unit', String(f.width / w));
-      frameRect.setAttribute('x', String(f.X(-f.halfWidth)));
-      frameRect.setAttribute('y', String(f.Y(f.halfHeight)));
-      frameRect.setAttribute('width', String(2 * f.k * f.halfWidth));
-      frameRect.setAttribute('height', String(2 * f.k * f.halfHeight));
-      const keep = focusedHandle();
-      const lines = store.state.lines;
-
-      drawExtensions(extensions, f, cam, lines);
-
-      linesLayer.replaceChildren();
-      handlesLayer.replaceChildren();
-      lines.forEach((line, i) => {
-        const colour = AXIS_COLOURS[line.dir];
-        const flagged = cam.flagged[i] ?? false;
-        const g = svgEl('g', {
-          'data-line': i,
-          'data-dir': line.dir,
-          class: flagged ? 'cam-line flagged' : 'cam-line',
-        });
-        const attrs = {
-          x1: f.X(line.from[0]),
-          y1: f.Y(line.from[1]),
-          x2: f.X(line.to[0]),
-          y2: f.Y(line.to[1]),
-        };
-        g.append(
-          svgEl('line', { ...attrs, class: 'hit' }),
-          svgEl('line', { ...attrs, class: 'halo' }),
-          svgEl('line', { ...attrs, class: 'stroke', stroke: colour }),
-        );
-        const title = svgEl('title');
-        title.textContent = `${line.dir} line ${i + 1}${flagged ? ': far from the other ' + line.dir + ' lines' : ''} (click to change its direction)`;
-        g.append(title);
-        linesLayer.append(g);
-        for (const end of ['from', 'to'] as const) {
-          const p = line[end];
-          const c = svgEl('circle', {
-            cx: f.X(p[0]),
-            cy: f.Y(p[1]),
-            r: 9,
-            class: 'cam-handle',
-            stroke: colour,
-            tabindex: 0,
-            role: 'button',
-            'aria-roledescription': 'line end',
-            'data-handle': `${i}:${end}`,
-            'aria-label': `${line.dir} line ${i + 1}, ${end === 'from' ? 'first' : 'second'} end, at u ${textNumber(p[0], 3)}, v ${textNumber(p[1], 3)}${flagged ? ', far from the others' : ''}. Arrow keys move it; x, y or z sets the direction; Delete removes the line.`,
-          });
-          handlesLayer.append(c);
-        }
-      });
-
-      drawVanishingPoints(vpLayer, f, cam);
-      drawPrincipal(principalLayer, f, cam);
-      drawCircle(circleLayer, f, store.state.circle);
-      if (keep)
-        (handlesLayer.querySelector(`[data-handle="${keep}"]`) as SVGElement | null)?.focus();
-      loupe.refresh(f);
+    update: draw,
+    endTrace,
+    showCorrected(on) {
+      corrected = on;
+      if (frame && camera) draw(frame, camera);
     },
     destroy() {
       resize?.disconnect();

@@ -7,7 +7,7 @@
 import type { Vec2, Vec3 } from '../../core';
 import { circlePoints, clipPolylines, projectLinear } from '../../core';
 import type { CameraLine, LabState, SceneAxis } from '../../state';
-import { rotationOf, viewerOf, worldOf } from '../../state';
+import { cameraLine, rotationOf, viewerOf, worldOf } from '../../state';
 import { svgEl } from '../panel';
 import { pictureFrame, scenePaths } from '../picture/svg';
 import type { CameraFrame } from './frame';
@@ -89,7 +89,7 @@ export function traceBox(state: LabState, f: CameraFrame, name: 'green' | 'blue'
     const [from, to] = [seen[0]!, seen[seen.length - 1]!];
     // Too short to place by hand or to give a direction.
     if (Math.hypot(to[0] - from[0], to[1] - from[1]) * f.k < 12) continue;
-    lines.push({ dir: axesOfBox[k]!, from: roundPoint(from), to: roundPoint(to) });
+    lines.push(cameraLine(axesOfBox[k]!, [roundPoint(from), roundPoint(to)]));
   }
   return lines;
 }
@@ -103,18 +103,19 @@ export function platePicks(state: LabState): number[] {
   return [3, 23, 43, 63, 83].flatMap((i) => roundPoint(pts[i]!));
 }
 
-/** Every end moved by up to ±0.4 % of the frame's half-width, the same way each time: hand-drawn lines. */
+/** Every point moved by up to ±0.4 % of the frame's half-width, the same way each time: hand-drawn lines. */
 export function shaken(lines: readonly CameraLine[], halfWidth: number): CameraLine[] {
   let seed = 12345 + lines.length;
   const rand = (): number => {
     seed = (seed * 16807) % 2147483647;
     return (seed / 2147483647 - 0.5) * 0.008 * halfWidth;
   };
-  return lines.map((l) => ({
-    ...l,
-    from: roundPoint([l.from[0] + rand(), l.from[1] + rand()]),
-    to: roundPoint([l.to[0] + rand(), l.to[1] + rand()]),
-  }));
+  return lines.map((l) =>
+    cameraLine(
+      l.dir,
+      l.points.map((p) => roundPoint([p[0] + rand(), p[1] + rand()])),
+    ),
+  );
 }
 
 /** A new line of direction `dir` near the centre, placed apart from the others of its kind. */
@@ -141,5 +142,5 @@ export function lineToAdd(
     ],
   };
   const [from, to] = ends[dir];
-  return { dir, from: roundPoint(from), to: roundPoint(to) };
+  return cameraLine(dir, [roundPoint(from), roundPoint(to)]);
 }
