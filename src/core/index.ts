@@ -76,7 +76,14 @@ export {
   vanishingPoint,
 } from './perspective';
 export type { RadialDistortionFit } from './lens';
-export { distortPoint, fitRadialDistortion, undistortPoint, undistortRadius } from './lens';
+export {
+  FILM_35MM_DIAGONAL,
+  distortPoint,
+  fitRadialDistortion,
+  fovFrom35mm,
+  undistortPoint,
+  undistortRadius,
+} from './lens';
 export type { AzimuthalProjection } from './azimuthalMaps';
 export {
   AZIMUTHAL_PROJECTIONS,

@@ -221,3 +221,24 @@ export function fitRadialDistortion(
     freedom > 0 && curvature > 0 ? Math.sqrt(residual / freedom / (curvature / 2)) : Infinity;
   return { k1, rms, sigma: sigmaKappa / scale };
 }
+
+/** The diagonal of a 35 mm film frame (36 × 24 mm), mm. */
+export const FILM_35MM_DIAGONAL = Math.hypot(36, 24);
+
+/**
+ * The horizontal field of view, in radians, of a photo `width` × `height` (any units) taken at
+ * the 35 mm equivalent focal length `focal35` mm (a photo's EXIF FocalLengthIn35mmFilm). The
+ * equivalence is by the diagonal, as cameras reckon it: the photo's width spans
+ * 43.27·w/√(w² + h²) mm of the film frame, so the view is 2·atan of half that over focal35.
+ * Non-positive or non-finite input is a RangeError.
+ */
+export function fovFrom35mm(focal35: number, width: number, height: number): number {
+  for (const [x, name] of [
+    [focal35, 'focal35'],
+    [width, 'width'],
+    [height, 'height'],
+  ] as const)
+    if (!(x > 0 && Number.isFinite(x))) throw new RangeError(`${name} must be a positive number`);
+  const span = (FILM_35MM_DIAGONAL * width) / Math.hypot(width, height);
+  return 2 * Math.atan(span / (2 * focal35));
+}

@@ -93,7 +93,15 @@ const SVG_PROPERTIES = [
  * attributes (the panel's stylesheet stays behind in the shadow root), its size and background
  * set, no hooks for scripts.
  */
-export function standaloneSvg(svg: SVGSVGElement): string {
+export function standaloneSvg(
+  svg: SVGSVGElement,
+  crop?: {
+    readonly x: number;
+    readonly y: number;
+    readonly width: number;
+    readonly height: number;
+  },
+): string {
   const copy = svg.cloneNode(true) as SVGSVGElement;
   const from = [svg, ...svg.querySelectorAll('*')];
   const to = [copy, ...copy.querySelectorAll('*')];
@@ -109,13 +117,18 @@ export function standaloneSvg(svg: SVGSVGElement): string {
       if (a.name.startsWith('data-') || a.name === 'tabindex' || a.name === 'class')
         target.removeAttribute(a.name);
   });
-  const [, , w, hgt] = (svg.getAttribute('viewBox') ?? '0 0 800 600').split(/\s+/).map(Number);
+  const [, , w, hgt] = crop
+    ? [crop.x, crop.y, crop.width, crop.height]
+    : (svg.getAttribute('viewBox') ?? '0 0 800 600').split(/\s+/).map(Number);
+  if (crop) copy.setAttribute('viewBox', `${crop.x} ${crop.y} ${crop.width} ${crop.height}`);
   copy.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
   copy.setAttribute('width', String(w));
   copy.setAttribute('height', String(hgt));
   copy.removeAttribute('style');
   const bg = getComputedStyle(svg).backgroundColor;
   const rect = document.createElementNS('http://www.w3.org/2000/svg', 'rect');
+  rect.setAttribute('x', String(crop?.x ?? 0));
+  rect.setAttribute('y', String(crop?.y ?? 0));
   rect.setAttribute('width', '100%');
   rect.setAttribute('height', '100%');
   rect.setAttribute('fill', bg && bg !== 'rgba(0, 0, 0, 0)' ? bg : '#ffffff');

@@ -6,7 +6,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Vec2 } from '../../src/core';
-import { distortPoint, fitRadialDistortion, undistortPoint } from '../../src/core';
+import {
+  FILM_35MM_DIAGONAL,
+  distortPoint,
+  fitRadialDistortion,
+  fovFrom35mm,
+  undistortPoint,
+} from '../../src/core';
 
 /** A seeded generator (mulberry32), so that the noisy checks are the same on every run. */
 function random(seed: number): () => number {
@@ -149,5 +155,23 @@ describe('fitRadialDistortion (the plumb-line method)', () => {
         ],
       ]),
     ).toThrow(RangeError);
+  });
+});
+
+describe('fovFrom35mm (EXIF FocalLengthIn35mmFilm)', () => {
+  it('gives a 3:2 photo the film frame’s own view, and narrows the width of a squarer one', () => {
+    // 3:2 is the film frame itself: 36 mm wide; at 36 mm, atan(1/2) either side.
+    expect(fovFrom35mm(36, 3000, 2000)).toBeCloseTo(2 * Math.atan(0.5), 14);
+    // 50 mm "normal" lens: 39.6° across 36 mm.
+    expect((fovFrom35mm(50, 6000, 4000) * 180) / Math.PI).toBeCloseTo(39.5978, 4);
+    // A 4:3 phone photo at 26 mm: 43.27 · 4/5 = 34.61 mm wide.
+    const span = (FILM_35MM_DIAGONAL * 4) / 5;
+    expect(fovFrom35mm(26, 4032, 3024)).toBeCloseTo(2 * Math.atan(span / 52), 14);
+    // Turned upright, the same photo is narrower across.
+    expect(fovFrom35mm(26, 3024, 4032)).toBeLessThan(fovFrom35mm(26, 4032, 3024));
+    for (const bad of [0, -1, NaN, Infinity]) {
+      expect(() => fovFrom35mm(bad, 4, 3)).toThrow(RangeError);
+      expect(() => fovFrom35mm(26, bad, 3)).toThrow(RangeError);
+    }
   });
 });

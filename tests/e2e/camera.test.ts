@@ -11,8 +11,9 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { CameraDerived } from '../../src/state';
 import { openPage, shot, useBrowser } from './browser';
-import { centre, labState, setLabState } from './helpers';
+import { centre, decodePng, labState, setLabState } from './helpers';
 import { photographed } from '../state/photographed';
+import { withExif } from '../support/exifBlock';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -234,7 +235,7 @@ describe('the camera panel', () => {
 
   it('shows a photo opened from disk, upright by its EXIF orientation, and keeps it out of the URL', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html?panel=camera');
-    // A 60 × 30 JPEG made by the browser, with an EXIF block saying "turn 90° clockwise" (6).
+    // A 60 × 30 JPEG made by the browser, with an EXIF block of our own.
     const jpeg = Buffer.from(
       await page.evaluate(() => {
         const c = document.createElement('canvas');
@@ -249,40 +250,8 @@ describe('the camera panel', () => {
       }),
       'base64',
     );
-    const tiff = Buffer.from([
-      0x49,
-      0x49,
-      0x2a,
-      0x00,
-      0x08,
-      0x00,
-      0x00,
-      0x00, // II*, IFD at 8
-      0x01,
-      0x00, // one entry
-      0x12,
-      0x01,
-      0x03,
-      0x00,
-      0x01,
-      0x00,
-      0x00,
-      0x00,
-      0x06,
-      0x00,
-      0x00,
-      0x00, // Orientation = 6
-      0x00,
-      0x00,
-      0x00,
-      0x00, // no next IFD
-    ]);
-    const body = Buffer.concat([Buffer.from('Exif\0\0', 'binary'), tiff]);
-    const app1 = Buffer.concat([
-      Buffer.from([0xff, 0xe1, (body.length + 2) >> 8, (body.length + 2) & 255]),
-      body,
-    ]);
-    const file = Buffer.concat([jpeg.subarray(0, 2), app1, jpeg.subarray(2)]);
+    // "Turn 90° clockwise" (6), and a 26 mm lens in 35 mm terms (a phone's main camera).
+    const file = withExif(jpeg, { orientation: 6, focal35: 26 });
     await page.locator('perspective-lab [data-camera-file]').setInputFiles({
       name: 'kitchen.jpg',
       mimeType: 'image/jpeg',
@@ -305,6 +274,14 @@ describe('the camera panel', () => {
     expect(c.d).not.toBeNull();
     expect(c.fov).toBeCloseTo((2 * Math.atan(1 / c.d!) * 180) / Math.PI, 9);
     expect(await shown(page, 'd')).toContain('half-widths');
+    // The file's own field of view beside the recovered one: 26 mm on a 30 × 60 upright photo
+    // spans 43.27·30/√(30² + 60²) = 19.35 mm of film, 2·atan(19.35/52) = 40.8°.
+    const claimed =
+      (2 * Math.atan((Math.hypot(36, 24) * 30) / Math.hypot(30, 60) / 52) * 180) / Math.PI;
+    expect(claimed).toBeCloseTo(40.8, 1);
+    expect(await lab.locator('[data-readout="camera-warnings"]').innerText()).toContain(
+      `The file says its camera’s lens is 26 mm in 35 mm terms (EXIF): a horizontal field of view of 40.8° for this photo; the lines give ${c.fov!.toFixed(1)}°, ${Math.abs(c.fov! - claimed).toFixed(1)}° ${c.fov! > claimed ? 'wider' : 'narrower'}`,
+    );
     // The address follows the state once it is still.
     await expect.poll(() => page.url()).toContain('lines=x:-0.8,0.1,0,0.2;');
     expect(page.url()).not.toMatch(/blob|data:|kitchen|photo/);
@@ -523,6 +500,64 @@ describe('lines of many points and the lens (issue 28)', () => {
     expect((await labState(page)).lines).toHaveLength(1);
     // The line of four points reads back from its link.
     await expect.poll(() => page.url()).toMatch(/lines=x:[-\d.e]+(,[-\d.e]+){7}(&|$)/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('the picture panel’s export, traced as a photo (issue 28)', () => {
+  it('gives back the viewer that drew it: the exported PNG’s half-width is the picture’s extent', async () => {
+    const view = 'yaw=25&pitch=-15&d=1.3';
+    const picture = await openPage(browser, `index.html?panel=picture&${view}`);
+    const [download] = await Promise.all([
+      picture.page.waitForEvent('download'),
+      picture.page.locator('perspective-lab [data-download="picture-png"]').click(),
+    ]);
+    const png = readFileSync((await download.path())!);
+    await picture.context.close();
+
+    const { page, context, errors } = await openPage(browser, `index.html?panel=camera&${view}`);
+    const lab = page.locator('perspective-lab');
+    // The green box traced exactly on the group's own picture (units of Eq 1, frame ±extent).
+    await lab.locator('[data-camera="trace-green"]').click();
+    const own = await camera(page);
+    const extent = own.halfWidth;
+    expect(extent).toBeCloseTo(1.3, 12);
+    const traced = (await labState(page)).lines;
+    // The exported picture opened as a photo: half its width is 1 unit.
+    await lab.locator('[data-camera-file]').setInputFiles({
+      name: 'picture.png',
+      mimeType: 'image/png',
+      buffer: png,
+    });
+    await expect.poll(() => lab.locator('image[data-photo="picture.png"]').count()).toBe(1);
+    const lines = traced.map((l) => ({
+      dir: l.dir,
+      points: l.points.map(([u, v]) => [u / extent, v / extent] as [number, number]),
+    }));
+    await setLabState(page, { lines });
+    // Each line lies on the drawn edge in the photo: ink within 2 px of its middle.
+    const img = decodePng(png);
+    const inkNear = (u: number, v: number): boolean => {
+      const x0 = Math.round(((u + 1) * img.width) / 2);
+      const y0 = Math.round(img.height / 2 - (v * img.width) / 2);
+      for (let y = y0 - 2; y <= y0 + 2; y++)
+        for (let x = x0 - 2; x <= x0 + 2; x++) {
+          const i = 4 * (y * img.width + x);
+          if (Math.min(img.data[i]!, img.data[i + 1]!, img.data[i + 2]!) < 170) return true;
+        }
+      return false;
+    };
+    for (const l of lines) {
+      const [a, b] = [l.points[0]!, l.points[l.points.length - 1]!];
+      expect(inkNear((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)).toBe(true);
+    }
+    const c = await camera(page);
+    expect(c.halfWidth).toBe(1);
+    expect(Math.abs(c.d! * extent - 1.3) / 1.3).toBeLessThan(0.005);
+    expect(Math.abs(c.fov! - 90) / 90).toBeLessThan(0.005);
+    expect(c.yaw!).toBeCloseTo(25, 6);
+    expect(c.pitch!).toBeCloseTo(-15, 6);
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -4,11 +4,15 @@
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser, whenLoaded } from './browser';
+import type { LabState } from '../../src/state';
 import { labState } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
+
+/** The state each step's own link gives on a fresh load, by step: the step menu must give the same. */
+const fresh = new Map<string, LabState>();
 
 /** The lab's parts shown (a slide shows one; out of presentation, all eight). */
 const shownParts = (page: Page): Promise<(string | null)[]> =>
@@ -19,37 +23,6 @@ const shownParts = (page: Page): Promise<(string | null)[]> =>
   );
 
 describe('the guided tour', () => {
-  it('shows each step as its own link does, reached from any other by the step menu', async () => {
-    // What a fresh link to each step shows.
-    const fresh = new Map<string, unknown>();
-    const ids = Array.from({ length: 15 }, (_, i) => `W${i + 1}`);
-    for (const id of ids) {
-      const { page, context } = await openPage(
-        browser,
-        `index.html#tour=${id}`,
-        { width: 1280, height: 800 },
-        false,
-      );
-      fresh.set(id, await labState(page));
-      await context.close();
-    }
-    // The steps in a teacher's own order (W14's 160° before W3's boxes among them).
-    const order = [14, 3, 9, 1, 15, 7, 5, 12, 2, 11, 6, 13, 4, 10, 8, 14, 1];
-    const { page, context, errors } = await openPage(
-      browser,
-      'index.html',
-      { width: 1280, height: 800 },
-      false,
-    );
-    for (const n of order) {
-      await page.locator('#tour [data-tour="index"]').selectOption({ index: n });
-      expect(await page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
-      expect(await labState(page), `W${n}`).toEqual(fresh.get(`W${n}`));
-    }
-    expect(errors).toEqual([]);
-    await context.close();
-  });
-
   it('steps through W1–W15 with the keyboard, loading each preset and pointing at it', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html');
     await page.waitForFunction(
@@ -279,6 +252,8 @@ describe('slides entered by their own links', () => {
           await page.goto('about:blank');
           await page.goto(url);
         }
+        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+        fresh.set(`W${n}`, await labState(page));
         await page.keyboard.press('p');
         await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
         await expect
@@ -316,6 +291,37 @@ describe('slides entered by their own links', () => {
     },
     120_000,
   );
+
+  it('shows each step as its own link does, reached from any other by the step menu', async () => {
+    // What a fresh link to each step shows: kept by the tests above, which load every step's
+    // own link; loaded here for any they did not (a run of this test alone).
+    const ids = Array.from({ length: 15 }, (_, i) => `W${i + 1}`);
+    for (const id of ids.filter((i) => !fresh.has(i))) {
+      const { page, context } = await openPage(
+        browser,
+        `index.html#tour=${id}`,
+        { width: 1280, height: 800 },
+        false,
+      );
+      fresh.set(id, await labState(page));
+      await context.close();
+    }
+    // The steps in a teacher's own order (W14's 160° before W3's boxes among them).
+    const order = [14, 3, 9, 1, 15, 7, 5, 12, 2, 11, 6, 13, 4, 10, 8, 14, 1];
+    const { page, context, errors } = await openPage(
+      browser,
+      'index.html',
+      { width: 1280, height: 800 },
+      false,
+    );
+    for (const n of order) {
+      await page.locator('#tour [data-tour="index"]').selectOption({ index: n });
+      expect(await page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+      expect(await labState(page), `W${n}`).toEqual(fresh.get(`W${n}`));
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 });
 
 describe('the picture on a teacher’s screen (issue 26, item 12)', () => {

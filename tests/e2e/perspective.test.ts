@@ -106,7 +106,8 @@ describe('presets show the article’s figures (§2)', () => {
     expect(svgFile.suggestedFilename()).toBe('picture.svg');
     const svg = readFileSync((await svgFile.path())!, 'utf8');
     expect(svg).toMatch(/^<\?xml[^>]*>\n<svg [^>]*xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
-    expect(svg).toContain('viewBox="0 0 800 600"');
+    // Cut to the frame: half its width is the picture’s extent, as the camera panel assumes.
+    expect(svg).toContain('viewBox="20 0 760 600"');
     expect(svg).not.toMatch(/data-|class=/);
     // Every edge of the boxes and the four corners of Table 1, drawn where the page draws them.
     const paths = await lab.locator('.picture-svg .scene-lines path').count();

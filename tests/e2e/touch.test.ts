@@ -540,15 +540,22 @@ describe('the classroom on a phone', () => {
       const before = await stepButton.textContent();
       await tap(phone, await onScreen(play));
       await expect.poll(() => stepButton.textContent()).not.toBe(before);
-      // The end of the page is never under the card.
-      await phone.page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
-      await phone.page.waitForTimeout(200);
-      const last = await phone.page.evaluate(() => {
-        const host = document.querySelector('perspective-lab')!;
-        return host.getBoundingClientRect().bottom;
-      });
-      const top = (await phone.page.locator('#tour').boundingBox())!.y;
-      expect(last).toBeLessThanOrEqual(top + 1);
+      // The end of the page is never under the card: scrolled to the end (again, while parts
+      // that load on the way there still grow the page), the lab ends above the card's top.
+      await expect
+        .poll(
+          () =>
+            phone.page.evaluate(() => {
+              window.scrollTo(0, document.documentElement.scrollHeight);
+              const bottom = document
+                .querySelector('perspective-lab')!
+                .getBoundingClientRect().bottom;
+              const top = document.querySelector('#tour')!.getBoundingClientRect().top;
+              return bottom - top;
+            }),
+          { message: 'the lab’s end above the card', timeout: 15_000 },
+        )
+        .toBeLessThanOrEqual(1);
     });
   });
 });

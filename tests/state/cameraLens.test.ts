@@ -5,7 +5,8 @@
  * noisy tracings; fragile answers are said in words.
  */
 import { describe, expect, it } from 'vitest';
-import { photographed } from './photographed';
+import type { SyntheticPhoto } from './photographed';
+import { photographed, syntheticPhoto } from './photographed';
 import {
   LabStore,
   OFF_CENTRE,
@@ -195,5 +196,76 @@ describe('how sure the camera is', () => {
     expect(base.offCentre).toBeGreaterThan(0.01);
     // With three directions the principal point is measured: no such sentence.
     expect(calm.offCentre).toBeNull();
+  });
+});
+
+describe('synthetic photographs: 50 cameras, lenses up to |k₁| = 0.15, one pixel of noise', () => {
+  // Viewers, lenses and noise drawn from a seeded generator: the same 50 cases every run.
+  let seed = 20261221;
+  const uniform = (lo: number, hi: number): number => {
+    seed = (seed * 16807) % 2147483647;
+    return lo + ((hi - lo) * seed) / 2147483647;
+  };
+  const cases = Array.from({ length: 50 }, (_, i) => {
+    const k1 = (i % 2 ? 1 : -1) * uniform(0.03, 0.15);
+    return syntheticPhoto({
+      yaw: uniform(15, 40),
+      pitch: -uniform(5, 25),
+      d: uniform(0.9, 1.8),
+      k1,
+      n: 6,
+      noise: 0.001,
+      seed: 1 + i,
+    });
+  });
+  const median = (xs: number[]): number => {
+    const s = [...xs].sort((a, b) => a - b);
+    return (s[(s.length - 1) >> 1]! + s[s.length >> 1]!) / 2;
+  };
+  const solve = (p: SyntheticPhoto, lens: string) =>
+    cameraOf(new LabStore({ lines: p.lines, lens }).state, 1);
+
+  it('recovers d within 2 % and k₁ within 20 % (medians), and its ± covers the true d', () => {
+    const dErrors: number[] = [];
+    const kErrors: number[] = [];
+    let covered = 0;
+    for (const p of cases) {
+      const c = solve(p, 'fit');
+      expect(c.problem).toBeNull();
+      dErrors.push(Math.abs(c.d! - p.d) / p.d);
+      kErrors.push(Math.abs(c.lens.k1 - p.k1) / Math.abs(p.k1));
+      if (Math.abs(c.d! - p.d) <= 2 * c.uncertainty.d!) covered++;
+    }
+    expect(median(dErrors)).toBeLessThan(0.02);
+    expect(median(kErrors)).toBeLessThan(0.2);
+    expect(covered).toBeGreaterThanOrEqual(40);
+  });
+
+  it('solves once fitted every photo the lens made unsolvable, and is worse without the fit', () => {
+    let unsolvable = 0;
+    const dNone: number[] = [];
+    for (const p of cases) {
+      const none = solve(p, 'none');
+      if (none.d === null) unsolvable++;
+      else dNone.push(Math.abs(none.d - p.d) / p.d);
+      expect(solve(p, 'fit').d).not.toBeNull();
+    }
+    // Nearly side-on views through a pincushion lens: its bend turns the near-parallel x
+    // lines' convergence round, and no pinhole camera fits; the fitted lens gives one back.
+    for (const [yaw, pitch] of [
+      [5, -5],
+      [5, -10],
+      [8, -5],
+    ] as const) {
+      const p = syntheticPhoto({ yaw, pitch, d: 1.2, k1: 0.15, n: 6, noise: 0.001, seed: 3 });
+      const none = solve(p, 'none');
+      expect(none.d).toBeNull();
+      expect(none.problem).toMatch(/not acute/);
+      const fit = solve(p, 'fit');
+      expect(Math.abs(fit.d! - p.d)).toBeLessThan(3 * fit.uncertainty.d!);
+    }
+    // The pinhole reading is the worse one.
+    expect(median(dNone)).toBeGreaterThan(0.02);
+    expect(unsolvable).toBeLessThan(cases.length);
   });
 });

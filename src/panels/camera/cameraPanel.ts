@@ -6,6 +6,7 @@
  * lying flat gives a second, independent d (§2.2). The recovered viewer can be applied to the
  * group and exported as JSON.
  */
+import { fovFrom35mm } from '../../core';
 import type { CameraDerived, LabState, SceneAxis } from '../../state';
 import { SCENE_AXES, ownHalfWidth } from '../../state';
 import { textNumber } from '../../render/tex';
@@ -327,7 +328,17 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       editor.overlayLayer.append(g);
     }
     editor.update(f, c);
-    readouts.show(c, st().lines, photo !== null);
+    readouts.show(
+      c,
+      st().lines,
+      photo !== null,
+      photo?.focal35
+        ? {
+            focal35: photo.focal35,
+            fov: (fovFrom35mm(photo.focal35, photo.width, photo.height) * 180) / Math.PI,
+          }
+        : null,
+    );
     lens.update(c);
     showState(c);
     summary.say(

@@ -24,7 +24,13 @@ export interface CameraReadouts {
   readonly problem: HTMLElement;
   readonly warnings: HTMLUListElement;
   readonly circleNote: HTMLElement;
-  show(c: CameraDerived, lines: readonly CameraLine[], photo: boolean): void;
+  /** `claimed`: the photo file's own horizontal field of view and focal length (EXIF), if any. */
+  show(
+    c: CameraDerived,
+    lines: readonly CameraLine[],
+    photo: boolean,
+    claimed?: { readonly fov: number; readonly focal35: number } | null,
+  ): void;
 }
 
 export function createCameraReadouts(): CameraReadouts {
@@ -108,7 +114,12 @@ export function createCameraReadouts(): CameraReadouts {
     );
   };
 
-  const showViewer = (c: CameraDerived, lines: readonly CameraLine[], photo: boolean): void => {
+  const showViewer = (
+    c: CameraDerived,
+    lines: readonly CameraLine[],
+    photo: boolean,
+    claimed: { readonly fov: number; readonly focal35: number } | null,
+  ): void => {
     const item = (dt: string, dd: string, key: string) => [
       h('dt', {}, dt),
       h('dd', { 'data-camera-value': key }, dd),
@@ -146,6 +157,14 @@ export function createCameraReadouts(): CameraReadouts {
       notes.push(
         '± is one standard deviation, from how far the points scatter about lines through their vanishing points' +
           (c.lens.fitted ? ' and from the fitted k₁.' : '.'),
+      );
+    if (claimed)
+      notes.push(
+        `The file says its camera’s lens is ${textNumber(claimed.focal35, 0)} mm in 35 mm terms (EXIF): a horizontal field of view of ${textNumber(claimed.fov, 1)}° for this photo${
+          c.fov === null
+            ? '.'
+            : `; the lines give ${textNumber(c.fov, 1)}°, ${textNumber(Math.abs(c.fov - claimed.fov), 1)}° ${c.fov >= claimed.fov ? 'wider' : 'narrower'}${u?.fov ? ` (± ${textSpread(u.fov)}°)` : ''}.`
+        }`,
       );
     if (c.offCentre !== null && c.d !== null)
       notes.push(
@@ -198,9 +217,9 @@ export function createCameraReadouts(): CameraReadouts {
     problem,
     warnings,
     circleNote,
-    show(c, lines, photo) {
+    show(c, lines, photo, claimed = null) {
       showDirections(c, lines);
-      showViewer(c, lines, photo);
+      showViewer(c, lines, photo, claimed);
     },
   };
 }

@@ -11,6 +11,8 @@ export interface Photo {
   readonly name: string;
   /** Its EXIF orientation (1–8; 1 is upright as stored), which the browser has applied. */
   readonly orientation: number;
+  /** Its EXIF FocalLengthIn35mmFilm, mm, or null: the focal length its camera claims. */
+  readonly focal35: number | null;
 }
 
 /** The largest side kept: enough for placing lines, small enough for a phone's memory. */
@@ -29,7 +31,7 @@ export async function openPhoto(file: File): Promise<Photo> {
   } catch {
     throw new Error(`${file.name || 'That file'} is not an image this browser can open`);
   }
-  const orientation = exifOrientation(await file.slice(0, 1 << 16).arrayBuffer());
+  const { orientation, focal35 } = await readExif(file);
   const scale = Math.min(1, MAX_SIDE / Math.max(upright.width, upright.height));
   const w = Math.max(1, Math.round(upright.width * scale));
   const h = Math.max(1, Math.round(upright.height * scale));
@@ -42,42 +44,51 @@ export async function openPhoto(file: File): Promise<Photo> {
     canvas.toBlob(resolve, 'image/jpeg', 0.92),
   );
   if (!blob) throw new Error(`${file.name} could not be drawn`);
-  return { url: URL.createObjectURL(blob), width: w, height: h, name: file.name, orientation };
+  return {
+    url: URL.createObjectURL(blob),
+    width: w,
+    height: h,
+    name: file.name,
+    orientation,
+    focal35,
+  };
+}
+
+/** What a photo's EXIF block says that the panel uses. */
+export interface PhotoExif {
+  /** The orientation tag (0x0112), 1–8; 1 when absent. */
+  readonly orientation: number;
+  /** FocalLengthIn35mmFilm (0xA405) in mm, or null when absent. */
+  readonly focal35: number | null;
 }
 
 /**
- * The EXIF orientation tag (0x0112) of a JPEG, from the start of its bytes: 1 (upright as
- * stored) when there is none or the bytes are not a JPEG with an EXIF block.
+ * The EXIF orientation and 35 mm equivalent focal length of a JPEG or TIFF, read by exifr (its
+ * smallest build, loaded only when a photo is opened). A file without EXIF, or of a format
+ * exifr's build does not read (PNG, WebP), says nothing: orientation 1, no focal length.
  */
-export function exifOrientation(bytes: ArrayBuffer): number {
-  const v = new DataView(bytes);
-  if (v.byteLength < 4 || v.getUint16(0) !== 0xffd8) return 1;
-  let at = 2;
-  while (at + 4 <= v.byteLength) {
-    const marker = v.getUint16(at);
-    const size = v.getUint16(at + 2);
-    if ((marker & 0xff00) !== 0xff00 || marker === 0xffda) return 1; // start of scan: no EXIF
-    // APP1 holding "Exif\0\0", then a TIFF header.
-    if (marker === 0xffe1 && at + 10 <= v.byteLength && v.getUint32(at + 4) === 0x45786966) {
-      const tiff = at + 10;
-      if (tiff + 8 > v.byteLength) return 1;
-      const little = v.getUint16(tiff) === 0x4949;
-      const ifd = tiff + v.getUint32(tiff + 4, little);
-      if (ifd + 2 > v.byteLength) return 1;
-      const count = v.getUint16(ifd, little);
-      for (let i = 0; i < count; i++) {
-        const entry = ifd + 2 + 12 * i;
-        if (entry + 12 > v.byteLength) return 1;
-        if (v.getUint16(entry, little) === 0x0112) {
-          const o = v.getUint16(entry + 8, little);
-          return o >= 1 && o <= 8 ? o : 1;
-        }
-      }
-      return 1;
-    }
-    at += 2 + size;
+export async function readExif(file: Blob): Promise<PhotoExif> {
+  const exifr = await import('exifr/dist/mini.esm.mjs');
+  let tags: Record<string, unknown> | undefined;
+  try {
+    tags = (await exifr.parse(file, {
+      ifd0: { pick: [0x0112] },
+      exif: { pick: [0xa405] },
+      translateKeys: false,
+      translateValues: false,
+      reviveValues: false,
+    })) as Record<string, unknown> | undefined;
+  } catch (e) {
+    // exifr refuses what is not a JPEG or TIFF ("Unknown file format"): such a file has no EXIF.
+    if (e instanceof Error) return { orientation: 1, focal35: null };
+    throw e;
   }
-  return 1;
+  const o = Number(tags?.[0x0112]);
+  const f = Number(tags?.[0xa405]);
+  return {
+    orientation: Number.isInteger(o) && o >= 1 && o <= 8 ? o : 1,
+    focal35: f > 0 && Number.isFinite(f) ? f : null,
+  };
 }
 
 export function closePhoto(photo: Photo | null): void {

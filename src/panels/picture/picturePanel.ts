@@ -21,7 +21,7 @@ import { createFig8Construction } from './fig8Construction';
 import { createHoverReadout } from './hoverReadout';
 import { createSolidViews } from './solidViews';
 import { createStereoPair } from './stereoPair';
-import { H, W, pictureFrame, scenePaths, svgEl } from './svg';
+import { EXPORT_FRAME, H, W, pictureFrame, scenePaths, svgEl } from './svg';
 import { createTable1 } from './table1';
 import { createVanishingPoints } from './vanishingPoints';
 
@@ -211,12 +211,16 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
         [
           'Picture as SVG',
           'picture-svg',
-          () => download('picture.svg', standaloneSvg(svg), 'image/svg+xml'),
+          () => download('picture.svg', standaloneSvg(svg, EXPORT_FRAME), 'image/svg+xml'),
         ],
         [
           'as PNG',
           'picture-png',
-          async () => download('picture.png', await svgToPng(standaloneSvg(svg), W, H)),
+          async () =>
+            download(
+              'picture.png',
+              await svgToPng(standaloneSvg(svg, EXPORT_FRAME), EXPORT_FRAME.width, H),
+            ),
         ],
       ],
       report,

@@ -11,6 +11,14 @@ import { viewerOf } from '../../state';
 const DEG = Math.PI / 180;
 export const W = 800;
 export const H = 600;
+/** The margin, SVG units, between the picture's frame (its extent either side) and the pane's sides. */
+export const MARGIN = 20;
+/**
+ * What an exported picture shows: the pane cut to the frame's width, so that half the image's
+ * width is the picture's extent (d·tan(fov/2) in linear perspective), the frame the camera
+ * panel assumes for a photo (half its width is 1 unit).
+ */
+export const EXPORT_FRAME = Object.freeze({ x: MARGIN, y: 0, width: W - 2 * MARGIN, height: H });
 
 /** Half the picture's width in picture units, for a projection and field of view. */
 export function pictureExtent(state: LabState): number {
@@ -39,7 +47,7 @@ export interface PictureFrame {
 /** A point of the picture under a pointer event on the SVG. */
 export function pictureAt(svg: SVGSVGElement, state: LabState, e: PointerEvent): Vec2 {
   const r = svg.getBoundingClientRect();
-  const k = (W / 2 - 20) / pictureExtent(state);
+  const k = (W / 2 - MARGIN) / pictureExtent(state);
   const x = ((e.clientX - r.left) / r.width) * W;
   const y = ((e.clientY - r.top) / r.height) * H;
   return [(x - W / 2) / k, (H / 2 - y) / k];
@@ -49,7 +57,7 @@ export function pictureAt(svg: SVGSVGElement, state: LabState, e: PointerEvent):
 export function pictureFrame(state: LabState, world: World): PictureFrame {
   const { toView, dirToView } = viewerOf(state);
   const extent = pictureExtent(state);
-  const k = (W / 2 - 20) / extent;
+  const k = (W / 2 - MARGIN) / extent;
   return {
     state,
     world,
