@@ -6,7 +6,8 @@ declare module 'd3-geo-projection' {
   export function geoAiryRaw(beta: number): RawProjection;
 }
 
-// d3-geo's raw azimuthal maps, the peer oracle of the picture sphere's family (azimuthalMaps.ts).
+// d3-geo's raw azimuthal and cylindrical maps, the peer oracle of the picture sphere's family
+// (azimuthalMaps.ts, pictureMaps.ts).
 declare module 'd3-geo' {
   export type GeoRawProjection = (lambda: number, phi: number) => [number, number];
   export const geoGnomonicRaw: GeoRawProjection;
@@ -14,4 +15,6 @@ declare module 'd3-geo' {
   export const geoAzimuthalEquidistantRaw: GeoRawProjection;
   export const geoAzimuthalEqualAreaRaw: GeoRawProjection;
   export const geoOrthographicRaw: GeoRawProjection;
+  export const geoEquirectangularRaw: GeoRawProjection;
+  export const geoMercatorRaw: GeoRawProjection;
 }

@@ -48,6 +48,15 @@ export { gimbalLostAxis } from './gimbal';
 export { directionFromViewer, directionToViewer, toViewer } from './viewer';
 export type { PictureBox, PictureProjection, Projector } from './picture';
 export { clipPolylines, projectPolyline, projector } from './picture';
+export type { CylindricalProjection } from './pictureMaps';
+export {
+  CYLINDRICAL_PROJECTIONS,
+  PICTURE_PROJECTIONS,
+  inverseProjection,
+  isCylindrical,
+  pictureHalfWidth,
+  projectionLimit,
+} from './pictureMaps';
 export type { ConicImage, ConicKind } from './conic';
 export { axleAngle, conicImage, ellipseOfConic } from './conic';
 export { axisAngleToMatrix, composeAxisAngle, matrixToAxisAngle } from './axisAngle';

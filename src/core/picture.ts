@@ -1,31 +1,20 @@
 /**
  * Drawing the picture (§2, §4): the polylines of a scene projected through linear perspective
- * (straight edges stay straight, clipped at a near plane) or Airy's projection (straight edges
- * become curves, subdivided adaptively until the chord is within a tolerance of the curve).
+ * (straight edges stay straight, clipped at a near plane) or any other map of the picture sphere
+ * (pictureMaps.ts: straight edges become curves, subdivided adaptively until the chord is within
+ * a tolerance of the curve).
  */
 import type { Vec2, Vec3 } from './types';
-import { projectAiryUnchecked, balanceCoefficient } from './airy';
+import type { PictureProjection, Projector } from './pictureMaps';
 
-export type PictureProjection = 'linear' | 'airy';
-
-/** Projects a point of the viewer's frame, or null where it has no image. */
-export type Projector = (p: Vec3) => Vec2 | null;
-
-/** The projector for a projection: linear on the plane z = d, or Airy with balance radius β (radians). */
-export function projector(kind: PictureProjection, d = 1, balanceRadius = 0): Projector {
-  if (kind === 'linear') return (p) => (p[2] > 0 ? [(p[0] * d) / p[2], (p[1] * d) / p[2]] : null);
-  const c = balanceCoefficient(balanceRadius);
-  return (p) => {
-    const q = projectAiryUnchecked(p, c);
-    return q ? [q[0] * d, q[1] * d] : null;
-  };
-}
+export type { PictureProjection, Projector } from './pictureMaps';
+export { projector } from './pictureMaps';
 
 const mid = (a: Vec3, b: Vec3): Vec3 => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
 
 /**
  * The images of a polyline (points in the viewer's frame) as 2-D polylines, broken where the
- * line leaves the picture (behind the eye). `tolerance` is in picture units: for Airy, segments
+ * line leaves the picture (behind the eye). `tolerance` is in picture units: for a curved map, segments
  * are split until the image of each midpoint is within it of the chord (at most 2¹² pieces a
  * segment; a segment whose image is shorter than 8 tolerances and whose midpoint is within it
  * is not split at all). Given `box`, the part of the picture that will be shown, a piece whose

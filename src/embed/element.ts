@@ -64,7 +64,7 @@ const ElementBase: typeof HTMLElement =
  * @attr {string} yaw - Viewer's turn to the right, in degrees.
  * @attr {string} pitch - Viewer's look up, in degrees.
  * @attr {string} d - Distance of the picture plane (> 0).
- * @attr {linear|airy} projection - The picture's projection.
+ * @attr {linear|airy|stereographic|equidistant|equal-area|orthographic|equirectangular|mercator|pannini} projection - The picture's map of the sphere of directions: linear perspective (Eq 1), Airy's (Eq 26), or another of §1's and §4's family.
  * @attr {string} balance - Airy's balance radius in degrees, in [0, 180).
  * @attr {string} fov - Field of view of the picture, in degrees, in (0, 360).
  * @attr {string} thetaMax - Edge of the Airy map, in degrees, in (0, 180).

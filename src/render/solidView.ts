@@ -1,10 +1,12 @@
 /**
- * A solid, shaded picture of the world as the eye sees it, in linear perspective or in Airy's
- * projection, at any field of view: the world is rendered once into a cube map at the eye, then
- * every pixel of the picture is traced back to its direction — through Eq 1 for linear
- * perspective, through the inverse of Airy's r(θ) (Newton's method in the shader) for Airy —
- * and looked up in the cube map.
+ * A solid, shaded picture of the world as the eye sees it, through any map of the picture sphere
+ * (core pictureMaps.ts) at any field of view: the world is rendered once into a cube map at the
+ * eye, then every pixel of the picture is traced back to its direction — through Eq 1 for linear
+ * perspective, the inverse of Airy's r(θ) (Newton's method in the shader) for Airy, the closed
+ * inverses of the other azimuthal maps and panoramas — and looked up in the cube map. One
+ * program serves every map (a branch on a uniform), so a change of map compiles nothing.
  */
+import type { PictureProjection } from '../core';
 import {
   Color,
   CubeCamera,
@@ -31,7 +33,7 @@ void main() {
 const fragmentShader = /* glsl */ `
 precision highp float;
 uniform samplerCube envMap;
-uniform int airy;          // 0: linear, 1: Airy
+uniform int map;           // the picture's map: MAP_CODES below
 uniform float halfWidth;   // half the picture's width, in picture units (d = 1)
 uniform float aspect;      // width / height
 uniform float c;           // Airy's balance coefficient ln cos(β/2)/tan²(β/2) (−1/2 for Eq 26)
@@ -75,18 +77,42 @@ void main() {
   // The map's rim, blended over about a pixel (fwidth), so its circle has a smooth edge.
   vec3 paper = vec3(0.96, 0.95, 0.92);
   float outside = 0.0;
-  if (airy == 0) {
+  if (map == 0) {
     dir = normalize(vec3(p, 1.0));
+  } else if (map >= 6) {
+    // The panoramas: azimuth λ and elevation ϕ from the picture point.
+    float lambda = map == 8 ? 2.0 * atan(p.x * 0.5) : p.x;
+    float phi = map == 8 ? atan(p.y * (1.0 + cos(lambda)) * 0.5)
+      : map == 7 ? 2.0 * atan(exp(p.y)) - 1.5707963
+      : p.y;
+    if (map == 6) {
+      float edge = fwidth(p.y);
+      outside = smoothstep(1.5707963 - edge, 1.5707963 + edge, abs(p.y));
+      if (outside >= 1.0) { gl_FragColor = vec4(paper, 1.0); return; }
+      phi = clamp(phi, -1.5707963, 1.5707963);
+    }
+    dir = vec3(cos(phi) * sin(lambda), sin(phi), cos(phi) * cos(lambda));
   } else {
     float r = length(p);
     float edge = fwidth(r);
     outside = smoothstep(rMax - edge, rMax + edge, r);
     if (outside >= 1.0) { gl_FragColor = vec4(paper, 1.0); return; }
     r = min(r, rMax);
-    // Invert r(θ): Newton's method from θ = r, kept inside (0, π).
-    float t = clamp(r, 1e-4, 3.0);
-    for (int i = 0; i < 12; i++) {
-      t = clamp(t - (airyR(t) - r) / max(airyDr(t), 1e-3), 1e-5, 3.1415);
+    float t;
+    if (map == 1) {
+      // Invert Airy's r(θ): Newton's method from θ = r, kept inside (0, π).
+      t = clamp(r, 1e-4, 3.0);
+      for (int i = 0; i < 12; i++) {
+        t = clamp(t - (airyR(t) - r) / max(airyDr(t), 1e-3), 1e-5, 3.1415);
+      }
+    } else if (map == 2) {
+      t = 2.0 * atan(r * 0.5);
+    } else if (map == 3) {
+      t = r;
+    } else if (map == 4) {
+      t = 2.0 * asin(min(r * 0.5, 1.0));
+    } else {
+      t = asin(min(r, 1.0));
     }
     float phi = atan(p.y, p.x);
     dir = vec3(sin(t) * cos(phi), sin(t) * sin(phi), cos(t));
@@ -100,8 +126,22 @@ void main() {
 /** The ground's height in the article's frame: the arches' floor, below every box. */
 export const GROUND_Y = -3;
 
+/** The shader's number for each map of the picture (one program, a branch per map). */
+export const MAP_CODES: Readonly<Record<PictureProjection, number>> = {
+  linear: 0,
+  airy: 1,
+  stereographic: 2,
+  equidistant: 3,
+  'equal-area': 4,
+  orthographic: 5,
+  equirectangular: 6,
+  mercator: 7,
+  pannini: 8,
+};
+
 export interface SolidViewSettings {
-  readonly airy: boolean;
+  /** The picture's map of the sphere of directions. */
+  readonly map: PictureProjection;
   readonly halfWidth: number;
   readonly balanceCoefficient: number;
   readonly rMax: number;
@@ -125,7 +165,7 @@ export class SolidRenderer {
       fragmentShader,
       uniforms: {
         envMap: { value: this.target.texture },
-        airy: { value: 0 },
+        map: { value: 0 },
         halfWidth: { value: 1 },
         aspect: { value: 4 / 3 },
         c: { value: -0.5 },
@@ -173,7 +213,7 @@ export class SolidRenderer {
     const shared = getSharedRenderer();
     if (!shared) return false;
     const u = this.material.uniforms;
-    u.airy!.value = s.airy ? 1 : 0;
+    u.map!.value = MAP_CODES[s.map];
     u.halfWidth!.value = s.halfWidth;
     u.aspect!.value = size
       ? size.width / Math.max(1, size.height)

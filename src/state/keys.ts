@@ -4,8 +4,8 @@
  * and a validator (for typed values); both throw a RangeError that names the key.
  * Angles are in degrees here, as in the contract.
  */
-import type { EulerFrame, EulerOrder, Q8Element } from '../core';
-import { EULER_ORDERS, Q8_ELEMENTS, q8Parse } from '../core';
+import type { EulerFrame, EulerOrder, PictureProjection, Q8Element } from '../core';
+import { EULER_ORDERS, PICTURE_PROJECTIONS, Q8_ELEMENTS, q8Parse } from '../core';
 import type { CameraLine, CameraLineInput, LensSetting } from './cameraKeys';
 import { cameraLines, formatLines, lensSetting } from './cameraKeys';
 import { choice, fail, nonZero, numbers, one } from './parseValue';
@@ -16,7 +16,8 @@ export { show } from './parseValue';
 
 export type Mode = 'euler' | 'axis' | 'quat';
 export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';
-export type ProjectionName = 'linear' | 'airy';
+/** The picture's map of the sphere of directions (§1, §4): Eq 1, Airy's, and the rest of the family. */
+export type ProjectionName = PictureProjection;
 /** The family of Airy perturbations: a·sin(nπθ/θmax), or a bump a·16(θ/θmax)²(1 − θ/θmax)². */
 export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
@@ -155,7 +156,7 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
     if (!(d > 0)) fail('d', 'expected a number greater than 0', v);
     return d;
   },
-  projection: (v) => choice('projection', v, ['linear', 'airy'] as const),
+  projection: (v) => choice('projection', v, PICTURE_PROJECTIONS),
   balance: (v) => {
     const b = one('balance', v, 0, 180);
     if (!(b < 180)) fail('balance', 'expected a number in [0, 180)', v);

@@ -7,7 +7,15 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { Vec3 } from '../../src/core';
-import { airyRadius, figure6Boxes, projectAiry, projectLinear, toViewer } from '../../src/core';
+import {
+  airyRadius,
+  figure6Boxes,
+  pictureHalfWidth,
+  projectAiry,
+  projectLinear,
+  projector,
+  toViewer,
+} from '../../src/core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
 import { drag, labState, setLabState, waitForDraw } from './helpers';
 
@@ -466,6 +474,128 @@ describe('linear and Airy', () => {
     expect(captions[0]).toMatch(/cannot show 220°/);
     expect(captions[1]).toMatch(/Airy \(Eq 26\), 220°/);
     await page.screenshot({ path: shot('picture-airy-220'), fullPage: true });
+    await context.close();
+  });
+});
+
+describe('every map of the picture sphere (issue 29)', () => {
+  const MAPS = [
+    'stereographic',
+    'equidistant',
+    'equal-area',
+    'orthographic',
+    'equirectangular',
+    'mercator',
+    'pannini',
+  ] as const;
+
+  it('draws the scene through each map, wireframe and solid alike, keeping the viewer', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=120');
+    const lab = page.locator('perspective-lab');
+    const s0 = await labState(page);
+    const boxes = figure6Boxes();
+    const green = boxes.find((x) => x.name === 'green')!.corners;
+    // The middle of the green box's front face, nudged towards the eye.
+    const face = [0, 1, 5, 4]
+      .map((i) => green[i]!)
+      .reduce((a, p) => [a[0] + p[0] / 4, a[1] + p[1] / 4, a[2] + p[2] / 4] as Vec3, [
+        0, 0, 0,
+      ] as Vec3)
+      .map((x) => x * 0.995) as unknown as Vec3;
+    for (const map of MAPS) {
+      await lab.locator('select[data-field="projection-map"]').selectOption(map);
+      const s = await labState(page);
+      expect(s, map).toEqual({ ...s0, projection: map });
+      expect(await lab.locator('.picture-svg .scene-lines path').count(), map).toBeGreaterThan(0);
+      expect(await lab.locator('[data-readout="picture-map"]').innerText()).toMatch(/: it keeps /);
+      // The solid view beside linear is this map, and shows the green box where the core's
+      // projector puts it, and sky straight up ahead.
+      const canvas = lab.locator(`canvas[data-solid="${map}"]`);
+      await canvas.scrollIntoViewIfNeeded();
+      await waitForDraw(page);
+      const probe = async (p: Vec3): Promise<number[]> => {
+        const view = toViewer(p, s.eye as Vec3, s.yaw * DEG, s.pitch * DEG);
+        const uv = projector(map)(view)!;
+        const half = pictureHalfWidth(map, (s.fov / 2) * DEG);
+        return canvas.evaluate(
+          (c, [u, v, hw]) => {
+            const el = c as HTMLCanvasElement;
+            const aspect = el.width / el.height;
+            const x = Math.round(((u / hw + 1) / 2) * el.width);
+            const y = Math.round(((1 - v / (hw / aspect)) / 2) * el.height);
+            return [...el.getContext('2d')!.getImageData(x, y, 1, 1).data];
+          },
+          [uv[0], uv[1], half] as const,
+        );
+      };
+      await expect
+        .poll(
+          async () => {
+            const g = await probe(face);
+            return g[1]! > g[0]! + 20 && g[1]! > g[2]!;
+          },
+          { message: `${map}: the green box is green` },
+        )
+        .toBe(true);
+      const sky = await probe([0, 3, 5]);
+      expect(sky[2], `${map}: sky`).toBeGreaterThan(200);
+    }
+    await lab
+      .locator('section:has(canvas[data-solid])')
+      .screenshot({ path: shot('solid-pannini') });
+    // A map by attribute and link; an unknown one refused, naming the family.
+    await setLabState(page, { projection: 'mercator' });
+    await expect.poll(() => page.url()).toContain('projection=mercator');
+    const refused = await page.evaluate(() => {
+      try {
+        (
+          document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+        ).setState({
+          projection: 'fisheye',
+        });
+        return '';
+      } catch (e) {
+        return (e as Error).message;
+      }
+    });
+    expect(refused).toMatch(
+      /^projection: expected one of linear, stereographic, equidistant, equal-area, orthographic, airy, equirectangular, mercator, pannini/,
+    );
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('draws Tissot’s indicatrices: round where the map keeps angles, stretched in linear perspective', async () => {
+    const { page, context, errors } = await open('index.html?panel=picture&preset=fig23&fov=150');
+    const lab = page.locator('perspective-lab');
+    await lab.locator('[data-field="tissot"]').check();
+    /** Each indicatrix's radial and across extent, by its place (θ, φ). */
+    const shapes = (): Promise<Record<string, [number, number]>> =>
+      lab.locator('.picture-svg path[data-tissot]').evaluateAll((ps) =>
+        Object.fromEntries(
+          ps.map((p) => {
+            const b = (p as SVGPathElement).getBBox();
+            return [p.getAttribute('data-tissot')!, [b.width, b.height]];
+          }),
+        ),
+      );
+    for (const map of ['stereographic', 'linear'] as const) {
+      await setLabState(page, { projection: map });
+      const t = await shapes();
+      // The one at 60° to the right (φ = 0): radial extent is its width.
+      const [w, hgt] = t['60,0']!;
+      if (map === 'stereographic') expect(w / hgt).toBeCloseTo(1, 1);
+      // Gnomonic: stretched radially by sec θ = 2 at 60°.
+      else expect(w / hgt).toBeCloseTo(2, 0);
+      expect(Object.keys(t).length).toBeGreaterThan(8);
+    }
+    // Equal-area: at 0° and at 90° the same area.
+    await setLabState(page, { projection: 'equal-area' });
+    const e = await shapes();
+    const area = ([w, hgt]: [number, number]) => w * hgt;
+    expect(area(e['90,0']!) / area(e['0,0']!)).toBeCloseTo(1, 1);
+    await lab.locator('.picture-wrap').screenshot({ path: shot('tissot-equal-area') });
+    expect(errors).toEqual([]);
     await context.close();
   });
 });

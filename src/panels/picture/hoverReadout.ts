@@ -1,11 +1,11 @@
 /**
  * "Under the pointer": the direction of the ray through the point of the picture under the
- * pointer — its angle θ from the line of sight and azimuth φ — and the radii r(θ) that Airy's
- * projection (Eq 26) and linear perspective (tan θ) give it. It is not a live region: it
+ * pointer (through the picture's own map) — its angle θ from the line of sight and azimuth φ —
+ * and the radii r(θ) that Airy's projection (Eq 26) and linear perspective (tan θ) give it. It is not a live region: it
  * follows the pointer, and a screen reader is not told of every move.
  */
 import type { Vec2 } from '../../core';
-import { airyInverse, airyRadius } from '../../core';
+import { airyRadius, inverseProjection } from '../../core';
 import type { LabState, LabStore } from '../../state';
 import { renderMath } from '../../render/katex';
 import { texNumber } from '../../render/tex';
@@ -37,14 +37,17 @@ export function createHoverReadout(svg: SVGSVGElement, store: LabStore): HoverRe
     out.hidden = pointer === null;
     if (!pointer) return;
     const [u, v] = pointer;
-    const rho = Math.hypot(u, v) / s.d;
-    const theta =
-      s.projection === 'linear'
-        ? Math.atan(rho)
-        : rho < 1e6
-          ? airyInverse(rho, s.balance * DEG)
-          : Math.PI;
-    const phi = Math.atan2(v, u);
+    // The direction the picture's map shows there (its inverse), as θ from the line of sight
+    // and azimuth φ whatever the map.
+    const dir = inverseProjection(s.projection, [u, v], s.d, s.balance * DEG);
+    if (!dir) {
+      renderMath(out, [
+        `(u, v) = (${texNumber(u, 3)},\\ ${texNumber(v, 3)}):\\ \\text{beyond the map’s edge}`,
+      ]);
+      return;
+    }
+    const theta = Math.acos(Math.max(-1, Math.min(1, dir[2])));
+    const phi = Math.atan2(dir[1], dir[0]);
     const linearR =
       theta < Math.PI / 2
         ? `\\tan\\theta = ${texNumber(Math.tan(theta), 4)}`

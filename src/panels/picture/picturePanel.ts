@@ -5,6 +5,7 @@
  * vanishing points (Eq 3, 4), Table 1, the circle → ellipse of §2.2 and Fig 8's construction,
  * Wootton's wheels (§2.3), and solid views. Each of those is a file of its own beside this one.
  */
+import { PICTURE_PROJECTIONS, isCylindrical, projectionLimit } from '../../core';
 import type { LabState, ProjectionName, SceneName, StereoMode, World } from '../../state';
 import { worldOf } from '../../state';
 import { timingEnd, timingStart } from '../../render/timing';
@@ -15,6 +16,8 @@ import { followUnit } from '../svgUnit';
 import { downloadButtons } from '../downloads';
 import { download, standaloneSvg, svgToPng } from '../worksheet';
 import { degrees, viewerWords } from '../words';
+import { MAP_WORDS } from '../mapNames';
+import { textNumber } from '../../render/tex';
 import { createAppendix1 } from './appendix1';
 import { createCircles } from './circles';
 import { createFig8Construction } from './fig8Construction';
@@ -23,6 +26,7 @@ import { createSolidViews } from './solidViews';
 import { createStereoPair } from './stereoPair';
 import { EXPORT_FRAME, H, W, pictureFrame, scenePaths, svgEl } from './svg';
 import { createTable1 } from './table1';
+import { drawTissot } from './tissot';
 import { createVanishingPoints } from './vanishingPoints';
 
 export function createPicturePanel({ store, container, report }: PanelContext): Panel {
@@ -40,9 +44,17 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     horizon: svgEl('g'),
     lines: svgEl('g', { class: 'scene-lines' }),
     extra: svgEl('g'),
+    tissot: svgEl('g', { class: 'tissot-layer' }),
     points: svgEl('g'),
   };
-  svg.append(layers.frame, layers.horizon, layers.lines, layers.extra, layers.points);
+  svg.append(
+    layers.frame,
+    layers.horizon,
+    layers.lines,
+    layers.extra,
+    layers.tissot,
+    layers.points,
+  );
   // Its labels stay legible however narrow the column (styles.css sizes them by --unit).
   const stopUnit = followUnit(svg, () => vanishing.relabel());
 
@@ -57,6 +69,35 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     set: (projection) => set({ projection }),
     report,
   });
+  const mapControl = selectField<ProjectionName>({
+    label: 'Map of the sphere (§1, §4)',
+    name: 'projection-map',
+    options: PICTURE_PROJECTIONS.map((k) => [k, MAP_WORDS[k].name] as const),
+    get: () => st().projection,
+    set: (projection) => set({ projection }),
+    report,
+  });
+  const mapNote = h('p', { class: 'readout-text', 'data-readout': 'picture-map' });
+  const tissotBox = h('input', {
+    type: 'checkbox',
+    id: `tissot-${Math.random().toString(36).slice(2)}`,
+    'data-field': 'tissot',
+  });
+  const tissotField = h(
+    'div',
+    { class: 'field check' },
+    tissotBox,
+    h(
+      'label',
+      { for: tissotBox.id },
+      'Tissot’s indicatrices: small circles of the sphere, 5° across',
+    ),
+  );
+  tissotBox.addEventListener('change', () => {
+    if (tissotBox.checked && lastFrame) drawTissot(layers.tissot, lastFrame);
+    else layers.tissot.replaceChildren();
+  });
+  let lastFrame: ReturnType<typeof pictureFrame> | null = null;
   const sceneControl = selectField<SceneName>({
     label: 'Scene',
     name: 'scene',
@@ -201,10 +242,13 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       { class: 'panel-head' },
       h('h2', {}, 'The picture plane (§2, §4)'),
       projectionControl.element,
+      mapControl.element,
       sceneControl.element,
     ),
     h('div', { class: 'buttons presets' }, ...presetButtons),
     h('div', { class: 'picture-wrap' }, svg),
+    mapNote,
+    tissotField,
     downloadButtons(
       'The picture for a worksheet',
       [
@@ -280,6 +324,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       const s = st();
       [
         projectionControl,
+        mapControl,
         sceneControl,
         stereoControl,
         separationField,
@@ -295,14 +340,38 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       const world = worldOf(s, store.derived.quat);
       lastWorld = world;
       const frame = pictureFrame(s, world);
+      lastFrame = frame;
       const { k, extent } = frame;
       for (const g of Object.values(layers)) g.replaceChildren();
       // The pane, and for Airy the edge of the map.
       layers.frame.append(
         svgEl('rect', { x: 1, y: 1, width: W - 2, height: H - 2, class: 'pane' }),
       );
-      if (s.projection === 'airy')
+      // A curved azimuthal map's edge: the circle of the field of view (the whole map's rim
+      // at 360° for those that end: equidistant, equal-area, orthographic).
+      if (s.projection !== 'linear' && !isCylindrical(s.projection))
         layers.frame.append(svgEl('circle', { cx: W / 2, cy: H / 2, r: k * extent, class: 'rim' }));
+      // The equirectangular panorama's poles: straight up and straight down.
+      if (s.projection === 'equirectangular')
+        for (const v of [1, -1])
+          layers.frame.append(
+            svgEl('line', {
+              x1: 0,
+              x2: W,
+              y1: H / 2 - v * k * s.d * (Math.PI / 2),
+              y2: H / 2 - v * k * s.d * (Math.PI / 2),
+              class: 'rim',
+              'data-pole': v > 0 ? 'up' : 'down',
+            }),
+          );
+      const words = MAP_WORDS[s.projection];
+      const limit = projectionLimit(s.projection);
+      const widest = (2 * limit.angle * 180) / Math.PI - (limit.open ? 10 : 0);
+      mapNote.textContent = `${words.inSentence[0]!.toUpperCase()}${words.inSentence.slice(1)}: it keeps ${words.keeps}. In a camera: ${words.lens}.${
+        s.fov > widest
+          ? ` It shows at most ${textNumber(Math.min(widest, 360), 0)}° across${limit.open ? ' (its edge is infinitely far out)' : ''}: the picture stops there.`
+          : ''
+      }`;
       layers.frame.append(
         svgEl('path', { d: `M${W / 2 - 8},${H / 2}h16M${W / 2},${H / 2 - 8}v16`, class: 'sight' }),
       );
@@ -324,13 +393,17 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       vanishing.update(frame, layers.points);
       table1.update(frame, layers.points);
       circles.update(frame, layers.extra, fig8.step);
+      if (tissotBox.checked) drawTissot(layers.tissot, frame);
       stereo.update(s, world);
       timingEnd('picture-redraw', started);
       highlight();
       hover.draw();
       solid.draw();
       summary.say(
-        `${s.projection === 'linear' ? 'Linear perspective' : 'Airy’s projection'} of the ${s.scene === 't' ? 't' : s.scene}, field of view ${degrees(s.fov)}; ${viewerWords(s)}.`,
+        `${MAP_WORDS[s.projection].inSentence} of the ${s.scene === 't' ? 't' : s.scene}, field of view ${degrees(s.fov)}; ${viewerWords(s)}.`.replace(
+          /^./,
+          (c) => c.toUpperCase(),
+        ),
       );
     },
     destroy() {

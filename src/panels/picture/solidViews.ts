@@ -3,7 +3,14 @@
  * then remapped per pixel through linear perspective (Eq 1) and through Airy's projection at
  * the same field of view, so the two can be compared side by side up to 350°.
  */
-import { airyRadius, balanceCoefficient, directionFromViewer } from '../../core';
+import type { PictureProjection } from '../../core';
+import {
+  balanceCoefficient,
+  directionFromViewer,
+  pictureHalfWidth,
+  projectionLimit,
+} from '../../core';
+import { MAP_WORDS } from '../mapNames';
 import type { LabState, LabStore } from '../../state';
 import { worldOf } from '../../state';
 import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 'three';
@@ -41,10 +48,15 @@ export function createSolidViews(store: LabStore): SolidViews {
   });
   const solidCaptions = [h('figcaption', {}), h('figcaption', {})];
   const solidNote = h('p', { class: 'hint', 'data-readout': 'solid-note' });
+  const solidHeading = h(
+    'h3',
+    {},
+    'Solid pictures at the same field of view: linear (left) and Airy (right)',
+  );
   const solidSection = h(
     'section',
     { class: 'readout' },
-    h('h3', {}, 'Solid pictures at the same field of view: linear (left) and Airy (right)'),
+    solidHeading,
     h(
       'div',
       { class: 'solid-views' },
@@ -151,12 +163,16 @@ export function createSolidViews(store: LabStore): SolidViews {
       const beta = s.balance * DEG;
       const cBal = balanceCoefficient(beta);
       const linearFov = Math.min(s.fov, 170);
-      const airyHalf = Math.min(s.fov / 2, 175) * DEG;
+      // Beside linear perspective, the picture's own map (Airy's when the picture is linear).
+      const other: PictureProjection = s.projection === 'linear' ? 'airy' : s.projection;
+      const otherHalf = pictureHalfWidth(other, (s.fov / 2) * DEG, 1, beta);
+      const limit = projectionLimit(other);
+      const otherFov = Math.min(s.fov, (2 * limit.angle) / DEG - (limit.open ? 10 : 0), 350);
       const first = !firstDrawn;
       firstDrawn = true;
       timed('solid-linear', () =>
         view(solidCanvases[0]!, {
-          airy: false,
+          map: 'linear',
           halfWidth: Math.tan((linearFov / 2) * DEG),
           balanceCoefficient: cBal,
           rMax: 1e9,
@@ -165,24 +181,30 @@ export function createSolidViews(store: LabStore): SolidViews {
         }),
       );
       // The first time, each picture in a frame of its own (each compiles its program).
-      const drawAiry = (): void =>
+      const drawOther = (): void =>
         timed('solid-airy', () =>
           view(solidCanvases[1]!, {
-            airy: true,
-            halfWidth: airyRadius(airyHalf, beta),
+            map: other,
+            halfWidth: otherHalf,
             balanceCoefficient: cBal,
-            rMax: airyRadius(airyHalf, beta),
+            rMax: otherHalf,
             viewToWorld,
             eye: s.eye as [number, number, number],
           }),
         );
-      if (first) airyFrame = requestAnimationFrame(drawAiry);
-      else drawAiry();
+      if (first) airyFrame = requestAnimationFrame(drawOther);
+      else drawOther();
+      solidCanvases[1]!.setAttribute('data-solid', other);
+      solidCanvases[1]!.setAttribute('aria-label', `Solid picture, ${MAP_WORDS[other].inSentence}`);
       solidCaptions[0]!.textContent =
         s.fov > 170
           ? `linear, ${linearFov}° — it cannot show ${textNumber(s.fov, 0)}°: at 180° the picture plane would be infinite`
           : `linear, ${textNumber(s.fov, 0)}°`;
-      solidCaptions[1]!.textContent = `Airy${s.balance ? `, β = ${textNumber(s.balance, 1)}°` : ' (Eq 26)'}, ${textNumber(Math.min(s.fov, 350), 0)}°`;
+      solidCaptions[1]!.textContent =
+        other === 'airy'
+          ? `Airy${s.balance ? `, β = ${textNumber(s.balance, 1)}°` : ' (Eq 26)'}, ${textNumber(otherFov, 0)}°`
+          : `${MAP_WORDS[other].name}, ${textNumber(otherFov, 0)}°`;
+      solidHeading.textContent = `Solid pictures at the same field of view: linear (left) and ${other === 'airy' ? 'Airy' : MAP_WORDS[other].inSentence} (right)`;
       solidNote.textContent =
         s.fov < 120
           ? 'Widen the field of view: linear perspective stretches things towards its edge, Airy’s projection bends straight lines instead.'

@@ -3,7 +3,7 @@
  * Eq 1, v up) are scaled so that the field of view fills the pane.
  */
 import type { Vec2, Vec3 } from '../../core';
-import { airyRadius, clipPolylines, projectPolyline, projector } from '../../core';
+import { clipPolylines, pictureHalfWidth, projectPolyline, projector } from '../../core';
 import type { Projector } from '../../core';
 import type { LabState, World } from '../../state';
 import { viewerOf } from '../../state';
@@ -22,10 +22,7 @@ export const EXPORT_FRAME = Object.freeze({ x: MARGIN, y: 0, width: W - 2 * MARG
 
 /** Half the picture's width in picture units, for a projection and field of view. */
 export function pictureExtent(state: LabState): number {
-  const half = Math.min(state.fov / 2, state.projection === 'linear' ? 85 : 175) * DEG;
-  return state.projection === 'linear'
-    ? state.d * Math.tan(half)
-    : state.d * airyRadius(half, state.balance * DEG);
+  return pictureHalfWidth(state.projection, (state.fov / 2) * DEG, state.d, state.balance * DEG);
 }
 
 export { svgEl } from '../panel';

@@ -17,6 +17,7 @@ import type { PictureFrame } from './svg';
 import { H, W, svgEl } from './svg';
 import type { Box } from './vpLabels';
 import { LABEL_H, familyNames, labelScale, labelWidth, placeLabel } from './vpLabels';
+import { MAP_WORDS } from '../mapNames';
 
 export interface VanishingPoints {
   readonly element: HTMLElement;
@@ -236,8 +237,8 @@ export function createVanishingPoints(): VanishingPoints {
     list.show(rows);
     note.textContent = rows.length
       ? ''
-      : s.projection === 'airy'
-        ? 'In Airy’s projection parallel lines meet at two points, on opposite sides of the map.'
+      : s.projection !== 'linear'
+        ? `In ${MAP_WORDS[s.projection].inSentence} straight lines bend, and parallel lines meet at two points, on opposite sides of the map: where they run to and where they come from (those the map shows).`
         : 'No finite vanishing points here.';
   }
   return self;
