@@ -118,7 +118,9 @@ describe('every map', () => {
       const { angle, open } = projectionLimit(kind);
       fc.assert(
         fc.property(
-          fc.double({ min: 0, max: (open ? 0.99 : 1) * angle, noNaN: true }),
+          // Short of the rim: at it, equal-area's and orthographic's r stops growing (dr/dθ = 0),
+          // and a direction is known from r only to √ε.
+          fc.double({ min: 0, max: (open ? 0.99 : 1 - 1e-6) * angle, noNaN: true }),
           fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
           fc.double({ min: 0.3, max: 3, noNaN: true }),
           fc.double({ min: 0, max: 120 * DEG, noNaN: true }),
