@@ -115,6 +115,19 @@ export const PRESETS: Readonly<Record<string, Preset>> = {
     title: "Table 2: Airy's misrepresentation out to θmax = 90° (W13)",
     state: { thetaMax: 90, balance: 0, perturb: [0, 2] },
   },
+  // The family of maps on Airy's measure at Table 2's three edges (note 12, issue 29).
+  'compare-1': {
+    title: 'Every map on Airy’s measure at θmax = 1 radian, Table 2’s first column (note 12)',
+    state: { thetaMax: 180 / Math.PI, balance: 0, perturb: [0, 2] },
+  },
+  'compare-90': {
+    title: 'Every map on Airy’s measure at θmax = π/2, Table 2’s second column (note 12)',
+    state: { thetaMax: 90, balance: 0, perturb: [0, 2] },
+  },
+  'compare-135': {
+    title: 'Every map on Airy’s measure at θmax = 3π/4, Table 2’s third column (note 12)',
+    state: { thetaMax: 135, balance: 0, perturb: [0, 2] },
+  },
 };
 
 export const PRESET_NAMES = Object.keys(PRESETS);

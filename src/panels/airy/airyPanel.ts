@@ -89,7 +89,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
 
   const integral = h('div', { class: 'math', 'data-readout': 'misrepresentation' });
   const table2 = createTable2(set, report);
-  const comparison = createMapComparison();
+  const comparison = createMapComparison((preset) => attempt(() => set({ preset }), report));
 
   const free = h('div', { class: 'free-edge', 'data-readout': 'free-edge' });
   const freeButton = h(

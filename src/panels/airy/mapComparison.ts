@@ -27,7 +27,15 @@ export interface MapComparison {
   update(rows: () => readonly ComparisonRow[], thetaMax: number): void;
 }
 
-export function createMapComparison(): MapComparison {
+/** Table 2's three edges, as presets (state/presets.ts). */
+const EDGES: readonly (readonly [string, string])[] = [
+  ['compare-1', 'θmax = 1 rad'],
+  ['compare-90', 'θmax = π/2'],
+  ['compare-135', 'θmax = 3π/4'],
+];
+
+/** `usePreset` applies one of Table 2's edges (a preset name) to the panel's state. */
+export function createMapComparison(usePreset: (name: string) => void): MapComparison {
   const details = h(
     'details',
     { class: 'figures map-comparison', 'data-section': 'map-comparison' },
@@ -40,7 +48,17 @@ export function createMapComparison(): MapComparison {
   const build = (): void => {
     body = h('tbody');
     caption = h('p', { class: 'readout-text', 'data-readout': 'comparison-lead' });
+    const edges = h(
+      'div',
+      { class: 'buttons presets', role: 'group', 'aria-label': 'Table 2’s edges' },
+      ...EDGES.map(([name, label]) => {
+        const b = h('button', { type: 'button', 'data-preset': name }, label);
+        b.addEventListener('click', () => usePreset(name));
+        return b;
+      }),
+    );
     details.append(
+      edges,
       caption,
       h(
         'div',

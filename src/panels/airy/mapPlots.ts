@@ -3,8 +3,17 @@
  * equidistant map, the misrepresentation density Q sin θ, and the two local errors ε_A and ε_D,
  * each for Eq 26 and, when a balance radius is set, for Airy's general form.
  */
-import { airyErrors, airyInverse, airyRadius } from '../../core';
+import type { AzimuthalProjection } from '../../core';
+import {
+  airyErrors,
+  airyInverse,
+  airyRadius,
+  azimuthalScaleErrors,
+  projectionLimit,
+} from '../../core';
 import type { LabState } from '../../state';
+import { selectField } from '../controls';
+import { MAP_WORDS } from '../mapNames';
 import { LinePlot, sample } from '../../render/plot';
 import { textNumber } from '../../render/tex';
 import { h } from '../panel';
@@ -16,7 +25,19 @@ export const AIRY_COLOURS = {
   tan: '#d1432f',
   equi: '#8a8a8a',
   h: '#9c1a8a',
+  other: '#b8860b',
 };
+
+/** The maps the plots can show beside Airy's (note 12). */
+type Beside = 'none' | Exclude<AzimuthalProjection, 'airy'>;
+const BESIDE: readonly Beside[] = [
+  'none',
+  'equidistant',
+  'equal-area',
+  'stereographic',
+  'orthographic',
+  'linear',
+];
 const C = AIRY_COLOURS;
 
 export interface MapPlots {
@@ -26,6 +47,18 @@ export interface MapPlots {
 }
 
 export function createMapPlots(): MapPlots {
+  let beside: Beside = 'none';
+  let lastState: LabState | null = null;
+  const besideControl = selectField<Beside>({
+    label: 'Beside Airy on the Q sin θ and error plots',
+    name: 'plots-beside',
+    options: BESIDE.map((b) => [b, b === 'none' ? 'no other map' : MAP_WORDS[b].name] as const),
+    get: () => beside,
+    set: (b) => {
+      beside = b;
+      if (lastState) draw(lastState);
+    },
+  });
   const radiusPlot = new LinePlot({
     title:
       'r(θ): Airy (Eq 26) against linear perspective (tan θ) and the equidistant map (θ) — Fig 22, left',
@@ -48,77 +81,127 @@ export function createMapPlots(): MapPlots {
     xDomain: [0, 2.4],
     yDomain: [-0.6, 1.2],
   });
-  return {
-    element: h('div', { class: 'plots' }, radiusPlot.element, qPlot.element, errorPlot.element),
-    draw(s) {
-      const beta = s.balance * DEG;
-      const tm = s.thetaMax * DEG;
-      radiusPlot.draw(
-        [
-          { name: 'Airy, Eq 26', color: C.airy, points: sample((t) => airyRadius(t), 0, 2.7) },
-          ...(s.balance > 0
-            ? [
-                {
-                  name: `Airy, β = ${textNumber(s.balance, 1)}°`,
-                  color: C.general,
-                  points: sample((t) => airyRadius(t, beta), 0, 2.7),
-                },
-              ]
-            : []),
-          {
-            name: 'linear: tan θ',
-            color: C.tan,
-            dash: '6 4',
-            points: sample((t) => (t < Math.PI / 2 - 0.02 ? Math.tan(t) : NaN), 0, 2.7),
-          },
-          { name: 'equidistant: θ', color: C.equi, dash: '2 4', points: sample((t) => t, 0, 2.7) },
-        ],
-        [
-          { x: 1, y: airyRadius(1), label: `r(1) = ${airyRadius(1).toFixed(4)}`, color: C.airy },
-          {
-            x: airyInverse(1),
-            y: 1,
-            label: `r = 1 at θ = ${airyInverse(1).toFixed(4)}`,
-            color: C.airy,
-            below: true,
-          },
-        ],
-      );
-      const qs = (b: number) =>
-        sample((t) => (t <= 0 ? 0 : airyErrors(t, b).q * Math.sin(t)), 0, Math.min(2.4, tm));
-      qPlot.setDomains(
-        [0, Math.max(0.2, Math.min(2.4, tm))],
-        [0, Math.max(0.01, Math.max(...qs(0).map((p) => p[1])) * 1.1)],
-      );
-      qPlot.draw([
-        { name: 'Eq 26', color: C.airy, points: qs(0) },
-        ...(s.balance > 0
-          ? [{ name: `β = ${textNumber(s.balance, 1)}°`, color: C.general, points: qs(beta) }]
-          : []),
-      ]);
-      const errs = (b: number, key: 'area' | 'shape') =>
-        sample((t) => (t <= 0 ? 0 : airyErrors(t, b)[key]), 0, Math.min(2.4, tm));
-      errorPlot.setDomains([0, Math.max(0.2, Math.min(2.4, tm))], [-0.6, 1.2]);
-      errorPlot.draw([
-        { name: 'ε_A (area), Eq 26', color: C.airy, points: errs(0, 'area') },
-        { name: 'ε_D (shape), Eq 26', color: C.airy, dash: '6 4', points: errs(0, 'shape') },
+  /** The other map's ε_A, ε_D or Q sin θ, inside its edge (NaN beyond: no curve). */
+  const otherCurve = (key: 'area' | 'shape' | 'q', tm: number): [number, number][] => {
+    if (beside === 'none') return [];
+    const edge = projectionLimit(beside).angle;
+    return sample(
+      (t) => {
+        if (t <= 0) return 0;
+        if (t >= edge - 1e-3) return NaN;
+        const [ra, az] = azimuthalScaleErrors(beside as AzimuthalProjection, t);
+        const v =
+          key === 'area' ? ra + az : key === 'shape' ? ra - az : (ra * ra + az * az) * Math.sin(t);
+        return Number.isFinite(v) ? v : NaN;
+      },
+      0,
+      Math.min(2.4, tm),
+    );
+  };
+  const draw = (s: LabState): void => {
+    lastState = s;
+    besideControl.update();
+    const beta = s.balance * DEG;
+    const tm = s.thetaMax * DEG;
+    radiusPlot.draw(
+      [
+        { name: 'Airy, Eq 26', color: C.airy, points: sample((t) => airyRadius(t), 0, 2.7) },
         ...(s.balance > 0
           ? [
               {
-                name: `ε_A, β = ${textNumber(s.balance, 1)}°`,
+                name: `Airy, β = ${textNumber(s.balance, 1)}°`,
                 color: C.general,
-                points: errs(beta, 'area'),
-              },
-              {
-                name: `ε_D, β = ${textNumber(s.balance, 1)}°`,
-                color: C.general,
-                dash: '6 4',
-                points: errs(beta, 'shape'),
+                points: sample((t) => airyRadius(t, beta), 0, 2.7),
               },
             ]
           : []),
-      ]);
-    },
+        {
+          name: 'linear: tan θ',
+          color: C.tan,
+          dash: '6 4',
+          points: sample((t) => (t < Math.PI / 2 - 0.02 ? Math.tan(t) : NaN), 0, 2.7),
+        },
+        { name: 'equidistant: θ', color: C.equi, dash: '2 4', points: sample((t) => t, 0, 2.7) },
+      ],
+      [
+        { x: 1, y: airyRadius(1), label: `r(1) = ${airyRadius(1).toFixed(4)}`, color: C.airy },
+        {
+          x: airyInverse(1),
+          y: 1,
+          label: `r = 1 at θ = ${airyInverse(1).toFixed(4)}`,
+          color: C.airy,
+          below: true,
+        },
+      ],
+    );
+    const qs = (b: number) =>
+      sample((t) => (t <= 0 ? 0 : airyErrors(t, b).q * Math.sin(t)), 0, Math.min(2.4, tm));
+    qPlot.setDomains(
+      [0, Math.max(0.2, Math.min(2.4, tm))],
+      [0, Math.max(0.01, Math.max(...qs(0).map((p) => p[1])) * 1.1)],
+    );
+    qPlot.draw([
+      { name: 'Eq 26', color: C.airy, points: qs(0) },
+      ...(beside !== 'none'
+        ? [
+            {
+              name: MAP_WORDS[beside].name,
+              color: C.other,
+              dash: '3 3',
+              points: otherCurve('q', tm),
+            },
+          ]
+        : []),
+      ...(s.balance > 0
+        ? [{ name: `β = ${textNumber(s.balance, 1)}°`, color: C.general, points: qs(beta) }]
+        : []),
+    ]);
+    const errs = (b: number, key: 'area' | 'shape') =>
+      sample((t) => (t <= 0 ? 0 : airyErrors(t, b)[key]), 0, Math.min(2.4, tm));
+    errorPlot.setDomains([0, Math.max(0.2, Math.min(2.4, tm))], [-0.6, 1.2]);
+    errorPlot.draw([
+      { name: 'ε_A (area), Eq 26', color: C.airy, points: errs(0, 'area') },
+      { name: 'ε_D (shape), Eq 26', color: C.airy, dash: '6 4', points: errs(0, 'shape') },
+      ...(beside !== 'none'
+        ? [
+            {
+              name: `ε_A, ${MAP_WORDS[beside].name}`,
+              color: C.other,
+              points: otherCurve('area', tm),
+            },
+            {
+              name: `ε_D, ${MAP_WORDS[beside].name}`,
+              color: C.other,
+              dash: '6 4',
+              points: otherCurve('shape', tm),
+            },
+          ]
+        : []),
+      ...(s.balance > 0
+        ? [
+            {
+              name: `ε_A, β = ${textNumber(s.balance, 1)}°`,
+              color: C.general,
+              points: errs(beta, 'area'),
+            },
+            {
+              name: `ε_D, β = ${textNumber(s.balance, 1)}°`,
+              color: C.general,
+              dash: '6 4',
+              points: errs(beta, 'shape'),
+            },
+          ]
+        : []),
+    ]);
+  };
+  return {
+    element: h(
+      'div',
+      { class: 'map-plots' },
+      besideControl.element,
+      h('div', { class: 'plots' }, radiusPlot.element, qPlot.element, errorPlot.element),
+    ),
+    draw,
     dispose() {
       for (const p of [radiusPlot, qPlot, errorPlot]) p.dispose();
     },

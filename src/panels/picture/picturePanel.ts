@@ -27,6 +27,7 @@ import { createStereoPair } from './stereoPair';
 import { EXPORT_FRAME, H, W, pictureFrame, scenePaths, svgEl } from './svg';
 import { createTable1 } from './table1';
 import { drawTissot } from './tissot';
+import { createLensMaps } from './lensMaps';
 import { createVanishingPoints } from './vanishingPoints';
 
 export function createPicturePanel({ store, container, report }: PanelContext): Panel {
@@ -249,6 +250,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     h('div', { class: 'picture-wrap' }, svg),
     mapNote,
     tissotField,
+    createLensMaps(),
     downloadButtons(
       'The picture for a worksheet',
       [
