@@ -4,7 +4,7 @@
  * school laptop. Builds the app and the baselines, serves them with `vite preview`, measures
  * in headless Chromium (with --disable-frame-rate-limit --disable-gpu-vsync, so frames are not
  * held to the display's rate) and in Node, prints a table and writes bench-results.json.
- * `npm run bench -- --readme` also puts the table in README.md.
+ * `npm run bench -- --record` (or `--readme`, its old name) also puts the table in docs/performance.md.
  *
  * Frame times are the mean interval between animation frames while something changes every
  * frame; the CPU each frame costs (all of Chromium's processes: the page, the GPU process that
@@ -31,6 +31,8 @@ export interface Metric {
   readonly note: string;
 }
 
+/** Where `--record` writes the table (between its bench markers). */
+const RECORD = 'docs/performance.md';
 const VIEWPORT = { width: 1200, height: 900 };
 const WARM_FRAMES = 40;
 const FRAMES = 200;
@@ -656,19 +658,19 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
     const text = `${table(metrics)}\n\n${date}, ${where}.`;
     console.log(`\n${text}\n`);
     for (const m of metrics) console.log(`- ${m.name}: ${m.note}`);
-    if (argv.includes('--readme')) {
-      const readme = readFileSync('README.md', 'utf8');
+    if (argv.includes('--record') || argv.includes('--readme')) {
+      const readme = readFileSync(RECORD, 'utf8');
       const start = '<!-- bench:start -->';
       const end = '<!-- bench:end -->';
       const a = readme.indexOf(start);
       const b = readme.indexOf(end);
-      if (a < 0 || b < a) throw new Error('README.md has no bench markers');
+      if (a < 0 || b < a) throw new Error(`${RECORD} has no bench markers`);
       writeFileSync(
-        'README.md',
+        RECORD,
         `${readme.slice(0, a + start.length)}\n\n${text}\n\n${readme.slice(b)}`,
       );
-      run('node_modules/.bin/prettier', ['--write', '--log-level', 'warn', 'README.md']);
-      console.log('README.md updated.');
+      run('node_modules/.bin/prettier', ['--write', '--log-level', 'warn', RECORD]);
+      console.log(`${RECORD} updated.`);
     }
   } finally {
     await browser.close();

@@ -33,6 +33,12 @@ const walk = (dir) => {
   }
 };
 walk('dist/types');
+// The frameworks' template types (frameworks/*.d.ts, written against dist/types' layout): each
+// augments its framework's module, so each is its own entry, read only by those who opt in.
+mkdirSync('dist/types/frameworks', { recursive: true });
+for (const name of readdirSync('frameworks'))
+  if (name.endsWith('.d.ts'))
+    writeFileSync(join('dist/types/frameworks', name), readFileSync(join('frameworks', name)));
 const { module } = await runnerImport('/scripts/manifest.ts');
 mkdirSync('dist', { recursive: true });
 writeFileSync('dist/custom-elements.json', `${JSON.stringify(module.buildManifest(), null, 2)}\n`);

@@ -63,7 +63,10 @@ describe('the azimuthal projectors', () => {
     expect(projector('equidistant')([0, 0, 0])).toBeNull();
     // The point straight behind the eye is the whole rim of the equidistant disc: no one image.
     expect(projector('equidistant')([0, 0, -1])).toBeNull();
-    expect(projector('equidistant')(at(Math.PI - 1e-9, 0.3))![0]).toBeCloseTo(Math.PI * Math.cos(0.3), 8);
+    expect(projector('equidistant')(at(Math.PI - 1e-9, 0.3))![0]).toBeCloseTo(
+      Math.PI * Math.cos(0.3),
+      8,
+    );
     expect(() => projector('fisheye' as PictureProjection)).toThrow(RangeError);
   });
 });

@@ -13,6 +13,7 @@ import type { LabState } from '../../state';
 import { worldOf } from '../../state';
 import { Disposer } from '../../render/axes';
 import { createViewerRig } from '../../render/viewerRig';
+import { createSphereSection } from './sphereSection';
 import { View3D } from '../../render/view3d';
 import { nearestHandle, pointerNdc } from '../../render/viewDrags';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
@@ -39,6 +40,9 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   view.controls.update();
   const rig = createViewerRig();
   view.scene.add(rig.group);
+  // §1's glass sphere round the eye, on request, with the sphere unrolled beside the view.
+  const sphere = createSphereSection(store, () => view.requestDraw());
+  view.scene.add(sphere.group);
   // The corner the learner points at (in any panel of the group) is marked here too.
   const hotMarker = new Mesh(
     new SphereGeometry(0.13, 16, 12),
@@ -74,6 +78,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       strings: world.corners.map((c) => c.p),
       eyes: s.stereo === 'off' ? null : (store.derived.stereo as { left: Vec3; right: Vec3 }),
     });
+    sphere.beforeDraw(s, world);
     const hot = world.corners.find((c) => c.id === store.hover);
     hotMarker.visible = !!hot;
     if (hot) hotMarker.position.copy(toThree(hot.p));
@@ -237,6 +242,8 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       'Drag empty space to orbit. Drag the black eye to move the viewer (Shift, or a finger held still first: up and down), the green ball to turn and tilt, the blue centre of the pane to change d. Keys: W A S D move, R F up and down, arrows turn and tilt, [ and ] change d. The red strings run from Table 1’s corners to the eye (Dürer’s string, Fig 1).',
     ),
     readout,
+    sphere.field,
+    sphere.section,
     boxesList,
     h('h3', {}, 'From the scene to the picture: into the viewer’s frame, then Eq 1'),
     viewerMath,
@@ -256,6 +263,8 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       s.scene === 't' ? store.derived.quat : 0,
       s.stereo,
       s.separation,
+      s.projection,
+      s.balance,
     ];
   });
   return {
@@ -281,6 +290,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
         ],
         { display: true },
       );
+      sphere.update(s);
       const words = viewerWords(s);
       view.describe(words);
       summary.say(`${sentence(words)}.`);
@@ -295,6 +305,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       if (worldGroup) view.scene.remove(worldGroup);
       disposer.dispose();
       rig.dispose();
+      sphere.dispose();
       view.destroy();
       root.remove();
     },

@@ -1,0 +1,183 @@
+/**
+ * The package in other people's projects (issue 27): the packed tarball installed beside a
+ * framework from the npm registry, in scratch projects set up side by side, and their template
+ * checkers run as their users run them. React 19 TSX (tsc, strict, no skipLibCheck), Vue 3.5
+ * with vue-tsc's strictTemplates, Svelte 5 with svelte-check: each accepts the element with its
+ * attributes and its `statechange` handler once the package's framework types are opted into,
+ * and refuses a panel that does not exist and a misspelt handler.
+ */
+import { execFile, execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { promisify } from 'node:util';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+const exec = promisify(execFile);
+const dir = mkdtempSync(join(tmpdir(), 'perspective-lab-frameworks-'));
+let tarball = '';
+
+/** A scratch project with these registry dependencies and the tarball installed. */
+async function project(name: string, deps: readonly string[], files: Record<string, string>) {
+  const root = join(dir, name);
+  mkdirSync(root, { recursive: true });
+  writeFileSync(
+    join(root, 'package.json'),
+    JSON.stringify({ name: `scratch-${name}`, private: true, type: 'module' }),
+  );
+  for (const [path, text] of Object.entries(files)) {
+    mkdirSync(join(root, path, '..'), { recursive: true });
+    writeFileSync(join(root, path), text);
+  }
+  await exec(
+    'npm',
+    [
+      'install',
+      '--no-audit',
+      '--no-fund',
+      '--ignore-scripts',
+      '--loglevel',
+      'error',
+      tarball,
+      ...deps,
+    ],
+    { cwd: root, maxBuffer: 1 << 24 },
+  );
+  return root;
+}
+
+/** Runs a checker; its exit code and output (a failing check is a result here, not a throw). */
+async function check(cmd: string, args: readonly string[], cwd: string) {
+  try {
+    const { stdout, stderr } = await exec(cmd, args, { cwd, maxBuffer: 1 << 24 });
+    return { code: 0, out: `${stdout}${stderr}` };
+  } catch (e) {
+    const x = e as { code?: number; stdout?: string; stderr?: string };
+    return { code: x.code ?? 1, out: `${x.stdout ?? ''}${x.stderr ?? ''}` };
+  }
+}
+
+const TSCONFIG = (extra: Record<string, unknown>, files: readonly string[]) =>
+  JSON.stringify({
+    compilerOptions: {
+      target: 'ES2022',
+      module: 'ESNext',
+      moduleResolution: 'Bundler',
+      lib: ['ES2022', 'DOM'],
+      strict: true,
+      noEmit: true,
+      skipLibCheck: false,
+      ...extra,
+    },
+    files,
+  });
+
+const REACT = `import type {} from 'perspective-lab/react';
+import 'perspective-lab';
+
+export function Turn() {
+  return (
+    <>
+      <perspective-lab
+        panel="rotation"
+        angles="45,30,18"
+        onstatechange={(e) => console.log(e.detail.angles[0].toFixed(1))}
+      />
+      {/* @ts-expect-error: no such panel */}
+      <perspective-lab panel="nonsense" />
+      {/* @ts-expect-error: React 19 calls only the lowercase onstatechange */}
+      <perspective-lab onStateChange={() => {}} />
+    </>
+  );
+}
+`;
+
+const VUE = `<script setup lang="ts">
+import type {} from 'perspective-lab/vue';
+import 'perspective-lab';
+const seen = (e: CustomEvent<{ angles: readonly number[] }>) => console.log(e.detail.angles[0]);
+</script>
+<template>
+  <perspective-lab panel="rotation" angles="45,30,18" @statechange="seen" />
+  <!-- @vue-expect-error no such panel -->
+  <perspective-lab panel="nonsense" />
+</template>
+`;
+
+const SVELTE_GOOD = `<script lang="ts">
+  import type {} from 'perspective-lab/svelte';
+  import 'perspective-lab';
+</script>
+<perspective-lab panel="rotation" angles="45,30,18" onstatechange={(e) => console.log(e.detail.angles[0])}></perspective-lab>
+`;
+const SVELTE_BAD = `<script lang="ts">
+  import type {} from 'perspective-lab/svelte';
+</script>
+<perspective-lab panel="nonsense"></perspective-lab>
+`;
+
+const tsc = resolve('node_modules/.bin/tsc');
+let react = '';
+let vue = '';
+let svelte = '';
+
+beforeAll(async () => {
+  const packed = JSON.parse(
+    execFileSync('npm', ['pack', '--json', '--pack-destination', dir], { encoding: 'utf8' }),
+  ) as { filename: string }[];
+  tarball = join(dir, packed[0]!.filename);
+  // Three installs from the registry at once: the slowest sets the time.
+  [react, vue, svelte] = await Promise.all([
+    project('react', ['@types/react@19'], {
+      'main.tsx': REACT,
+      'tsconfig.json': TSCONFIG({ jsx: 'react-jsx', types: [] }, ['main.tsx']),
+    }),
+    project('vue', ['vue@3.5', 'vue-tsc@2', 'typescript@5'], {
+      'src/App.vue': VUE,
+      'src/env.d.ts': 'export {};\n',
+      'tsconfig.json': JSON.stringify({
+        compilerOptions: JSON.parse(TSCONFIG({ jsx: 'preserve', types: [] }, [])).compilerOptions,
+        vueCompilerOptions: { strictTemplates: true },
+        include: ['src/**/*.ts', 'src/**/*.vue'],
+      }),
+    }),
+    project('svelte', ['svelte@5', 'svelte-check@4', 'typescript@5'], {
+      'src/Good.svelte': SVELTE_GOOD,
+      'tsconfig.json': JSON.stringify({
+        compilerOptions: JSON.parse(TSCONFIG({ types: [] }, [])).compilerOptions,
+        include: ['src/**/*.svelte', 'src/**/*.ts'],
+      }),
+    }),
+  ]);
+}, 300_000);
+
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+describe('framework types (opt-in entries perspective-lab/react, /vue, /svelte)', () => {
+  it('React 19 TSX: the element, its attributes and onstatechange; no nonsense panel, no onStateChange', async () => {
+    const r = await check(tsc, ['-p', 'tsconfig.json'], react);
+    expect(r.out).toBe('');
+    expect(r.code).toBe(0);
+  });
+
+  it('Vue 3.5 with strictTemplates: the element and @statechange; no nonsense panel', async () => {
+    const r = await check(
+      join(vue, 'node_modules/.bin/vue-tsc'),
+      ['--noEmit', '-p', 'tsconfig.json'],
+      vue,
+    );
+    expect(r.out).toBe('');
+    expect(r.code).toBe(0);
+  });
+
+  it('Svelte 5 with svelte-check: the element and onstatechange; panel="nonsense" refused', async () => {
+    const bin = join(svelte, 'node_modules/.bin/svelte-check');
+    const good = await check(bin, ['--tsconfig', 'tsconfig.json', '--threshold', 'error'], svelte);
+    expect(good.out).toMatch(/0 errors/);
+    expect(good.code).toBe(0);
+    writeFileSync(join(svelte, 'src/Bad.svelte'), SVELTE_BAD);
+    const bad = await check(bin, ['--tsconfig', 'tsconfig.json', '--threshold', 'error'], svelte);
+    expect(bad.code).not.toBe(0);
+    expect(bad.out).toMatch(/Bad\.svelte[\s\S]*"nonsense"/);
+  });
+});
