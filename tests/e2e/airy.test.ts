@@ -281,6 +281,29 @@ describe('the picture sphere’s family on Airy’s measure (issue 29, note 12)'
     expect(comparison.find((r) => r.projection === 'linear')!.total).toBeNull();
     expect(comparison.find((r) => r.projection === 'equal-area')!.total).toBeCloseTo(0.06929, 5);
     expect(await lab.locator('[data-readout="note12"]').textContent()).toContain('note 12');
+    // Table 2's third edge, by its button: 3π/4, where the orthographic map has ended.
+    await section.locator('[data-preset="compare-135"]').click();
+    expect((await labState(page)).thetaMax).toBe(135);
+    await expect.poll(() => cell('airy').textContent()).toBe('3.060');
+    expect(await cell('equal-area').textContent()).toBe('0.7792');
+    expect(await cell('airy-balanced').textContent()).toBe('0.4407 (least)');
+    expect(await cell('orthographic').textContent()).toBe('— (the map ends at 90°)');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('puts another map’s ε_A, ε_D and Q sin θ beside Airy’s on the plots', async () => {
+    const { page, context, errors } = await open('index.html?panel=airy&preset=compare-90');
+    const lab = page.locator('perspective-lab');
+    const curves = () => lab.locator('.map-plots path[data-series]').count();
+    const before = await curves();
+    await lab.locator('select[data-field="plots-beside"]').selectOption('equal-area');
+    // Q sin θ gains one curve, the error plot two (ε_A and ε_D of Lambert's map).
+    await expect.poll(curves).toBe(before + 3);
+    const legend = await lab.locator('.map-plots').allInnerTexts();
+    expect(legend.join(' ')).toContain('ε_A, Equal-area (Lambert)');
+    await lab.locator('select[data-field="plots-beside"]').selectOption('none');
+    await expect.poll(curves).toBe(before);
     expect(errors).toEqual([]);
     await context.close();
   });

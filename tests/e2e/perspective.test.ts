@@ -17,7 +17,7 @@ import {
   toViewer,
 } from '../../src/core';
 import { openPage, readoutTex, shot, useBrowser } from './browser';
-import { drag, labState, setLabState, waitForDraw } from './helpers';
+import { differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
 
 const DEG = Math.PI / 180;
 let browser: Browser;
@@ -595,6 +595,38 @@ describe('every map of the picture sphere (issue 29)', () => {
     const area = ([w, hgt]: [number, number]) => w * hgt;
     expect(area(e['90,0']!) / area(e['0,0']!)).toBeCloseTo(1, 1);
     await lab.locator('.picture-wrap').screenshot({ path: shot('tissot-equal-area') });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('the glass sphere (§1, issue 29)', () => {
+  it('shows the sphere round the eye in the scene, and beside it the sphere unrolled by the picture’s map', async () => {
+    const { page, context, errors } = await open('index.html?panel=scene&preset=table1&fov=120');
+    const lab = page.locator('perspective-lab');
+    const canvas = lab.locator('canvas').first();
+    const before = await pixels(canvas);
+    expect(await lab.locator('[data-readout="unrolled-sphere"]').isVisible()).toBe(false);
+    await lab.locator('[data-field="glass-sphere"]').check();
+    await waitForDraw(page);
+    await expect.poll(async () => differs(before, await pixels(canvas))).toBe(true);
+    const unrolled = lab.locator('[data-readout="unrolled-sphere"]');
+    expect(await unrolled.isVisible()).toBe(true);
+    // Linear perspective: the graticule's circles and meridians, the picture's patch (its
+    // half-width tan 60° against the map's edge), and a dot for each of Table 1's corners.
+    const paths = await unrolled.locator('path.graticule').count();
+    expect(paths).toBeGreaterThan(10);
+    expect(await unrolled.locator('circle.pierce').count()).toBeGreaterThan(3);
+    const patch = (await unrolled.locator('[data-patch]').boundingBox())!;
+    const figure = (await unrolled.boundingBox())!;
+    expect(patch.width).toBeGreaterThan(figure.width * 0.1);
+    expect(patch.width).toBeLessThan(figure.width);
+    // The stereographic map unrolls the same sphere otherwise: its caption says so.
+    await setLabState(page, { projection: 'stereographic' });
+    await expect
+      .poll(() => lab.locator('.unrolled figcaption').innerText())
+      .toContain('the stereographic map');
+    await lab.locator('.scene-panel').screenshot({ path: shot('glass-sphere') });
     expect(errors).toEqual([]);
     await context.close();
   });
