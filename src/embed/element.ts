@@ -5,8 +5,16 @@
  * last valid state stays.
  */
 import { leaveSlides, spotlightIn } from './slide';
+import { StatusLine } from './statusLine';
 import type { LabState, LabStore, PanelName, StateInput } from '../state';
-import { PANEL_NAMES, STATE_KEYS, acquireStore, groupCount, releaseStore } from '../state';
+import {
+  PANEL_NAMES,
+  STATE_KEYS,
+  acquireStore,
+  groupCount,
+  rangeMessage,
+  releaseStore,
+} from '../state';
 import { setContextMode } from '../render/contextMode';
 import { counters } from '../render/counters';
 import { setTimings, timings } from '../render/timing';
@@ -150,9 +158,8 @@ export class PerspectiveLabElement extends ElementBase {
   #group: string | null = null;
   #panel: LoadingPanel | null = null;
   #unsubscribe: (() => void) | null = null;
-  #status: HTMLElement | null = null;
   #body: HTMLElement | null = null;
-  #attributeErrors = new Map<string, string>();
+  readonly #statusLine = new StatusLine();
 
   /** The current state: a frozen plain object of the state keys. */
   get state(): LabState {
@@ -206,7 +213,7 @@ export class PerspectiveLabElement extends ElementBase {
   /** Applies what it can of text values (attributes, URLs); returns the refusals. Never throws. */
   applyText(input: Readonly<Record<string, string>>): string[] {
     const errors = this.#ensureStore().applyLenient(input);
-    this.#report(errors.length ? errors.join(' · ') : null);
+    this.#statusLine.keys(Object.keys(input), errors);
     return errors;
   }
 
@@ -224,15 +231,16 @@ export class PerspectiveLabElement extends ElementBase {
           style.textContent = `${katexRules}\n${panelCss}`;
           root.append(style);
         }
-        this.#status = h('p', {
+        const status = h('p', {
           class: 'status',
           role: 'status',
           'aria-live': 'polite',
           part: 'status',
         });
+        this.#statusLine.attach(status);
         this.#body = h('div', { class: 'body' });
         // The shell resets every inherited property at the shadow boundary (styles.css).
-        root.append(h('div', { class: 'shell' }, this.#status, this.#body));
+        root.append(h('div', { class: 'shell' }, status, this.#body));
       }
       this.#applyAspect();
       this.#applyTheme();
@@ -279,7 +287,7 @@ export class PerspectiveLabElement extends ElementBase {
         this.#applyAttributes({ [name]: value });
       }
     } catch (e) {
-      this.#report(e instanceof Error ? e.message : String(e));
+      this.#statusLine.attribute(name, rangeMessage(e));
     }
   }
 
@@ -293,11 +301,13 @@ export class PerspectiveLabElement extends ElementBase {
     const m = /^\s*(\d+(?:\.\d+)?)\s*(?:[/:]\s*(\d+(?:\.\d+)?))?\s*$/.exec(text);
     const ratio = m ? Number(m[1]) / (m[2] ? Number(m[2]) : 1) : NaN;
     if (!(ratio >= 0.25 && ratio <= 4)) {
-      this.#report(
+      this.#statusLine.attribute(
+        'aspect',
         `aspect: expected a ratio such as 16/9 or 1.5 between 0.25 and 4, got "${text.slice(0, 32)}"`,
       );
       return;
     }
+    this.#statusLine.attribute('aspect', null);
     this.style.setProperty('--pl-aspect', String(ratio));
   }
 
@@ -308,18 +318,9 @@ export class PerspectiveLabElement extends ElementBase {
   #applyTheme(): void {
     const text = this.getAttribute('theme');
     const ok = text === null || (THEMES as readonly string[]).includes(text.trim().toLowerCase());
-    if (ok) this.#attributeErrors.delete('theme');
-    else
-      this.#attributeErrors.set(
-        'theme',
-        `theme: expected one of ${THEMES.join(', ')}, got "${text.slice(0, 32)}"`,
-      );
-    this.#reportAttributes();
-  }
-
-  #reportAttributes(): void {
-    this.#report(
-      this.#attributeErrors.size ? [...this.#attributeErrors.values()].join(' · ') : null,
+    this.#statusLine.attribute(
+      'theme',
+      ok ? null : `theme: expected one of ${THEMES.join(', ')}, got "${text.slice(0, 32)}"`,
     );
   }
 
@@ -358,11 +359,7 @@ export class PerspectiveLabElement extends ElementBase {
   }
 
   #applyAttributes(input: Record<string, string>): void {
-    for (const k of Object.keys(input)) this.#attributeErrors.delete(k);
-    const errors = this.#store!.applyLenient(input);
-    for (const message of errors)
-      this.#attributeErrors.set(message.split(':')[0] ?? message, message);
-    this.#reportAttributes();
+    this.#statusLine.keys(Object.keys(input), this.#store!.applyLenient(input));
   }
 
   #disconnectStore(): void {
@@ -376,9 +373,13 @@ export class PerspectiveLabElement extends ElementBase {
     if (!this.#body || !this.#store) return;
     const name = (this.getAttribute('panel') ?? 'lab').trim() as PanelName;
     if (!(PANEL_NAMES as readonly string[]).includes(name)) {
-      this.#report(`panel: expected one of ${PANEL_NAMES.join(', ')}, got "${name.slice(0, 32)}"`);
+      this.#statusLine.attribute(
+        'panel',
+        `panel: expected one of ${PANEL_NAMES.join(', ')}, got "${name.slice(0, 32)}"`,
+      );
       return;
     }
+    this.#statusLine.attribute('panel', null);
     const container = h('div', { class: 'panel-root', 'data-panel': name });
     this.#body.append(container);
     this.#panel = mountPanel(name, {
@@ -396,9 +397,9 @@ export class PerspectiveLabElement extends ElementBase {
     if (this.#body) this.#body.textContent = '';
   }
 
+  /** A panel's message (a field's refusal, say), or null once it has nothing to say. */
   #report(message: string | null): void {
-    if (this.#status) this.#status.textContent = message ?? '';
-    else if (message) console.error(`<perspective-lab>: ${message}`);
+    this.#statusLine.panel(message);
   }
 }
 

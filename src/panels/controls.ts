@@ -9,6 +9,7 @@ import type { LabStore } from '../state';
 import { inNextFrame, noteChange, pace } from '../render/pace';
 import { h, setAttr, setText } from './panel';
 import { touchSlider } from './touchSlider';
+import { rangeMessage } from '../state';
 
 let nextId = 0;
 const uid = (prefix: string): string => `${prefix}-${++nextId}`;
@@ -19,14 +20,17 @@ export interface Control {
   update(): void;
 }
 
-/** Runs a state change; on a RangeError, shows its message and returns false. */
+/**
+ * Runs a state change; on a RangeError (validation saying no), shows its message and returns
+ * false. Any other error is a bug and goes on to the page's error handler.
+ */
 export function attempt(change: () => void, show: (message: string | null) => void): boolean {
   try {
     change();
     show(null);
     return true;
   } catch (e) {
-    show(e instanceof Error ? e.message : String(e));
+    show(rangeMessage(e));
     return false;
   }
 }

@@ -9,6 +9,7 @@ import { select } from 'd3-selection';
 import { line } from 'd3-shape';
 import type { Box, PlotType } from './plotText';
 import { NS, boxOf, labelBox, measured, placeLabel, probeType, typeEpoch } from './plotText';
+import { rangeMessage } from '../state';
 
 export interface Series {
   readonly name: string;
@@ -349,7 +350,9 @@ export function sample(
     let y: number;
     try {
       y = f(x);
-    } catch {
+    } catch (e) {
+      // Outside the function's domain (a RangeError): no point there.
+      rangeMessage(e);
       y = Number.NaN;
     }
     out.push([x, y]);

@@ -12,7 +12,7 @@ import { choice, fail, nonZero, numbers, one } from './parseValue';
 
 export type { CameraLine, CameraLineInput, LensSetting, SceneAxis } from './cameraKeys';
 export { MAX_K1, MAX_LINES, MAX_POINTS, cameraLine } from './cameraKeys';
-export { show } from './parseValue';
+export { rangeMessage, show } from './parseValue';
 
 export type Mode = 'euler' | 'axis' | 'quat';
 export type SceneName = 'boxes' | 'arches' | 't' | 'wheels';

@@ -77,3 +77,13 @@ export function nonZero(key: string, v: number[]): number[] {
   if (!(n > 1e-12)) fail(key, 'is too short to give a direction', v.join(','));
   return v;
 }
+
+/**
+ * The message of an expected error — a RangeError, which is how validation says no — for a
+ * field or a status line. Anything else is a bug: it is thrown on, to the page's error handler
+ * and the tests, never turned into a message.
+ */
+export function rangeMessage(e: unknown): string {
+  if (e instanceof RangeError) return e.message;
+  throw e;
+}

@@ -3,7 +3,7 @@
  * Panels never mutate the state: they call `setState`, and redraw when notified.
  */
 import type { LabState, Mode, StateInput, StateKey } from './keys';
-import { DEFAULT_STATE, PARSERS, REPRESENTATION_OF, isStateKey, show } from './keys';
+import { DEFAULT_STATE, PARSERS, REPRESENTATION_OF, isStateKey, rangeMessage, show } from './keys';
 import { PRESETS } from './presets';
 import { reconcile } from './rotation';
 import type { Q8Element } from '../core';
@@ -112,7 +112,7 @@ export class LabStore {
       try {
         this.setState(part);
       } catch (e) {
-        errors.push(e instanceof Error ? e.message : String(e));
+        errors.push(rangeMessage(e));
       }
     };
     const { preset, ...rest } = input;
@@ -122,15 +122,17 @@ export class LabStore {
       try {
         this.setState({ preset, ...rest } as StateInput);
         return errors;
-      } catch {
+      } catch (e) {
+        rangeMessage(e);
         tryApply({ preset });
       }
     } else {
       try {
         this.setState(rest as StateInput);
         return errors;
-      } catch {
-        // fall through to one key at a time
+      } catch (e) {
+        // A refused key: fall through to one key at a time.
+        rangeMessage(e);
       }
     }
     // Mode last, so that the representation's keys are in place when it switches.

@@ -140,6 +140,28 @@ describe('a seeded fuzzer', () => {
     await close();
   });
 
+  it('an attribute’s refusal keeps its own place on the status line: a later click does not erase it', async () => {
+    const { page, errors, close } = await open('index.html?panel=rotation');
+    const el = page.locator('perspective-lab');
+    const status = () => el.locator('.status').textContent();
+    await page.evaluate(() =>
+      document.querySelector('perspective-lab')!.setAttribute('order', 'XYZW'),
+    );
+    await expect.poll(status).toMatch(/^order: expected one of/);
+    // A valid change from the panel's own controls (which clears the panel's message) leaves
+    // the attribute's refusal where it is.
+    await el.locator('select[data-field="frame"]').first().selectOption('intrinsic');
+    expect((await labState(page)).frame).toBe('intrinsic');
+    expect(await status()).toMatch(/^order: expected one of/);
+    // The attribute made good: the line is clear.
+    await page.evaluate(() =>
+      document.querySelector('perspective-lab')!.setAttribute('order', 'XYZ'),
+    );
+    await expect.poll(status).toBe('');
+    expect(errors).toEqual([]);
+    await close();
+  });
+
   // Each sampled case is a page load of its own, with its own time budget: a reader's page
   // (the parts near the screen), not the whole lab.
   const cases = fc.sample(

@@ -7,7 +7,7 @@
 import type { Vec2 } from '../../core';
 import { conicThroughPoints, ellipseOfConic } from '../../core';
 import type { CameraDerived, CameraLine } from '../../state';
-import { SCENE_AXES } from '../../state';
+import { SCENE_AXES, rangeMessage } from '../../state';
 import { textNumber } from '../../render/tex';
 import { svgEl } from '../panel';
 import { edgeArrow } from '../edgeArrow';
@@ -132,8 +132,9 @@ export function drawCircle(layer: SVGGElement, f: CameraFrame, c: readonly numbe
             class: 'circle-fit',
           }),
         );
-    } catch {
-      // derived.camera.circle says why in words.
+    } catch (e) {
+      // No ellipse through these five points: derived.camera.circle says why in words.
+      rangeMessage(e);
     }
   }
 }

@@ -8,7 +8,7 @@
  */
 import type { Vec2 } from '../../core';
 import type { CameraDerived, CameraLine, LabStore, SceneAxis } from '../../state';
-import { MAX_POINTS, cameraLine } from '../../state';
+import { MAX_POINTS, cameraLine, rangeMessage } from '../../state';
 import { deferTouches } from '../../render/deferTouches';
 import { attempt } from '../controls';
 import { h, svgEl } from '../panel';
@@ -114,7 +114,7 @@ export function createLineEditor(
       report(null);
       return true;
     } catch (e) {
-      report(e instanceof Error ? e.message : String(e));
+      report(rangeMessage(e));
       return false;
     }
   };
@@ -201,7 +201,7 @@ export function createLineEditor(
         store.setState({ circle: next });
         report(null);
       } catch (err) {
-        report(err instanceof Error ? err.message : String(err));
+        report(rangeMessage(err));
       }
       return;
     } else if (line && Number(line.getAttribute('data-line')) !== tracing) {
@@ -230,7 +230,7 @@ export function createLineEditor(
       try {
         store.setState({ principal: q });
       } catch (err) {
-        report(err instanceof Error ? err.message : String(err));
+        report(rangeMessage(err));
       }
     } else {
       const far = Math.hypot(q[0] - grab.start[0], q[1] - grab.start[1]) * frame.k;
@@ -306,7 +306,7 @@ export function createLineEditor(
       try {
         store.setState({ principal: round([p[0] + delta[0], p[1] + delta[1]]) });
       } catch (err) {
-        report(err instanceof Error ? err.message : String(err));
+        report(rangeMessage(err));
       }
       return;
     }

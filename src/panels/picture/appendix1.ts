@@ -9,6 +9,7 @@ import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
 import { numberField, numberInput } from '../controls';
 import { h } from '../panel';
+import { rangeMessage } from '../../state';
 
 export function createAppendix1(): HTMLElement {
   // Appendix 1's own example shape: an ellipse 1.2 × 0.8 m, 2 m above the eye, 4 m ahead.
@@ -21,7 +22,7 @@ export function createAppendix1(): HTMLElement {
       c = ellipticalCone(v.a, v.b, v.y0, v.z0);
     } catch (e) {
       math.replaceChildren();
-      words.textContent = e instanceof Error ? e.message : String(e);
+      words.textContent = rangeMessage(e);
       return;
     }
     const n = (x: number) => texNumber(x, 4);

@@ -13,6 +13,7 @@ import { h } from '../panel';
 import { drawFig8 } from './fig8';
 import type { PictureFrame } from './svg';
 import { svgEl } from './svg';
+import { rangeMessage } from '../../state';
 
 const DEG = Math.PI / 180;
 
@@ -53,7 +54,9 @@ export function createCircles(children: readonly HTMLElement[]): Circles {
           let img;
           try {
             img = conicImage(centre, normal, c.radius, s.d);
-          } catch {
+          } catch (e) {
+            // A circle seen edge-on or through the eye has no ellipse to draw.
+            rangeMessage(e);
             continue;
           }
           if (!img.ellipse) continue;
@@ -97,7 +100,8 @@ export function createCircles(children: readonly HTMLElement[]): Circles {
             try {
               const a = axleAngle(centre, normal, c.radius, s.d) / DEG;
               wootton.textContent = `Wootton's rule (§2.3): the angle between the ellipse's major axis and the axle's image is ${a.toFixed(2)}°. It is exactly 90° for a wheel at the centre of the picture and drifts as the wheel moves to the side (Fig 13).`;
-            } catch {
+            } catch (e) {
+              rangeMessage(e);
               wootton.textContent = '';
             }
           }

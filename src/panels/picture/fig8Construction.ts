@@ -12,6 +12,7 @@ import { texNumber, textNumber } from '../../render/tex';
 import { numberField, numberInput } from '../controls';
 import { h, svgEl } from '../panel';
 import { FIG8_CAPTIONS } from './fig8';
+import { rangeMessage } from '../../state';
 
 /** The construction's own circle: radius r, centred y₀ above the eye (below if negative) and z₀ ahead; the picture plane at d. */
 export interface Fig8Values {
@@ -244,7 +245,7 @@ export function createFig8Construction(onStep: (step: number) => void): Fig8Cons
     try {
       e = circleImage(v.r, v.y0, v.z0, v.d);
     } catch (err) {
-      message.textContent = err instanceof Error ? err.message : String(err);
+      message.textContent = rangeMessage(err);
       return;
     }
     message.textContent = '';

@@ -20,6 +20,7 @@ import { createRotationView } from '../rotation/rotationView';
 import { article, createCayleyTable, unit } from './cayleyTable';
 import { generalTex, productTex, relationsTex, texComplexMatrix } from './groupTex';
 import { createPermutationDiagram } from './permutationDiagram';
+import { rangeMessage } from '../../state';
 
 /** q and −q: the same turn (§3.4). */
 const COVER: readonly (readonly [Q8Element, Q8Element, string])[] = [
@@ -39,7 +40,7 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
       store.setState({ element: x, times: y, quat: [...q8Quat(x)] });
       report(null);
     } catch (e) {
-      report(e instanceof Error ? e.message : String(e));
+      report(rangeMessage(e));
     }
   };
 
