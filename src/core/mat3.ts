@@ -137,11 +137,6 @@ export function det3(m: Mat3): number {
   );
 }
 
-/** Column j of m. */
-export function column3(m: Mat3, j: 0 | 1 | 2): Vec3 {
-  return [m[0][j], m[1][j], m[2][j]];
-}
-
 /** The matrix whose columns are a, b, c. */
 export function fromColumns3(a: Vec3, b: Vec3, c: Vec3): Mat3 {
   return [

@@ -3,7 +3,7 @@
  * right, y up, z forward along the line of sight (a left-handed frame, Fig 5), and the
  * picture plane at z = d.
  */
-import type { Radians, Vec2, Vec3 } from './types';
+import type { Radians, Vec3 } from './types';
 import { checkFinite, checkNonZeroVec3, checkPositive, checkVec3 } from './validate';
 
 /**
@@ -135,9 +135,4 @@ export function ellipticalCone(a: number, b: number, y0: number, z0: number): El
     tanAxis: (h2 + h1) / (1 - h1 * h2),
     tanSemi: (h2 - h1) / (1 + h1 * h2),
   };
-}
-
-/** Unchecked Eq 1 for hot paths: the caller guarantees z > 0 and d > 0. */
-export function projectLinearUnchecked(p: Vec3, d: number): Vec2 {
-  return [(p[0] * d) / p[2], (p[1] * d) / p[2]];
 }

@@ -49,18 +49,6 @@ export function cross3(a: Vec3, b: Vec3): Vec3 {
   return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 }
 
-export function add3(a: Vec3, b: Vec3): Vec3 {
-  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-}
-
-export function sub3(a: Vec3, b: Vec3): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-export function scale3(v: Vec3, s: number): Vec3 {
-  return [v[0] * s, v[1] * s, v[2] * s];
-}
-
 export function length3(v: Vec3): number {
   return Math.hypot(v[0], v[1], v[2]);
 }
@@ -69,14 +57,4 @@ export function length3(v: Vec3): number {
 export function unit3(v: Vec3): Vec3 {
   const n = Math.hypot(v[0], v[1], v[2]);
   return [v[0] / n, v[1] / n, v[2] / n];
-}
-
-/** Some unit vector perpendicular to the unit vector v. */
-export function perpendicular3(v: Vec3): Vec3 {
-  const ax = Math.abs(v[0]);
-  const ay = Math.abs(v[1]);
-  const az = Math.abs(v[2]);
-  // Cross with the basis vector least aligned with v.
-  const e: Vec3 = ax <= ay && ax <= az ? [1, 0, 0] : ay <= az ? [0, 1, 0] : [0, 0, 1];
-  return unit3(cross3(v, e));
 }
