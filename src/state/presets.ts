@@ -115,6 +115,44 @@ export const PRESETS: Readonly<Record<string, Preset>> = {
     title: "Table 2: Airy's misrepresentation out to θmax = 90° (W13)",
     state: { thetaMax: 90, balance: 0, perturb: [0, 2] },
   },
+  fig8: {
+    title:
+      'Fig 8: the arches straight ahead, a floor inlay’s circle becoming an ellipse (§2.2, W5)',
+    state: {
+      scene: 'arches',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      projection: 'linear',
+      fov: 90,
+      d: 1,
+    },
+  },
+  fig12: {
+    title: 'Fig 12: a wheel at the centre of the picture, its axle turned 35° (§2.3, W15)',
+    state: {
+      scene: 'wheels',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      projection: 'linear',
+      wheel: [0, 0, 4, 35, 20],
+      fov: 60,
+    },
+  },
+  fig13: {
+    title:
+      'Fig 13: the same wheel to the side of the picture, where Wootton’s right angle drifts (§2.3)',
+    state: {
+      scene: 'wheels',
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      projection: 'linear',
+      wheel: [2.5, -0.5, 5, 35, 0],
+      fov: 90,
+    },
+  },
   // The family of maps on Airy's measure at Table 2's three edges (note 12, issue 29).
   'compare-1': {
     title: 'Every map on Airy’s measure at θmax = 1 radian, Table 2’s first column (note 12)',

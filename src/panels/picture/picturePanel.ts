@@ -161,34 +161,9 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
       ['2-point (Table 1)', { preset: 'table1' }],
       ['3-point (Fig 7)', { preset: 'fig7' }],
       ['Airy arches (Fig 23)', { preset: 'fig23' }],
-      [
-        'Fig 8 view',
-        { scene: 'arches', eye: [0, 0, 0], yaw: 0, pitch: 0, projection: 'linear', fov: 90, d: 1 },
-      ],
-      [
-        'Wheel (Fig 12)',
-        {
-          scene: 'wheels',
-          eye: [0, 0, 0],
-          yaw: 0,
-          pitch: 0,
-          projection: 'linear',
-          wheel: [0, 0, 4, 35, 20],
-          fov: 60,
-        },
-      ],
-      [
-        'Wheel to the side (Fig 13)',
-        {
-          scene: 'wheels',
-          eye: [0, 0, 0],
-          yaw: 0,
-          pitch: 0,
-          projection: 'linear',
-          wheel: [2.5, -0.5, 5, 35, 0],
-          fov: 90,
-        },
-      ],
+      ['Fig 8 view', { preset: 'fig8' }],
+      ['Wheel (Fig 12)', { preset: 'fig12' }],
+      ['Wheel to the side (Fig 13)', { preset: 'fig13' }],
     ] as const
   ).map(([label, input]) => {
     const b = h('button', { type: 'button', 'data-picture-preset': label }, label);
