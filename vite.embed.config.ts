@@ -21,6 +21,8 @@ export default defineConfig({
     // No <link rel=modulepreload> added to the host's document: the chunks import each other.
     modulePreload: false,
     assetsInlineLimit: 0,
+    // Source maps of the package's own code (scripts/package.mjs drops the libraries' maps).
+    sourcemap: true,
     rolldownOptions: {
       input: { 'perspective-lab': 'src/embed/index.ts' },
       preserveEntrySignatures: 'strict',

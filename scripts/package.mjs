@@ -39,6 +39,15 @@ mkdirSync('dist/types/frameworks', { recursive: true });
 for (const name of readdirSync('frameworks'))
   if (name.endsWith('.d.ts'))
     writeFileSync(join('dist/types/frameworks', name), readFileSync(join('frameworks', name)));
+// Source maps for the package's own chunks only: three.js, KaTeX, d3 and exifr are the
+// libraries' own code (a host debugs them from their packages), and their maps would be most of
+// the tarball.
+for (const name of readdirSync('dist/perspective-lab')) {
+  if (!/^(three|katex|d3|mini\.esm)-.*\.js$/.test(name)) continue;
+  const file = join('dist/perspective-lab', name);
+  rmSync(`${file}.map`, { force: true });
+  writeFileSync(file, readFileSync(file, 'utf8').replace(/\n\/\/# sourceMappingURL=\S+\s*$/, '\n'));
+}
 const { module } = await runnerImport('/scripts/manifest.ts');
 mkdirSync('dist', { recursive: true });
 writeFileSync('dist/custom-elements.json', `${JSON.stringify(module.buildManifest(), null, 2)}\n`);

@@ -79,6 +79,14 @@ describe('the npm package', () => {
       expect(files).toContain('dist/custom-elements.json');
       expect(files).toContain('dist/types/embed/index.d.ts');
       expect(files.some((f) => /^dist\/perspective-lab\/three-.*\.js$/.test(f))).toBe(true);
+      // Source maps of its own code, not of the libraries it bundles (issue 27).
+      expect(files).toContain('dist/perspective-lab.js.map');
+      expect(files.some((f) => /^dist\/perspective-lab\/cameraPanel-.*\.js\.map$/.test(f))).toBe(
+        true,
+      );
+      expect(files.some((f) => /^dist\/perspective-lab\/(three|katex|d3)-.*\.map$/.test(f))).toBe(
+        false,
+      );
       // Nothing of the app, the tests or the sources.
       expect(files.some((f) => /^(src|tests|bench)\//.test(f) || f === 'dist/index.html')).toBe(
         false,
