@@ -169,7 +169,7 @@ export function setUpClassroom(el: PerspectiveLabElement, bar: HTMLElement): voi
 
   // A #tour= link opens its step; one pasted into the address bar of the open page does too.
   const fromHash = (): number => {
-    const id = /tour=(W\d+)/.exec(location.hash)?.[1];
+    const id = /tour=([\w-]+)/.exec(location.hash)?.[1];
     return TOUR.findIndex((s) => s.id === id);
   };
   window.addEventListener('hashchange', () => {

@@ -40,7 +40,7 @@ export function followLinkTargets(
   preset: string | undefined,
   writeHash: (hash: string) => void,
 ): void {
-  const tour = /tour=W\d+/.test(location.hash);
+  const tour = /tour=[\w-]+/.test(location.hash);
   const wanted = partOfHash(location.hash) ?? (preset ? partOfPreset(preset) : null);
   if (!tour && wanted) {
     // Every part holds its final height before it loads (placeholder.ts): the place is right.
@@ -50,7 +50,7 @@ export function followLinkTargets(
   const note = (): void => {
     clearTimeout(timer);
     timer = window.setTimeout(() => {
-      if (/tour=W\d+/.test(location.hash)) return;
+      if (/tour=[\w-]+/.test(location.hash)) return;
       const parts = [...(el.shadowRoot?.querySelectorAll<HTMLElement>('.part') ?? [])];
       // The part across a third of the way down the screen.
       const y = innerHeight / 3;

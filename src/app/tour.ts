@@ -1,5 +1,6 @@
 /**
- * The guided tour: the article's worked examples W1–W15 in order. Each step loads a preset,
+ * The guided tour: the article's worked examples W1–W15 in order, with the family of maps of the
+ * picture sphere after W14 (issue 29). Each step loads a preset,
  * says in two or three sentences what to look at, and points at it.
  */
 import type { StateInput } from '../state';
@@ -127,6 +128,14 @@ export const TOUR: readonly TourStep[] = [
     text: 'The same arcade through a 160° field of view: linear perspective squeezes it into the middle, Airy’s projection bends straight lines but keeps shapes and areas in balance.',
     state: { preset: 'fig23' },
     target: '.picture-panel .solid-views',
+  },
+  {
+    id: 'maps',
+    title: 'Every map of the sphere, and which balances best (§1, §4, note 12)',
+    text: 'The same arcade through Lambert’s equal-area map: §1’s sphere of directions can be ironed flat in many ways, and linear perspective and Airy’s are two of them. Choose another under “Map of the sphere”, and turn on Tissot’s indicatrices to see how each stretches the sphere. On Airy’s own measure the equal-area and equidistant maps misrepresent less than Eq 26, and Airy’s 1861 form balanced over the whole picture least of all (the airy panel’s comparison).',
+    state: { preset: 'fig23', projection: 'equal-area' },
+    target: '.picture-panel .picture-svg',
+    slide: ['.picture-panel [data-readout="picture-map"]'],
   },
   {
     id: 'W15',

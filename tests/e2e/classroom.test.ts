@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser, whenLoaded } from './browser';
 import type { LabState } from '../../src/state';
+import { TOUR } from '../../src/app/tour';
 import { labState } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
@@ -29,7 +30,7 @@ describe('the guided tour', () => {
       () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.airy-panel'),
     );
     const seen: string[] = [];
-    for (let i = 0; i < 15; i++) {
+    for (let i = 0; i < TOUR.length; i++) {
       await page.keyboard.press('ArrowRight');
       await page.waitForTimeout(120);
       const step = await page.locator('#tour').getAttribute('data-step');
@@ -93,7 +94,7 @@ describe('the guided tour', () => {
           );
       }
     }
-    expect(seen).toEqual(Array.from({ length: 15 }, (_, i) => `W${i + 1}`));
+    expect(seen).toEqual(TOUR.map((step) => step.id));
     expect(new URL(page.url()).hash).toBe('#tour=W15');
     // Focus left the field typed into at W15: the tour's keys are the tour's again.
     await page.evaluate(() =>
@@ -102,7 +103,7 @@ describe('the guided tour', () => {
       )?.blur(),
     );
     await page.keyboard.press('ArrowLeft');
-    expect(await page.locator('#tour').getAttribute('data-step')).toBe('W14');
+    expect(await page.locator('#tour').getAttribute('data-step')).toBe(TOUR.at(-2)!.id);
     expect(errors).toEqual([]);
     await context.close();
   });
@@ -173,7 +174,7 @@ describe('presentation mode', () => {
         height,
       });
       await page.keyboard.press('p');
-      for (let i = 0; i < 15; i++) {
+      for (let i = 0; i < TOUR.length; i++) {
         if (i) await page.keyboard.press('ArrowRight');
         await page.waitForTimeout(250);
         const step = await page.locator('#tour').getAttribute('data-step');
@@ -232,30 +233,29 @@ describe('presentation mode', () => {
 });
 
 describe('slides entered by their own links', () => {
-  // Five steps a test, each a fresh page load of its own link: about 3 s a step on an idle
-  // 2-core machine, so a busy one has room.
-  it.each([
-    [1, 5],
-    [6, 10],
-    [11, 15],
-  ])(
-    'steps W%i–W%i, each opened at its #tour= link and presented, fit 1280 × 720 without scrolling',
-    async (from, to) => {
-      const { page, context, errors } = await openPage(browser, `index.html#tour=W${from}`, {
+  // Five or six steps a test, each a fresh page load of its own link: about 3 s a step on an
+  // idle 2-core machine, so a busy one has room.
+  const groups = [TOUR.slice(0, 5), TOUR.slice(5, 10), TOUR.slice(10)].map((g) =>
+    g.map((step) => step.id),
+  );
+  it.each(groups.map((ids) => [ids[0]!, ids[ids.length - 1]!, ids] as const))(
+    'steps %s–%s, each opened at its #tour= link and presented, fit 1280 × 720 without scrolling',
+    async (_first, _last, ids) => {
+      const { page, context, errors } = await openPage(browser, `index.html#tour=${ids[0]}`, {
         width: 1280,
         height: 720,
       });
-      for (let n = from; n <= to; n++) {
-        if (n > from) {
+      for (const [k, id] of ids.entries()) {
+        if (k > 0) {
           // A fresh load of the step's own link (a hash change alone would not reload the page).
-          const url = page.url().replace(/#tour=W\d+/, `#tour=W${n}`);
+          const url = page.url().replace(/#tour=\w+/, `#tour=${id}`);
           await page.goto('about:blank');
           await page.goto(url);
         }
-        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
-        fresh.set(`W${n}`, await labState(page));
+        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(id);
+        fresh.set(id, await labState(page));
         await page.keyboard.press('p');
-        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
+        await expect.poll(() => page.locator('#tour').getAttribute('data-step')).toBe(id);
         await expect
           .poll(
             () =>
@@ -266,18 +266,18 @@ describe('slides entered by their own links', () => {
                   ?.getBoundingClientRect();
                 return !!r && r.top >= 0 && r.bottom <= innerHeight;
               }),
-            { message: `W${n}: its target on the slide`, timeout: 15_000 },
+            { message: `${id}: its target on the slide`, timeout: 15_000 },
           )
           .toBe(true);
         await expect
           .poll(() => page.evaluate(offSlide, 'perspective-lab'), {
-            message: `W${n}: the slide fits`,
+            message: `${id}: the slide fits`,
             timeout: 10_000,
           })
           .toEqual([]);
         // Nothing else of the lab: one part, and of it the step's target and what it names.
         expect((await shownParts(page)).length).toBe(1);
-        if (n === 5) {
+        if (id === 'W5') {
           // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
           expect(
             await page.locator('perspective-lab svg[data-fig8-panel="C"] [data-fig8-goal]').count(),
@@ -295,7 +295,7 @@ describe('slides entered by their own links', () => {
   it('shows each step as its own link does, reached from any other by the step menu', async () => {
     // What a fresh link to each step shows: kept by the tests above, which load every step's
     // own link; loaded here for any they did not (a run of this test alone).
-    const ids = Array.from({ length: 15 }, (_, i) => `W${i + 1}`);
+    const ids = TOUR.map((step) => step.id);
     for (const id of ids.filter((i) => !fresh.has(i))) {
       const { page, context } = await openPage(
         browser,
@@ -307,17 +307,31 @@ describe('slides entered by their own links', () => {
       await context.close();
     }
     // The steps in a teacher's own order (W14's 160° before W3's boxes among them).
-    const order = [14, 3, 9, 1, 15, 7, 5, 12, 2, 11, 6, 13, 4, 10, 8, 14, 1];
+    const order = [
+      'W14',
+      'W3',
+      'W9',
+      'W1',
+      'W15',
+      'maps',
+      'W7',
+      'W5',
+      'W12',
+      'W2',
+      'W11',
+      'W6',
+    ].concat(['W13', 'W4', 'W10', 'W8', 'maps', 'W14', 'W1']);
     const { page, context, errors } = await openPage(
       browser,
       'index.html',
       { width: 1280, height: 800 },
       false,
     );
-    for (const n of order) {
+    for (const id of order) {
+      const n = TOUR.findIndex((step) => step.id === id) + 1;
       await page.locator('#tour [data-tour="index"]').selectOption({ index: n });
-      expect(await page.locator('#tour').getAttribute('data-step')).toBe(`W${n}`);
-      expect(await labState(page), `W${n}`).toEqual(fresh.get(`W${n}`));
+      expect(await page.locator('#tour').getAttribute('data-step')).toBe(id);
+      expect(await labState(page), id).toEqual(fresh.get(id));
     }
     expect(errors).toEqual([]);
     await context.close();
