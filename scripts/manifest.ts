@@ -223,3 +223,67 @@ export function manifestMarkdown(manifest: Manifest): string {
     '',
   ].join('\n');
 }
+
+/** The choices of an attribute whose type is a union of string literals (`'a' | 'b'`), or null. */
+function choices(type: string | undefined): string[] | null {
+  if (!type) return null;
+  const parts = type.split('|').map((p) => p.trim());
+  return parts.every((p) => /^'[^']*'$/.test(p)) ? parts.map((p) => p.slice(1, -1)) : null;
+}
+
+/**
+ * The manifest as JetBrains web-types (WebStorm and the other IDEs complete the tag, its
+ * attributes with their choices, and its event in HTML and framework templates).
+ */
+export function webTypes(manifest: Manifest, version: string): unknown {
+  const el = manifest.modules[0]!.declarations[0]!;
+  return {
+    $schema: 'https://raw.githubusercontent.com/JetBrains/web-types/master/schema/web-types.json',
+    name: 'perspective-lab',
+    version,
+    'description-markup': 'markdown',
+    contributions: {
+      html: {
+        elements: [
+          {
+            name: el.tagName,
+            description: el.summary,
+            attributes: el.attributes.map((a) => {
+              const values = choices(a.type?.text);
+              return {
+                name: a.name,
+                description: a.description,
+                value: { type: a.type?.text === 'boolean' ? 'boolean' : 'string', kind: 'plain' },
+                ...(values ? { values: values.map((name) => ({ name })) } : {}),
+              };
+            }),
+            events: el.events.map((e) => ({ name: e.name, description: e.description })),
+          },
+        ],
+      },
+    },
+  };
+}
+
+/** The manifest as VS Code's HTML custom data (completion and hover for the tag and attributes). */
+export function htmlCustomData(manifest: Manifest): unknown {
+  const el = manifest.modules[0]!.declarations[0]!;
+  return {
+    version: 1.1,
+    tags: [
+      {
+        name: el.tagName,
+        description: el.summary,
+        attributes: el.attributes.map((a) => {
+          const values = choices(a.type?.text);
+          return {
+            name: a.name,
+            description: a.description,
+            ...(values ? { values: values.map((name) => ({ name })) } : {}),
+            ...(a.type?.text === 'boolean' ? { valueSet: 'v' } : {}),
+          };
+        }),
+      },
+    ],
+  };
+}

@@ -50,4 +50,15 @@ for (const name of readdirSync('dist/perspective-lab')) {
 }
 const { module } = await runnerImport('/scripts/manifest.ts');
 mkdirSync('dist', { recursive: true });
-writeFileSync('dist/custom-elements.json', `${JSON.stringify(module.buildManifest(), null, 2)}\n`);
+const manifest = module.buildManifest();
+writeFileSync('dist/custom-elements.json', `${JSON.stringify(manifest, null, 2)}\n`);
+// The same, for editors: JetBrains web-types and VS Code's HTML custom data.
+const { version } = JSON.parse(readFileSync('package.json', 'utf8'));
+writeFileSync(
+  'dist/web-types.json',
+  `${JSON.stringify(module.webTypes(manifest, version), null, 2)}\n`,
+);
+writeFileSync(
+  'dist/vscode.html-custom-data.json',
+  `${JSON.stringify(module.htmlCustomData(manifest), null, 2)}\n`,
+);

@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import { extname, join, resolve } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { eulerToMatrix } from '../../src/core';
+import { PANEL_NAMES } from '../../src/state';
 import { baseUrl, useBrowser } from './browser';
 
 let browser: Browser;
@@ -79,6 +80,9 @@ describe('the npm package', () => {
       expect(files).toContain('dist/custom-elements.json');
       expect(files).toContain('dist/types/embed/index.d.ts');
       expect(files.some((f) => /^dist\/perspective-lab\/three-.*\.js$/.test(f))).toBe(true);
+      // Editors' data, from the manifest: the tag, its attributes with their choices (issue 27).
+      expect(files).toContain('dist/web-types.json');
+      expect(files).toContain('dist/vscode.html-custom-data.json');
       // Source maps of its own code, not of the libraries it bundles (issue 27).
       expect(files).toContain('dist/perspective-lab.js.map');
       expect(files.some((f) => /^dist\/perspective-lab\/cameraPanel-.*\.js\.map$/.test(f))).toBe(
@@ -111,6 +115,35 @@ describe('the npm package', () => {
         ],
         site,
       );
+
+      const installed = join(site, 'node_modules/perspective-lab');
+      const webTypes = JSON.parse(readFileSync(join(installed, 'dist/web-types.json'), 'utf8')) as {
+        contributions: {
+          html: {
+            elements: {
+              name: string;
+              attributes: { name: string; values?: { name: string }[] }[];
+            }[];
+          };
+        };
+      };
+      const tag = webTypes.contributions.html.elements[0]!;
+      expect(tag.name).toBe('perspective-lab');
+      expect(tag.attributes.find((a) => a.name === 'panel')!.values!.map((v) => v.name)).toEqual([
+        ...PANEL_NAMES,
+      ]);
+      expect(
+        tag.attributes.find((a) => a.name === 'projection')!.values!.map((v) => v.name),
+      ).toContain('pannini');
+      const pkg = JSON.parse(readFileSync(join(installed, 'package.json'), 'utf8')) as Record<
+        string,
+        unknown
+      >;
+      expect(pkg['web-types']).toBe('./dist/web-types.json');
+      const customData = JSON.parse(
+        readFileSync(join(installed, 'dist/vscode.html-custom-data.json'), 'utf8'),
+      ) as { tags: { name: string; attributes: { name: string }[] }[] };
+      expect(customData.tags[0]!.attributes.map((a) => a.name)).toContain('lens');
 
       // The core in Node: the same numbers as the source, and no DOM anywhere.
       writeFileSync(join(site, 'core.mjs'), CORE);
