@@ -4,14 +4,29 @@
  * checkers run as their users run them. React 19 TSX (tsc, strict, no skipLibCheck), Vue 3.5
  * with vue-tsc's strictTemplates, Svelte 5 with svelte-check: each accepts the element with its
  * attributes and its `statechange` handler once the package's framework types are opted into,
- * and refuses a panel that does not exist and a misspelt handler.
+ * and refuses a panel that does not exist and a misspelt handler. A plain esbuild page, which
+ * moves the loader and leaves the fonts behind, copies them and says where with setAssetPath:
+ * in Chromium nothing fails to load and the formulas draw with the element's KaTeX faces.
  */
 import { execFile, execFileSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import {
+  cpSync,
+  mkdirSync,
+  mkdtempSync,
+  readFileSync,
+  readdirSync,
+  rmSync,
+  writeFileSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { extname, join, resolve } from 'node:path';
 import { promisify } from 'node:util';
+import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { baseUrl, useBrowser } from './browser';
+
+let browser: Browser;
+useBrowser((b) => (browser = b));
 
 const exec = promisify(execFile);
 const dir = mkdtempSync(join(tmpdir(), 'perspective-lab-frameworks-'));
@@ -116,10 +131,26 @@ const SVELTE_BAD = `<script lang="ts">
 <perspective-lab panel="nonsense"></perspective-lab>
 `;
 
+const ESBUILD_MAIN = `import { setAssetPath } from 'perspective-lab';
+// esbuild puts the loader in out/; its fonts are copied to out/fonts/ (docs/frameworks.md).
+setAssetPath(new URL('./fonts/', import.meta.url));
+`;
+const ESBUILD_BUILD = `import { build } from 'esbuild';
+await build({
+  entryPoints: ['main.js'],
+  bundle: true,
+  format: 'esm',
+  splitting: true,
+  outdir: 'out',
+  logLevel: 'error',
+});
+`;
+
 const tsc = resolve('node_modules/.bin/tsc');
 let react = '';
 let vue = '';
 let svelte = '';
+let esbuild = '';
 
 beforeAll(async () => {
   const packed = JSON.parse(
@@ -127,7 +158,7 @@ beforeAll(async () => {
   ) as { filename: string }[];
   tarball = join(dir, packed[0]!.filename);
   // Three installs from the registry at once: the slowest sets the time.
-  [react, vue, svelte] = await Promise.all([
+  [react, vue, svelte, esbuild] = await Promise.all([
     project('react', ['@types/react@19'], {
       'main.tsx': REACT,
       'tsconfig.json': TSCONFIG({ jsx: 'react-jsx', types: [] }, ['main.tsx']),
@@ -148,10 +179,79 @@ beforeAll(async () => {
         include: ['src/**/*.svelte', 'src/**/*.ts'],
       }),
     }),
+    project('esbuild', ['esbuild@0.25'], {
+      'main.js': ESBUILD_MAIN,
+      'build.mjs': ESBUILD_BUILD,
+    }),
   ]);
 }, 300_000);
 
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+describe('a plain esbuild page (issue 27)', () => {
+  it('finds its fonts where setAssetPath says: nothing fails to load, formulas in the element’s faces', async () => {
+    // esbuild's own binary comes from the registry as an optional dependency; its install script
+    // (skipped) only checks it.
+    await exec('node', ['build.mjs'], { cwd: esbuild });
+    const out = join(esbuild, 'out');
+    mkdirSync(join(out, 'fonts'));
+    const fonts = join(esbuild, 'node_modules/perspective-lab/dist/perspective-lab');
+    for (const f of readdirSync(fonts))
+      if (f.endsWith('.woff2')) cpSync(join(fonts, f), join(out, 'fonts', f));
+    writeFileSync(
+      join(out, 'index.html'),
+      `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>esbuild</title>
+<script type="module" src="./main.js"></script></head>
+<body><perspective-lab panel="rotation" preset="eq9"></perspective-lab></body></html>`,
+    );
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    const failed: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('requestfailed', (r) => failed.push(r.url()));
+    page.on('response', (r) => {
+      if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
+    });
+    const root = new URL('esbuild-site/', baseUrl()).href;
+    const types: Record<string, string> = {
+      '.html': 'text/html',
+      '.js': 'text/javascript',
+      '.woff2': 'font/woff2',
+    };
+    await page.route(`${root}**`, (route) => {
+      const path = new URL(route.request().url()).pathname.replace(/^\/esbuild-site\//, '');
+      try {
+        const body = readFileSync(join(out, path || 'index.html'));
+        return route.fulfill({
+          body,
+          contentType: types[extname(path)] ?? 'application/octet-stream',
+        });
+      } catch {
+        return route.fulfill({ status: 404, body: '' });
+      }
+    });
+    await page.goto(`${root}index.html`);
+    await page.waitForFunction(
+      () =>
+        !!document
+          .querySelector('perspective-lab')
+          ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
+      undefined,
+      { timeout: 30_000 },
+    );
+    const loaded = await page.evaluate(async () => {
+      await document.fonts.ready;
+      return [...document.fonts]
+        .filter((f) => f.status === 'loaded')
+        .map((f) => f.family.replace(/["']/g, ''));
+    });
+    expect(loaded).toContain('PerspectiveLab-KaTeX_Main');
+    expect(failed).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
 
 describe('framework types (opt-in entries perspective-lab/react, /vue, /svelte)', () => {
   it('React 19 TSX: the element, its attributes and onstatechange; no nonsense panel, no onStateChange', async () => {
