@@ -88,6 +88,7 @@ export type { RadialDistortionFit } from './lens';
 export {
   FILM_35MM_DIAGONAL,
   distortPoint,
+  fitLine,
   fitRadialDistortion,
   fovFrom35mm,
   undistortPoint,

@@ -102,10 +102,16 @@ export interface RadialDistortionFit {
 }
 
 /**
- * The sum of squared perpendicular distances of points from their total-least-squares line:
- * the smaller eigenvalue of their scatter matrix.
+ * The total-least-squares line through two or more points (not all at one place): through
+ * their centroid, along the larger eigenvector of their scatter matrix (a unit direction), with
+ * each point's perpendicular distance from it, summed directly (the smaller eigenvalue as a
+ * difference of large numbers would lose small distances to rounding far from the origin).
  */
-function lineResidual(points: readonly Vec2[]): number {
+export function fitLine(points: readonly Vec2[]): {
+  centre: Vec2;
+  direction: Vec2;
+  residuals: number[];
+} {
   const n = points.length;
   let mu = 0;
   let mv = 0;
@@ -123,9 +129,19 @@ function lineResidual(points: readonly Vec2[]): number {
     svv += (v - mv) ** 2;
     suv += (u - mu) * (v - mv);
   }
-  const mean = (suu + svv) / 2;
-  const spread = Math.hypot((suu - svv) / 2, suv);
-  return Math.max(0, mean - spread);
+  const angle = 0.5 * Math.atan2(2 * suv, suu - svv);
+  const du = Math.cos(angle);
+  const dv = Math.sin(angle);
+  return {
+    centre: [mu, mv],
+    direction: [du, dv],
+    residuals: points.map(([u, v]) => Math.abs(-(u - mu) * dv + (v - mv) * du)),
+  };
+}
+
+/** The sum of squared perpendicular distances of points from their total-least-squares line. */
+function lineResidual(points: readonly Vec2[]): number {
+  return fitLine(points).residuals.reduce((sum, r) => sum + r * r, 0);
 }
 
 /**
@@ -177,11 +193,15 @@ export function fitRadialDistortion(
   const steps = 120;
   let best = 0;
   let bestCost = Infinity;
+  let worstCost = 0;
   for (let i = 0; i <= steps; i++) {
     const kappa = lo + ((hi - lo) * i) / steps;
     const c = at(kappa);
     if (c < bestCost) [best, bestCost] = [kappa, c];
+    worstCost = Math.max(worstCost, c);
   }
+  // Edges that stay straight whatever k1 (through the principal point): only rounding is left.
+  const blind = worstCost <= 1e-24 * scale * count;
   // Golden-section search in the cells around the best of the scan.
   const cell = (hi - lo) / steps;
   let a = Math.max(lo, best - cell);
@@ -218,7 +238,9 @@ export function fitRadialDistortion(
   const curvature =
     (at(Math.min(hi, kappa + h)) - 2 * residual + at(Math.max(lo, kappa - h))) / (h * h);
   const sigmaKappa =
-    freedom > 0 && curvature > 0 ? Math.sqrt(residual / freedom / (curvature / 2)) : Infinity;
+    !blind && freedom > 0 && curvature > 0
+      ? Math.sqrt(residual / freedom / (curvature / 2))
+      : Infinity;
   return { k1, rms, sigma: sigmaKappa / scale };
 }
 

@@ -6,7 +6,7 @@
  * or more points.
  */
 import type { Vec2 } from '../core';
-import { fitRadialDistortion, undistortPoint } from '../core';
+import { fitLine, fitRadialDistortion, undistortPoint } from '../core';
 import type { CameraLine, LensSetting } from './cameraKeys';
 
 /** A drawn line, its points corrected, and the straight line that fits them best. */
@@ -25,40 +25,19 @@ export interface StraightLine {
  * the outermost points carried onto it, so that a two-point line is itself.
  */
 export function straighten(points: readonly Vec2[]): StraightLine {
-  const n = points.length;
-  let mu = 0;
-  let mv = 0;
-  for (const [u, v] of points) {
-    mu += u;
-    mv += v;
-  }
-  mu /= n;
-  mv /= n;
-  let suu = 0;
-  let svv = 0;
-  let suv = 0;
-  for (const [u, v] of points) {
-    suu += (u - mu) ** 2;
-    svv += (v - mv) ** 2;
-    suv += (u - mu) * (v - mv);
-  }
-  // The scatter matrix's larger eigenvector: the line's direction.
-  const angle = 0.5 * Math.atan2(2 * suv, suu - svv);
-  const du = Math.cos(angle);
-  const dv = Math.sin(angle);
+  if (points.length === 2) return { points, from: points[0]!, to: points[1]!, residuals: [0, 0] };
+  const { centre, direction, residuals } = fitLine(points);
   let lo = Infinity;
   let hi = -Infinity;
-  const residuals = points.map(([u, v]) => {
-    const t = (u - mu) * du + (v - mv) * dv;
+  for (const [u, v] of points) {
+    const t = (u - centre[0]) * direction[0] + (v - centre[1]) * direction[1];
     lo = Math.min(lo, t);
     hi = Math.max(hi, t);
-    return Math.abs(-(u - mu) * dv + (v - mv) * du);
-  });
-  if (n === 2) return { points, from: points[0]!, to: points[1]!, residuals: [0, 0] };
+  }
   return {
     points,
-    from: [mu + lo * du, mv + lo * dv],
-    to: [mu + hi * du, mv + hi * dv],
+    from: [centre[0] + lo * direction[0], centre[1] + lo * direction[1]],
+    to: [centre[0] + hi * direction[0], centre[1] + hi * direction[1]],
     residuals,
   };
 }

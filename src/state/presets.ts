@@ -40,6 +40,11 @@ function appendix2(): { axis: Triple; angle: number } {
   return { axis: r.axis, angle: r.angle / DEG };
 }
 
+/** The wheels scene seen from the origin, straight ahead, in linear perspective. */
+function wheelView(wheel: LabState['wheel'], fov: number): Partial<LabState> {
+  return { scene: 'wheels', eye: [0, 0, 0], yaw: 0, pitch: 0, projection: 'linear', wheel, fov };
+}
+
 export interface Preset {
   /** What it shows, in our words, citing the article. */
   readonly title: string;
@@ -130,28 +135,12 @@ export const PRESETS: Readonly<Record<string, Preset>> = {
   },
   fig12: {
     title: 'Fig 12: a wheel at the centre of the picture, its axle turned 35° (§2.3, W15)',
-    state: {
-      scene: 'wheels',
-      eye: [0, 0, 0],
-      yaw: 0,
-      pitch: 0,
-      projection: 'linear',
-      wheel: [0, 0, 4, 35, 20],
-      fov: 60,
-    },
+    state: wheelView([0, 0, 4, 35, 20], 60),
   },
   fig13: {
     title:
       'Fig 13: the same wheel to the side of the picture, where Wootton’s right angle drifts (§2.3)',
-    state: {
-      scene: 'wheels',
-      eye: [0, 0, 0],
-      yaw: 0,
-      pitch: 0,
-      projection: 'linear',
-      wheel: [2.5, -0.5, 5, 35, 0],
-      fov: 90,
-    },
+    state: wheelView([2.5, -0.5, 5, 35, 0], 90),
   },
   // The family of maps on Airy's measure at Table 2's three edges (note 12, issue 29).
   'compare-1': {

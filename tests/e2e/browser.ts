@@ -2,8 +2,8 @@
  * Browser helpers for the end-to-end tests: pages that fail a test on any error, screenshots,
  * readouts. Chromium itself is launched by scripts/chromium.ts.
  */
-import { mkdirSync } from 'node:fs';
-import { join } from 'node:path';
+import { mkdirSync, readFileSync } from 'node:fs';
+import { extname, join } from 'node:path';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, inject } from 'vitest';
 import { launch } from '../../scripts/chromium';
@@ -103,5 +103,42 @@ export function useBrowser(receive: (browser: Browser) => void, extraArgs: strin
   });
   afterAll(async () => {
     await browser?.close();
+  });
+}
+
+/**
+ * Serves a folder of built files at `<baseUrl>/<prefix>/` to this page (a scratch project's
+ * output, say), with their content types; a missing file is a 404. Returns the folder's URL.
+ */
+export async function serveFolder(page: Page, prefix: string, folder: string): Promise<string> {
+  const root = new URL(`${prefix}/`, baseUrl()).href;
+  const types: Record<string, string> = {
+    '.html': 'text/html',
+    '.js': 'text/javascript',
+    '.css': 'text/css',
+    '.woff2': 'font/woff2',
+  };
+  await page.route(`${root}**`, (route) => {
+    const path = new URL(route.request().url()).pathname.slice(prefix.length + 2);
+    try {
+      const body = readFileSync(join(folder, path || 'index.html'));
+      return route.fulfill({
+        body,
+        contentType: types[extname(path)] ?? 'application/octet-stream',
+      });
+    } catch {
+      return route.fulfill({ status: 404, body: '' });
+    }
+  });
+  return root;
+}
+
+/** The font families the page has loaded (quotes removed), once its fonts are ready. */
+export function loadedFonts(page: Page): Promise<string[]> {
+  return page.evaluate(async () => {
+    await document.fonts.ready;
+    return [...document.fonts]
+      .filter((f) => f.status === 'loaded')
+      .map((f) => f.family.replace(/["']/g, ''));
   });
 }

@@ -9,21 +9,13 @@
  * in Chromium nothing fails to load and the formulas draw with the element's KaTeX faces.
  */
 import { execFile, execFileSync } from 'node:child_process';
-import {
-  cpSync,
-  mkdirSync,
-  mkdtempSync,
-  readFileSync,
-  readdirSync,
-  rmSync,
-  writeFileSync,
-} from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { promisify } from 'node:util';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { baseUrl, useBrowser } from './browser';
+import { loadedFonts, serveFolder, useBrowser } from './browser';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -213,24 +205,7 @@ describe('a plain esbuild page (issue 27)', () => {
     page.on('response', (r) => {
       if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
     });
-    const root = new URL('esbuild-site/', baseUrl()).href;
-    const types: Record<string, string> = {
-      '.html': 'text/html',
-      '.js': 'text/javascript',
-      '.woff2': 'font/woff2',
-    };
-    await page.route(`${root}**`, (route) => {
-      const path = new URL(route.request().url()).pathname.replace(/^\/esbuild-site\//, '');
-      try {
-        const body = readFileSync(join(out, path || 'index.html'));
-        return route.fulfill({
-          body,
-          contentType: types[extname(path)] ?? 'application/octet-stream',
-        });
-      } catch {
-        return route.fulfill({ status: 404, body: '' });
-      }
-    });
+    const root = await serveFolder(page, 'esbuild-site', out);
     await page.goto(`${root}index.html`);
     await page.waitForFunction(
       () =>
@@ -240,13 +215,7 @@ describe('a plain esbuild page (issue 27)', () => {
       undefined,
       { timeout: 30_000 },
     );
-    const loaded = await page.evaluate(async () => {
-      await document.fonts.ready;
-      return [...document.fonts]
-        .filter((f) => f.status === 'loaded')
-        .map((f) => f.family.replace(/["']/g, ''));
-    });
-    expect(loaded).toContain('PerspectiveLab-KaTeX_Main');
+    expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
     expect(failed).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();

@@ -8,7 +8,7 @@ import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { article } from './article';
-import { baseUrl, shot, useBrowser } from './browser';
+import { baseUrl, loadedFonts, shot, useBrowser } from './browser';
 import { findLowContrast } from './contrast';
 
 let browser: Browser;
@@ -325,13 +325,7 @@ describe('in other people’s pages (issue 27)', () => {
           }),
         ),
     });
-    const loaded = await page.evaluate(async () => {
-      await document.fonts.ready;
-      return [...document.fonts]
-        .filter((f) => f.status === 'loaded')
-        .map((f) => f.family.replace(/["']/g, ''));
-    });
-    expect(loaded).toContain('PerspectiveLab-KaTeX_Main');
+    expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
     const woff = requests.map((r) => new URL(r.url()).pathname).filter((u) => u.endsWith('.woff2'));
     expect(woff.length).toBeGreaterThan(0);
     expect(woff.every((u) => u.startsWith('/moved-fonts/'))).toBe(true);

@@ -7,11 +7,11 @@ import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { eulerToMatrix } from '../../src/core';
 import { PANEL_NAMES } from '../../src/state';
-import { baseUrl, useBrowser } from './browser';
+import { serveFolder, useBrowser } from './browser';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -230,25 +230,7 @@ describe('the npm package', () => {
       const page = await context.newPage();
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
-      const root = new URL('scratch-site/', baseUrl()).href;
-      const types: Record<string, string> = {
-        '.html': 'text/html',
-        '.js': 'text/javascript',
-        '.css': 'text/css',
-        '.woff2': 'font/woff2',
-      };
-      await page.route(`${root}**`, (route) => {
-        const path = new URL(route.request().url()).pathname.replace(/^\/scratch-site\//, '');
-        try {
-          const body = readFileSync(join(out, path || 'index.html'));
-          return route.fulfill({
-            body,
-            contentType: types[extname(path)] ?? 'application/octet-stream',
-          });
-        } catch {
-          return route.fulfill({ status: 404, body: '' });
-        }
-      });
+      const root = await serveFolder(page, 'scratch-site', out);
       await page.goto(`${root}index.html`);
       await page.waitForFunction(() => document.body.dataset.checked);
       expect(await page.evaluate(() => document.body.dataset.checked)).toBe(
