@@ -231,6 +231,17 @@ function choices(type: string | undefined): string[] | null {
   return parts.every((p) => /^'[^']*'$/.test(p)) ? parts.map((p) => p.slice(1, -1)) : null;
 }
 
+/** Each attribute as editors' data describes it: its choices, if a union of names, and whether boolean. */
+function editorAttributes(manifest: Manifest) {
+  const el = manifest.modules[0]!.declarations[0]!;
+  return el.attributes.map((a) => ({
+    name: a.name,
+    description: a.description,
+    values: choices(a.type?.text),
+    boolean: a.type?.text === 'boolean',
+  }));
+}
+
 /**
  * The manifest as JetBrains web-types (WebStorm and the other IDEs complete the tag, its
  * attributes with their choices, and its event in HTML and framework templates).
@@ -248,15 +259,12 @@ export function webTypes(manifest: Manifest, version: string): unknown {
           {
             name: el.tagName,
             description: el.summary,
-            attributes: el.attributes.map((a) => {
-              const values = choices(a.type?.text);
-              return {
-                name: a.name,
-                description: a.description,
-                value: { type: a.type?.text === 'boolean' ? 'boolean' : 'string', kind: 'plain' },
-                ...(values ? { values: values.map((name) => ({ name })) } : {}),
-              };
-            }),
+            attributes: editorAttributes(manifest).map((a) => ({
+              name: a.name,
+              description: a.description,
+              value: { type: a.boolean ? 'boolean' : 'string', kind: 'plain' },
+              ...(a.values ? { values: a.values.map((name) => ({ name })) } : {}),
+            })),
             events: el.events.map((e) => ({ name: e.name, description: e.description })),
           },
         ],
@@ -274,15 +282,12 @@ export function htmlCustomData(manifest: Manifest): unknown {
       {
         name: el.tagName,
         description: el.summary,
-        attributes: el.attributes.map((a) => {
-          const values = choices(a.type?.text);
-          return {
-            name: a.name,
-            description: a.description,
-            ...(values ? { values: values.map((name) => ({ name })) } : {}),
-            ...(a.type?.text === 'boolean' ? { valueSet: 'v' } : {}),
-          };
-        }),
+        attributes: editorAttributes(manifest).map((a) => ({
+          name: a.name,
+          description: a.description,
+          ...(a.values ? { values: a.values.map((name) => ({ name })) } : {}),
+          ...(a.boolean ? { valueSet: 'v' } : {}),
+        })),
       },
     ],
   };

@@ -320,3 +320,18 @@ export function orderAndFrame(
     }),
   ];
 }
+
+/** A checkbox with its label beside it (`.field.check`): the element, and the input to listen to. */
+export function checkField(o: { label: string; name: string; checked?: boolean }): {
+  element: HTMLElement;
+  input: HTMLInputElement;
+} {
+  const input = h('input', {
+    type: 'checkbox',
+    id: uid(o.name),
+    'data-field': o.name,
+    ...(o.checked ? { checked: '' } : {}),
+  });
+  const element = h('div', { class: 'field check' }, input, h('label', { for: input.id }, o.label));
+  return { element, input };
+}

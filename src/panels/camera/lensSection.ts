@@ -6,7 +6,7 @@
  */
 import type { CameraDerived, LabStore, LensSetting } from '../../state';
 import { textNumber, textSpread } from '../../render/tex';
-import { numberField, segmented } from '../controls';
+import { checkField, numberField, segmented } from '../controls';
 import { h } from '../panel';
 
 type LensMode = 'none' | 'fit' | 'given';
@@ -51,19 +51,12 @@ export function createLensSection(
     format: (x) => textNumber(x, 4),
     slider: { min: -0.5, max: 0.5, step: 0.001 },
   });
-  const correctedBox = h('input', {
-    type: 'checkbox',
-    id: `lens-corrected-${Math.random().toString(36).slice(2)}`,
-    checked: '',
-    'data-field': 'lens-corrected',
+  const { element: correctedField, input: correctedBox } = checkField({
+    label: 'Also draw the lines as the lens corrects them (dashed)',
+    name: 'lens-corrected',
+    checked: true,
   });
   correctedBox.addEventListener('change', () => showCorrected(correctedBox.checked));
-  const correctedField = h(
-    'div',
-    { class: 'field check' },
-    correctedBox,
-    h('label', { for: correctedBox.id }, 'Also draw the lines as the lens corrects them (dashed)'),
-  );
   const readout = h('p', { class: 'readout-text', 'data-readout': 'camera-lens' });
   const problem = h('p', {
     class: 'readout-text camera-problem',

@@ -9,7 +9,7 @@ import { PICTURE_PROJECTIONS, isCylindrical, projectionLimit } from '../../core'
 import type { LabState, ProjectionName, SceneName, StereoMode, World } from '../../state';
 import { worldOf } from '../../state';
 import { timingEnd, timingStart } from '../../render/timing';
-import { attempt, numberField, segmented, selectField } from '../controls';
+import { attempt, checkField, numberField, segmented, selectField } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { followUnit } from '../svgUnit';
@@ -79,21 +79,11 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     report,
   });
   const mapNote = h('p', { class: 'readout-text', 'data-readout': 'picture-map' });
-  const tissotBox = h('input', {
-    type: 'checkbox',
-    id: `tissot-${Math.random().toString(36).slice(2)}`,
-    'data-field': 'tissot',
+  const tissot = checkField({
+    label: 'Tissot’s indicatrices: small circles of the sphere, 5° across',
+    name: 'tissot',
   });
-  const tissotField = h(
-    'div',
-    { class: 'field check' },
-    tissotBox,
-    h(
-      'label',
-      { for: tissotBox.id },
-      'Tissot’s indicatrices: small circles of the sphere, 5° across',
-    ),
-  );
+  const tissotBox = tissot.input;
   tissotBox.addEventListener('change', () => {
     if (tissotBox.checked && lastFrame) drawTissot(layers.tissot, lastFrame);
     else layers.tissot.replaceChildren();
@@ -224,7 +214,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
     h('div', { class: 'buttons presets' }, ...presetButtons),
     h('div', { class: 'picture-wrap' }, svg),
     mapNote,
-    tissotField,
+    tissot.element,
     createLensMaps(),
     downloadButtons(
       'The picture for a worksheet',

@@ -8,6 +8,7 @@ import type { LabState, LabStore } from '../../state';
 import { worldOf } from '../../state';
 import type { Group } from 'three';
 import { createGlassSphere } from '../../render/glassSphere';
+import { checkField } from '../controls';
 import { h } from '../panel';
 import { pictureExtent } from '../picture/svg';
 import { createUnrolledSphere } from './unrolledSphere';
@@ -30,21 +31,10 @@ export function createSphereSection(store: LabStore, redraw: () => void): Sphere
   const sphere = createGlassSphere();
   sphere.group.visible = false;
   const unrolled = createUnrolledSphere();
-  const box = h('input', {
-    type: 'checkbox',
-    id: `glass-${Math.random().toString(36).slice(2)}`,
-    'data-field': 'glass-sphere',
+  const { element: field, input: box } = checkField({
+    label: 'The glass sphere (§1): the rays pierce it, the picture is a map of it',
+    name: 'glass-sphere',
   });
-  const field = h(
-    'div',
-    { class: 'field check' },
-    box,
-    h(
-      'label',
-      { for: box.id },
-      'The glass sphere (§1): the rays pierce it, the picture is a map of it',
-    ),
-  );
   const note = h(
     'p',
     { class: 'readout-text', 'data-readout': 'glass-sphere' },
