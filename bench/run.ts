@@ -425,6 +425,24 @@ async function pictureBench(browser: Browser, base: string): Promise<Metric[]> {
     ].map((c) => `${(c as HTMLCanvasElement).width}×${(c as HTMLCanvasElement).height}`),
   );
   const solid = await collect();
+  // The same view through each of the other maps of the picture sphere (issue 29): the right
+  // solid view is the picture's own map, timed under the same name.
+  const maps = [
+    'stereographic',
+    'equidistant',
+    'equal-area',
+    'orthographic',
+    'equirectangular',
+    'mercator',
+    'pannini',
+  ] as const;
+  const solidMaps: { map: string; ms: number; linear: number }[] = [];
+  for (const map of maps) {
+    await setState({ projection: map });
+    const t = await collect();
+    solidMaps.push({ map, ms: t['solid-airy']![0]!, linear: t['solid-linear']![0]! });
+  }
+  await setState({ projection: 'airy' });
 
   // The vector picture of the arches (adaptive subdivision for Airy) against the linear one.
   await page.evaluate(() => window.scrollTo(0, 0));
@@ -444,6 +462,16 @@ async function pictureBench(browser: Browser, base: string): Promise<Metric[]> {
       solid['solid-linear']![0]!,
       2,
       `the solid Airy view against the linear view of the same scene (Fig 6, fov 150°), each ${sizes[0]}, drawn as the viewer turns`,
+    ),
+    ...solidMaps.map(({ map, ms, linear }) =>
+      metric(
+        `solid-${map}-frame`,
+        ms,
+        'ms/draw',
+        linear,
+        2,
+        `the solid view through the ${map} map against the linear view, as airy-frame`,
+      ),
     ),
     metric(
       'picture-redraw',

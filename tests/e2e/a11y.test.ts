@@ -76,26 +76,35 @@ describe('axe-core finds no WCAG 2.1 A/AA violations', () => {
     'index.html?panel=camera&yaw=25&pitch=-15&lines=x:0,0,1,0.1;x:0,1,1,0.9;z:0,0,-1,0.1',
     'embed-demo.html',
   ];
+  // Each page loaded once, in light, then turned dark as a reader's system would turn it (the
+  // panels follow prefers-color-scheme live), and looked over again.
   for (const path of pages)
-    for (const scheme of ['light', 'dark'] as const)
-      it(`on ${path} (${scheme})`, async () => {
-        const context = await browser.newContext({
-          viewport: { width: 1200, height: 900 },
-          colorScheme: scheme,
-        });
-        const page = await context.newPage();
-        await page.goto(new URL(path, baseUrl()).href);
-        await page.evaluate(async () => {
-          await customElements.whenDefined('perspective-lab');
-          await Promise.all(
-            [...document.querySelectorAll('perspective-lab')].map((el) =>
-              (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
-            ),
-          );
-        });
-        expect(await axeViolations(page)).toEqual([]);
-        await context.close();
+    it(`on ${path} (light, then dark)`, async () => {
+      const context = await browser.newContext({
+        viewport: { width: 1200, height: 900 },
+        colorScheme: 'light',
       });
+      const page = await context.newPage();
+      await page.goto(new URL(path, baseUrl()).href);
+      await page.evaluate(async () => {
+        await customElements.whenDefined('perspective-lab');
+        await Promise.all(
+          [...document.querySelectorAll('perspective-lab')].map((el) =>
+            (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
+          ),
+        );
+      });
+      expect(await axeViolations(page), 'light').toEqual([]);
+      await page.emulateMedia({ colorScheme: 'dark' });
+      await page.evaluate(
+        () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+      );
+      expect(await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches)).toBe(
+        true,
+      );
+      expect(await axeViolations(page), 'dark').toEqual([]);
+      await context.close();
+    });
 });
 
 describe('3-D views for the keyboard and screen readers', () => {

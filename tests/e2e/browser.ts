@@ -107,11 +107,17 @@ export function useBrowser(receive: (browser: Browser) => void, extraArgs: strin
 }
 
 /**
- * Serves a folder of built files at `<baseUrl>/<prefix>/` to this page (a scratch project's
+ * Serves a folder of built files at `<origin>/<prefix>/` to this page (a scratch project's
  * output, say), with their content types; a missing file is a 404. Returns the folder's URL.
  */
-export async function serveFolder(page: Page, prefix: string, folder: string): Promise<string> {
-  const root = new URL(`${prefix}/`, baseUrl()).href;
+export async function serveFolder(
+  page: Page,
+  prefix: string,
+  folder: string,
+  /** Any origin will do: the page's requests to it never leave the browser. */
+  origin: string = baseUrl(),
+): Promise<string> {
+  const root = new URL(`${prefix}/`, origin).href;
   const types: Record<string, string> = {
     '.html': 'text/html',
     '.js': 'text/javascript',

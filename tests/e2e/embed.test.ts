@@ -226,13 +226,14 @@ describe('the embed demo page', () => {
 });
 
 describe('the layouts authors use', () => {
-  for (const [name, viewport, scheme] of [
-    ['a wide window, light', { width: 1100, height: 900 }, 'light'],
-    ['a wide window, dark', { width: 1100, height: 900 }, 'dark'],
-    ['a phone', { width: 390, height: 844 }, 'light'],
+  // A wide window in light, then turned dark as the reader's system turns it (the panels follow
+  // prefers-color-scheme live); a phone in light.
+  for (const [name, viewport, schemes] of [
+    ['a wide window, light then dark', { width: 1100, height: 900 }, ['light', 'dark']],
+    ['a phone', { width: 390, height: 844 }, ['light']],
   ] as const) {
     it(`720 px column, sidebar, grid and dark section: nothing cut off (${name})`, async () => {
-      const { page, errors, close } = await demo(viewport, scheme);
+      const { page, errors, close } = await demo(viewport, schemes[0]);
       await scrollThrough(page);
       await page.evaluate(() => document.fonts.ready.then(() => undefined));
       await page.waitForTimeout(300);
@@ -240,15 +241,26 @@ describe('the layouts authors use', () => {
         () => document.querySelector('article')!.getBoundingClientRect().width,
       );
       if (viewport.width > 800) expect(column).toBe(720 + 32);
-      const found = await page.evaluate(findOverflow, 'perspective-lab');
-      expect(found, found.map((f) => `${f.host} ${f.what} by ${f.by}px`).join('\n')).toEqual([]);
-      const low = await page.evaluate(findLowContrast, {
-        selector: 'perspective-lab',
-        minimum: 4.5,
-      });
-      expect(low, JSON.stringify(low.slice(0, 5))).toEqual([]);
-      if (scheme === 'dark')
-        await page.screenshot({ path: shot('embed-demo-dark'), fullPage: false });
+      for (const scheme of schemes) {
+        if (scheme === 'dark') {
+          await page.emulateMedia({ colorScheme: 'dark' });
+          await page.evaluate(
+            () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+          );
+        }
+        const found = await page.evaluate(findOverflow, 'perspective-lab');
+        expect(
+          found,
+          `${scheme}: ${found.map((f) => `${f.host} ${f.what} by ${f.by}px`).join('\n')}`,
+        ).toEqual([]);
+        const low = await page.evaluate(findLowContrast, {
+          selector: 'perspective-lab',
+          minimum: 4.5,
+        });
+        expect(low, `${scheme}: ${JSON.stringify(low.slice(0, 5))}`).toEqual([]);
+        if (scheme === 'dark')
+          await page.screenshot({ path: shot('embed-demo-dark'), fullPage: false });
+      }
       expect(errors).toEqual([]);
       await close();
     });

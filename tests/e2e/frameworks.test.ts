@@ -205,7 +205,8 @@ describe('a plain esbuild page (issue 27)', () => {
     page.on('response', (r) => {
       if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
     });
-    const root = await serveFolder(page, 'esbuild-site', out);
+    // A made-up origin: this file runs beside the other browser tests, without their server.
+    const root = await serveFolder(page, 'esbuild-site', out, 'http://scratch.test/');
     await page.goto(`${root}index.html`);
     await page.waitForFunction(
       () =>
