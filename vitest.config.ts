@@ -17,22 +17,9 @@ export default defineConfig({
         },
       },
       {
-        // The framework projects installed from the registry: mostly waiting on the network, so
-        // they run beside the browser tests rather than after them. They need the built dist/
-        // (the e2e project's global setup builds it first) but not its server.
-        test: {
-          name: 'registry',
-          include: ['tests/e2e/frameworks.test.ts'],
-          environment: 'node',
-          testTimeout: 120_000,
-          hookTimeout: 300_000,
-        },
-      },
-      {
         test: {
           name: 'e2e',
           include: ['tests/e2e/**/*.test.ts'],
-          exclude: ['tests/e2e/frameworks.test.ts'],
           environment: 'node',
           globalSetup: ['tests/e2e/global-setup.ts'],
           testTimeout: 60_000,

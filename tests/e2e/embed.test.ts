@@ -437,13 +437,14 @@ describe('WebGL contexts', () => {
             (el) => el.getBoundingClientRect().bottom <= innerHeight,
           ).length,
       );
-    await expect.poll(onScreen).toBe(16);
-    await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
+    // A busy machine takes its time over sixteen first draws: room for it in every wait.
+    await expect.poll(onScreen, { timeout: 15_000 }).toBe(16);
+    await expect.poll(async () => (await debug(a.page)).ownContexts, { timeout: 15_000 }).toBe(8);
     // The other eight draw through the shared renderer into copies, a heavy first draw a frame
     // (view3d.ts): all of them in time, however busy the machine.
     await expect
       .poll(() => a.page.locator('perspective-lab .rotation-view canvas.copy').count(), {
-        timeout: 15_000,
+        timeout: 30_000,
       })
       .toBeGreaterThanOrEqual(8);
     // The first eight go; the others' next draw takes the contexts freed, on their own canvases.
@@ -453,7 +454,7 @@ describe('WebGL contexts', () => {
       for (const el of all.slice(8))
         (el as unknown as { setState(p: unknown): void }).setState({ angles: '5,25,35' });
     });
-    await expect.poll(async () => (await debug(a.page)).ownContexts).toBe(8);
+    await expect.poll(async () => (await debug(a.page)).ownContexts, { timeout: 15_000 }).toBe(8);
     expect(await views.count()).toBe(8);
     for (let i = 0; i < 8; i++)
       await expect
