@@ -502,9 +502,15 @@ describe('every map of the picture sphere (issue 29)', () => {
         0, 0, 0,
       ] as Vec3)
       .map((x) => x * 0.995) as unknown as Vec3;
-    // Each map's wireframe and solid picture, to compare: no two maps draw the same.
-    const drawn = new Map<string, { svg: string; solid: Buffer }>();
-    for (const map of MAPS) {
+    // Each map's wireframe and solid picture, to compare: no two maps draw the same (linear's
+    // wireframe too: its solid view is the left one, beside each of the others).
+    const drawn = new Map<string, { svg: string; solid: Buffer | null }>();
+    const wireframe = () =>
+      lab
+        .locator('.picture-svg .scene-lines path')
+        .evaluateAll((ps) => ps.map((p) => p.getAttribute('d')).join(' '));
+    drawn.set('linear', { svg: await wireframe(), solid: null });
+    for (const map of [...MAPS, 'airy'] as const) {
       await lab.locator('select[data-field="projection-map"]').selectOption(map);
       const s = await labState(page);
       expect(s, map).toEqual({ ...s0, projection: map });
@@ -541,21 +547,14 @@ describe('every map of the picture sphere (issue 29)', () => {
         .toBe(true);
       const sky = await probe([0, 3, 5]);
       expect(sky[2], `${map}: sky`).toBeGreaterThan(200);
-      drawn.set(map, {
-        svg: (await lab
-          .locator('.picture-svg .scene-lines path')
-          .evaluateAll((ps) => ps.map((p) => p.getAttribute('d')).join(' '))) as string,
-        solid: await pixels(canvas),
-      });
+      drawn.set(map, { svg: await wireframe(), solid: await pixels(canvas) });
     }
     const maps = [...drawn.keys()];
     for (const [i, a] of maps.entries())
       for (const b of maps.slice(i + 1)) {
         expect(drawn.get(a)!.svg, `${a} and ${b}: the same wireframe`).not.toBe(drawn.get(b)!.svg);
-        expect(
-          differs(drawn.get(a)!.solid, drawn.get(b)!.solid),
-          `${a} and ${b}: the same solid picture`,
-        ).toBe(true);
+        const [sa, sb] = [drawn.get(a)!.solid, drawn.get(b)!.solid];
+        if (sa && sb) expect(differs(sa, sb), `${a} and ${b}: the same solid picture`).toBe(true);
       }
     await lab
       .locator('section:has(canvas[data-solid])')
