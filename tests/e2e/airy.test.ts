@@ -261,6 +261,12 @@ describe('the picture sphere’s family on Airy’s measure (issue 29, note 12)'
     expect(await lab.locator('table.comparison tr.best').getAttribute('data-projection')).toBe(
       'airy-balanced',
     );
+    // Beside the table, each map's total against θmax: seven curves, a dot at the panel's θmax
+    // on each that has a finite total there (all but linear's, at 1 rad all seven).
+    expect(await section.locator('path[data-series]').count()).toBe(7);
+    await expect
+      .poll(() => section.locator('figure.plot circle, figure.plot .marker').count())
+      .toBeGreaterThanOrEqual(6);
     // θmax to 90°: linear perspective's total runs off; the table follows at once.
     await page.evaluate(() =>
       (

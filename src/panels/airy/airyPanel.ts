@@ -285,6 +285,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
     destroy() {
       summary.destroy();
       mapPlots.dispose();
+      comparison.dispose();
       for (const p of [hPlot, iPlot]) p.dispose();
       root.remove();
     },

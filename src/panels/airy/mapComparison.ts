@@ -5,6 +5,10 @@
  * the panel's first paint and its size stay as they were.
  */
 import type { ComparisonRow } from '../../state';
+import { projectionMisrepresentation } from '../../core';
+import { rangeMessage } from '../../state';
+import type { Series } from '../../render/plot';
+import { LinePlot } from '../../render/plot';
 import { h } from '../panel';
 
 /** Each row's name and r(θ), in words a reader can say. */
@@ -25,6 +29,33 @@ export interface MapComparison {
    * when it opens (they cost seven integrals: none while it is folded).
    */
   update(rows: () => readonly ComparisonRow[], thetaMax: number): void;
+  dispose(): void;
+}
+
+/** The totals' curves against θmax: each map's own, and Airy's balanced at β = θmax. */
+const CURVES: readonly (readonly [ComparisonRow['projection'], string, string?])[] = [
+  ['linear', '#d1432f', '6 4'],
+  ['stereographic', '#7b3fb5'],
+  ['equidistant', '#2f6fd6'],
+  ['equal-area', '#1e8449'],
+  ['orthographic', '#b8860b'],
+  ['airy', '#555555', '2 3'],
+  ['airy-balanced', '#111111'],
+];
+
+/** ∫₀^θmax Q sin θ dθ of a comparison row's map at θmax (radians); NaN where it diverges or ends. */
+function totalAt(kind: ComparisonRow['projection'], thetaMax: number): number {
+  try {
+    const v =
+      kind === 'airy-balanced'
+        ? projectionMisrepresentation('airy', thetaMax, thetaMax)
+        : projectionMisrepresentation(kind, thetaMax);
+    return Number.isFinite(v) ? v : NaN;
+  } catch (e) {
+    // Beyond the map's edge (orthographic past 90°): no point.
+    rangeMessage(e);
+    return NaN;
+  }
 }
 
 /** Table 2's three edges, as presets (state/presets.ts). */
@@ -42,6 +73,8 @@ export function createMapComparison(usePreset: (name: string) => void): MapCompa
     h('summary', {}, 'The whole family of maps on Airy’s measure (§1, §4, note 12)'),
   );
   let body: HTMLTableSectionElement | null = null;
+  let plot: LinePlot | null = null;
+  let curves: Series[] | null = null;
   let caption: HTMLElement | null = null;
   let last: { rows: () => readonly ComparisonRow[]; thetaMax: number } | null = null;
 
@@ -57,6 +90,14 @@ export function createMapComparison(usePreset: (name: string) => void): MapCompa
         return b;
       }),
     );
+    plot = new LinePlot({
+      title:
+        '∫ Q sin θ dθ against the edge of the map θmax, for each map (Eq 23–24; the dots: the panel’s θmax)',
+      xLabel: 'θmax (radians)',
+      yLabel: '∫ Q sin θ dθ',
+      xDomain: [0, 2.4],
+      yDomain: [0, 0.6],
+    });
     details.append(
       edges,
       caption,
@@ -79,6 +120,7 @@ export function createMapComparison(usePreset: (name: string) => void): MapCompa
           body,
         ),
       ),
+      plot.element,
       h(
         'p',
         { class: 'erratum', 'data-readout': 'note12' },
@@ -114,6 +156,25 @@ export function createMapComparison(usePreset: (name: string) => void): MapCompa
         );
       }),
     );
+    if (plot) {
+      // The curves do not change with θmax (Eq 26 is the panel's β = 0 curve): made once.
+      curves ??= CURVES.map(([kind, color, dash]) => ({
+        name: NAMES[kind][0],
+        color,
+        ...(dash ? { dash } : {}),
+        points: Array.from({ length: 48 }, (_, i): [number, number] => {
+          const t = 0.05 + (i * (2.4 - 0.05)) / 47;
+          return [t, totalAt(kind, t)];
+        }),
+      }));
+      const t = (thetaMax * Math.PI) / 180;
+      plot.draw(
+        curves,
+        CURVES.map(([kind, color]) => ({ x: t, y: totalAt(kind, t), color })).filter(
+          (m) => Number.isFinite(m.y) && m.y <= 0.6,
+        ),
+      );
+    }
     caption.textContent = `∫ Q(θ) sin θ dθ from 0 to θmax (Eq 23–24) for each map, at θmax = ${Number(thetaMax.toFixed(2))}° (the panel’s edge of the map; drag θmax above and the table follows).`;
   };
 
@@ -128,6 +189,9 @@ export function createMapComparison(usePreset: (name: string) => void): MapCompa
     update(rows, thetaMax) {
       last = { rows, thetaMax };
       if (details.open) fill();
+    },
+    dispose() {
+      plot?.dispose();
     },
   };
 }
