@@ -15,6 +15,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, release, totalmem, type as osType } from 'node:os';
 import { gzipSync } from 'node:zlib';
 import type { Browser, CDPSession, Page } from 'playwright-core';
+import { PICTURE_PROJECTIONS } from '../src/core';
 import { launch } from '../scripts/chromium';
 import { startPreview } from '../scripts/preview';
 import { readerRows, writeReaderPages } from './reader';
@@ -427,15 +428,7 @@ async function pictureBench(browser: Browser, base: string): Promise<Metric[]> {
   const solid = await collect();
   // The same view through each of the other maps of the picture sphere (issue 29): the right
   // solid view is the picture's own map, timed under the same name.
-  const maps = [
-    'stereographic',
-    'equidistant',
-    'equal-area',
-    'orthographic',
-    'equirectangular',
-    'mercator',
-    'pannini',
-  ] as const;
+  const maps = PICTURE_PROJECTIONS.filter((k) => k !== 'linear' && k !== 'airy');
   const solidMaps: { map: string; ms: number; linear: number }[] = [];
   for (const map of maps) {
     await setState({ projection: map });

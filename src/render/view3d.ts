@@ -25,6 +25,7 @@ import { lettersOf } from './labelSet';
 import type { ViewDrag } from './viewDrags';
 import { ViewDrags } from './viewDrags';
 import { TOUCH_WORDS, showTouchHint } from './touchHint';
+import { ProgramGate, takeHeavyDraw } from './drawGates';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -50,14 +51,6 @@ const PENDING_MS = 600;
 
 /** How long a view is still before what it shows is written out in words. */
 const DESCRIBE_DELAY_MS = 250;
-
-/**
- * The frame (its animation-frame time) in which a view last made a heavy draw: its first one,
- * which sizes its canvas, or a fine one at twice the resolution. One such draw a frame on the
- * whole page: a page of panels coming on screen together would otherwise make them all in one
- * long frame, and the reader's scroll would wait for it.
- */
-let heavyFrame = -1;
 
 const PAUSED =
   'The 3-D view paused: the graphics context was lost. It resumes when the browser restores it.';
@@ -110,11 +103,10 @@ export class View3D {
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
   #lastDraw = 0;
-  /** The renderer whose programs for this scene are compiled (asynchronously, where it can). */
-  #compiledFor: unknown = null;
+  /** Its programs, compiled for each renderer before its first draw through it. */
+  readonly #programs = new ProgramGate();
   /** Since when the view's context has been on its way back (see `drawNow`). */
   #pendingSince: number | undefined;
-  #compiling = false;
   /** Destroyed: a draw asked for before (a program compiled, a heavy draw put off) does nothing. */
   #destroyed = false;
   #said: string | (() => string) = '';
@@ -252,32 +244,21 @@ export class View3D {
    */
   #waitForHeavy(heavy: boolean, frameTime: number | undefined): boolean {
     if (!heavy || frameTime === undefined) return false;
-    if (heavyFrame === frameTime) {
-      this.#dirty = true;
-      requestAnimationFrame(() => this.requestDraw());
-      return true;
-    }
-    heavyFrame = frameTime;
-    return false;
+    if (takeHeavyDraw(frameTime)) return false;
+    this.#dirty = true;
+    requestAnimationFrame(() => this.requestDraw());
+    return true;
   }
 
-  /**
-   * Compiles the scene's programs for `renderer` before its first draw, without waiting for
-   * them where the context can compile in parallel (KHR_parallel_shader_compile): a view joining
-   * the page then never stalls it. Returns whether they are ready now.
-   */
+  /** Whether the scene's programs are ready for `renderer` (drawGates.ts); if not, a draw follows once they are. */
   #compiled(renderer: { compileAsync(s: Scene, c: PerspectiveCamera): Promise<unknown> }): boolean {
-    if (this.#compiledFor === renderer) return true;
-    if (this.#compiling) return false;
-    this.#compiling = true;
-    this.beforeDraw?.();
-    const done = (): void => {
-      this.#compiling = false;
-      this.#compiledFor = renderer;
-      this.requestDraw();
-    };
-    renderer.compileAsync(this.scene, this.camera).then(done, done);
-    return false;
+    return this.#programs.ready(
+      renderer,
+      this.scene,
+      this.camera,
+      () => this.beforeDraw?.(),
+      () => this.requestDraw(),
+    );
   }
 
   /**

@@ -8,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import type { Vec3 } from '../../src/core';
 import {
+  PICTURE_PROJECTIONS,
   airyRadius,
   figure6Boxes,
   pictureHalfWidth,
@@ -479,15 +480,8 @@ describe('linear and Airy', () => {
 });
 
 describe('every map of the picture sphere (issue 29)', () => {
-  const MAPS = [
-    'stereographic',
-    'equidistant',
-    'equal-area',
-    'orthographic',
-    'equirectangular',
-    'mercator',
-    'pannini',
-  ] as const;
+  /** The maps beyond the article's two (linear perspective and Airy's). */
+  const MAPS = PICTURE_PROJECTIONS.filter((k) => k !== 'linear' && k !== 'airy');
 
   it('draws the scene through each map, wireframe and solid alike, keeping the viewer', async () => {
     const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=120');

@@ -1,0 +1,54 @@
+/**
+ * What keeps a 3-D view's costly work from stalling the page: one heavy draw a frame on the
+ * whole page (a view's first draw, which sizes its canvas, or a fine one at twice the
+ * resolution), and each view's shader programs compiled before its first draw, without waiting
+ * for them where the context compiles in parallel (KHR_parallel_shader_compile).
+ */
+import type { PerspectiveCamera, Scene } from 'three';
+
+/**
+ * The animation frame (its time) in which a view last made a heavy draw. A page of panels
+ * coming on screen together would otherwise make them all in one long frame, and the reader's
+ * scroll would wait for it.
+ */
+let heavyFrame = -1;
+
+/**
+ * Takes the page's one heavy draw of the frame at `frameTime`: true if it was free (and is now
+ * taken), false if another view has made one in this frame already.
+ */
+export function takeHeavyDraw(frameTime: number): boolean {
+  if (heavyFrame === frameTime) return false;
+  heavyFrame = frameTime;
+  return true;
+}
+
+/** A view's programs, compiled once for each renderer it draws through. */
+export class ProgramGate {
+  #compiledFor: unknown = null;
+  #compiling = false;
+
+  /**
+   * Whether the scene's programs are compiled for `renderer`. If not, compiles them (calling
+   * `before` first, so that the scene is complete) and calls `then` once they are.
+   */
+  ready(
+    renderer: { compileAsync(s: Scene, c: PerspectiveCamera): Promise<unknown> },
+    scene: Scene,
+    camera: PerspectiveCamera,
+    before: () => void,
+    then: () => void,
+  ): boolean {
+    if (this.#compiledFor === renderer) return true;
+    if (this.#compiling) return false;
+    this.#compiling = true;
+    before();
+    const done = (): void => {
+      this.#compiling = false;
+      this.#compiledFor = renderer;
+      then();
+    };
+    renderer.compileAsync(scene, camera).then(done, done);
+    return false;
+  }
+}
