@@ -13,12 +13,18 @@ const scripts = Object.keys(
 /** Backticked spans of a text. */
 const spans = (text: string): string[] => [...text.matchAll(/`([^`]+)`/g)].map((m) => m[1]!);
 const isPath = (s: string): boolean => /^[\w.-]+(\/[\w.-]+)+$|^[\w-]+\.(md|json|ts)$/.test(s);
+/** Folders the project makes as it runs (.gitignore's lines): named in the guide, absent from a clean checkout. */
+const made = readFileSync('.gitignore', 'utf8')
+  .split('\n')
+  .map((l) => l.trim())
+  .filter((l) => /^[\w.-]+$/.test(l));
+const isMade = (p: string): boolean => made.some((m) => p === m || p.startsWith(`${m}/`));
 
 describe('CONTRIBUTING.md', () => {
   it('names files that exist and scripts that package.json has', () => {
     const paths = spans(guide)
       .flatMap((s) => s.split(/\s+/))
-      .filter(isPath);
+      .filter((p) => isPath(p) && !isMade(p));
     expect(paths.length).toBeGreaterThan(15);
     for (const p of paths) expect(existsSync(p), p).toBe(true);
     const runs = [...guide.matchAll(/npm run ([\w:-]+)/g)].map((m) => m[1]!);
