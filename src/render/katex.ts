@@ -6,6 +6,13 @@ import katex from 'katex';
 import { counters } from './counters';
 import type { Slots } from './katexSlots';
 import { findSlots, patchSlots, render, writeSlotsMathml } from './katexSlots';
+import {
+  configureParking,
+  isParked,
+  measureOnReturn,
+  unparkAll,
+  watchParking,
+} from './katexParking';
 import { markScroller, overflows } from './mathScroll';
 import { noteChange, pace } from './pace';
 import { beginWork, runInSlices, trackPending, workProgressed } from './settle';
@@ -178,16 +185,19 @@ const resizes =
           const element = entry.target as HTMLElement;
           const last = typeset.get(element);
           const single = !!last && last.forms.length < 2 && element.isConnected;
+          // A parked formula's sizes are its stand's: measured when its HTML is back.
+          if (single && isParked(element)) measureOnReturn(element);
           return {
             element,
             last,
             width: element.clientWidth,
-            over: single && overflows(element),
+            over: single && !isParked(element) && overflows(element),
           };
         });
         for (const { element, last, width, over } of read) {
           if (!last || !element.isConnected) continue;
           if (last.forms.length < 2) {
+            if (isParked(element)) continue;
             // One form (typeset perhaps before it was on the page): only whether it scrolls.
             markScroller(element, width > 0 && over);
             continue;
@@ -240,10 +250,13 @@ function refitAll(): void {
 export function refitMath(): void {
   refitAll();
   for (const element of [...singles]) if (!element.isConnected) singles.delete(element);
-  const read = [...singles].map((element) => ({
-    element,
-    over: element.clientWidth > 0 && overflows(element),
-  }));
+  for (const element of singles) if (isParked(element)) measureOnReturn(element);
+  const read = [...singles]
+    .filter((element) => !isParked(element))
+    .map((element) => ({
+      element,
+      over: element.clientWidth > 0 && overflows(element),
+    }));
   for (const { element, over } of read) markScroller(element, over);
 }
 
@@ -328,6 +341,7 @@ function remember(
     slots: findSlots(element, forms[form]!),
   });
   nearness?.observe(element);
+  watchParking(element);
   if (forms.length > 1) {
     resizes?.observe(element);
     measured.add(element);
@@ -365,8 +379,9 @@ function measureAfterFrame(element: HTMLElement, live = true): void {
 function measureWaiting(): void {
   const done = measuring;
   measuring = null;
+  for (const [element] of unmeasured) if (isParked(element)) measureOnReturn(element);
   const read = [...unmeasured]
-    .filter(([element]) => element.isConnected)
+    .filter(([element]) => element.isConnected && !isParked(element))
     .map(([element, live]) => ({
       element,
       live,
@@ -387,6 +402,8 @@ function measureWaiting(): void {
         armStill();
       }
     } else markScroller(element, over);
+    // Measured: it may be parked now, if it is far from the screen.
+    watchParking(element, true);
   }
   done?.();
   workProgressed();
@@ -404,6 +421,13 @@ const arrivals = new Map<
 let arriving = false;
 // A panel shows itself once none of its formulas waits to be typeset or measured.
 trackPending(() => [...arrivals.keys(), ...unmeasured.keys()]);
+// A formula is parked off the page (its HTML, far from the screen) only when nothing waits to
+// measure it; one measured while parked is measured again when it comes back.
+configureParking({
+  busy: (element) =>
+    unmeasured.has(element) || arrivals.has(element) || element.classList.contains('choosing'),
+  returned: (element) => measureAfterFrame(element, false),
+});
 
 /**
  * Queues `element` for typesetting in slices. `chooseNow`: it is on show (typeset before), so its
@@ -518,6 +542,7 @@ export function flushMath(): void {
   }
   typesetHidden();
   writeMathml();
+  unparkAll();
 }
 
 /** The same, strict: throws on any TeX error (for tests of authored formulas). */

@@ -5,6 +5,7 @@
  */
 import katex from 'katex';
 import { counters } from './counters';
+import { parkedHtml } from './katexParking';
 import { digitsOf, numbersOf, skeletonOf, tokensOf, withSlots } from './texNumbers';
 
 /**
@@ -90,8 +91,57 @@ export function render(element: HTMLElement, tex: string, display: boolean): voi
   });
   if (element.querySelector('.katex-error'))
     katex.render(tex, element, { ...options, trust: false });
+  trimMathml(element);
   const annotation = element.querySelector('.katex-mathml annotation');
   if (annotation) annotation.textContent = tex;
+}
+
+/**
+ * Whether the slots' HTML is the formula's own still (on the page, or parked off it while the
+ * formula is far from the screen: katexParking.ts), not that of an earlier typesetting.
+ */
+function holdsSlots(slots: Slots): boolean {
+  const first = slots.html[0];
+  if (!first) return false;
+  if (first.isConnected) return true;
+  return slots.element.isConnected && !!parkedHtml(slots.element)?.contains(first);
+}
+
+/** MathML elements whose children are their arguments, so many and in order (never changed). */
+const FIXED_ARITY = new Set([
+  'mfrac',
+  'mroot',
+  'msub',
+  'msup',
+  'msubsup',
+  'munder',
+  'mover',
+  'munderover',
+  'mmultiscripts',
+  'semantics',
+]);
+
+/**
+ * Takes out of KaTeX's MathML what only its look needs: an \`mstyle\` that sets nothing but
+ * \`scriptlevel\` or \`displaystyle\` (one in every cell of a matrix) gives its place to its
+ * children, and an empty \`mrow\` (before each \`&=\` of an aligned formula) goes. The MathML is
+ * read by screen readers and found by a search in the page, never seen (KaTeX clips it to a
+ * pixel), and every element of it the page must style and lay out: a quarter fewer for a matrix.
+ * Where a parent takes its children as arguments (a fraction, a subscript), the count is kept.
+ */
+function trimMathml(element: HTMLElement): void {
+  const mathml = element.querySelector('.katex-mathml');
+  if (!mathml) return;
+  for (const style of [...mathml.querySelectorAll('mstyle')]) {
+    const plain = [...style.attributes].every(
+      (a) => a.name === 'scriptlevel' || a.name === 'displaystyle',
+    );
+    const parent = style.parentElement?.localName ?? '';
+    if (plain && (!FIXED_ARITY.has(parent) || style.children.length === 1))
+      style.replaceWith(...style.childNodes);
+  }
+  for (const row of [...mathml.querySelectorAll('mrow')])
+    if (!row.firstChild && !FIXED_ARITY.has(row.parentElement?.localName ?? '')) row.remove();
 }
 
 /**
@@ -103,7 +153,7 @@ export function render(element: HTMLElement, tex: string, display: boolean): voi
  * whether a number got longer (the formula may no longer fit its box).
  */
 export function patchSlots(slots: Slots, tex: string): { grew: boolean } | null {
-  if (skeletonOf(tex) !== slots.skeleton || !slots.html[0]?.isConnected) return null;
+  if (skeletonOf(tex) !== slots.skeleton || !holdsSlots(slots)) return null;
   const tokens = tokensOf(tex);
   if (tokens.length !== slots.tokens.length) return null;
   const grew = tokens.some((t, i) => t.length > slots.tokens[i]!.length);

@@ -219,6 +219,101 @@ describe('typesetting', () => {
   });
 });
 
+describe('a formula far from the screen', () => {
+  it('keeps its MathML but not its HTML, in a box of its size, patched meanwhile and back unmoved before it is reached', async () => {
+    const a = await article(browser, {
+      body: `<perspective-lab panel="rotation" preset="eq9"></perspective-lab>
+<div style="height:3000px"></div>
+<perspective-lab id="far" panel="rotation" angles="45,30,18"></perspective-lab><p id="after">After.</p>`,
+      viewport: { width: 1280, height: 800 },
+      before: observeShifts,
+    });
+    try {
+      const { page } = a;
+      /** Each display formula of the far panel: parked or not, its height, its numbers in HTML and TeX. */
+      const formulas = () =>
+        page.evaluate(() => {
+          const root = document.querySelector('#far')!.shadowRoot!;
+          // Each number is a text node of its own in KaTeX's HTML: read apart, unsigned.
+          const numbers = (t: string): string[] => t.match(/\d+\.\d+/g) ?? [];
+          const texts = (e: Element): string => {
+            const walker = document.createTreeWalker(e, NodeFilter.SHOW_TEXT);
+            const out: string[] = [];
+            for (let n = walker.nextNode(); n; n = walker.nextNode()) out.push(n.nodeValue ?? '');
+            return out.join(' ');
+          };
+          return [...root.querySelectorAll<HTMLElement>('.katex-display')].map((d) => {
+            const html = d.querySelector('.katex-html')!;
+            return {
+              parked: html.hasAttribute('data-parked'),
+              height: d.getBoundingClientRect().height,
+              html: html.hasAttribute('data-parked') ? [] : numbers(texts(html)),
+              tex: numbers(d.querySelector('annotation')?.textContent ?? ''),
+              mathml: d.querySelectorAll('.katex-mathml mn').length,
+            };
+          });
+        });
+      // Back to the top (the article was read to its end once, so every panel has drawn).
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.waitForFunction(
+        () =>
+          document.querySelector('#far')!.shadowRoot!.querySelectorAll('.katex-html[data-parked]')
+            .length >= 3,
+      );
+      const far = await formulas();
+      expect(far.filter((f) => f.parked).length).toBeGreaterThanOrEqual(3);
+      // A screen reader and a search in the page still find every number: the MathML is there.
+      for (const f of far) expect(f.mathml).toBeGreaterThan(0);
+      const elements = await page.evaluate(
+        () => document.querySelector('#far')!.shadowRoot!.querySelectorAll('*').length,
+      );
+      expect(elements).toBeLessThanOrEqual(800);
+      const after = await page.evaluate(
+        () => document.querySelector('#after')!.getBoundingClientRect().top,
+      );
+      // New numbers while parked: patched into the HTML off the page, or typeset anew.
+      await page.evaluate(() =>
+        (document.querySelector('#far') as unknown as { setState(x: unknown): void }).setState({
+          angles: [-50, 20, 75],
+        }),
+      );
+      await page.waitForTimeout(400); // the readouts' pace: several beats, then stillness
+      await page.evaluate(() => {
+        const root = document.querySelector('#far')!.shadowRoot!;
+        root.querySelector('.katex-display')!.scrollIntoView({ block: 'start' });
+      });
+      await page.waitForFunction(() => {
+        const root = document.querySelector('#far')!.shadowRoot!;
+        const first = root.querySelector('.katex-display .katex-html');
+        return !!first && !first.hasAttribute('data-parked');
+      });
+      const near = await formulas();
+      const shifted = await page.evaluate(() => {
+        const w = window as unknown as { __cls: number; __shifts: string[] };
+        return { cls: w.__cls, shifts: w.__shifts };
+      });
+      // Parking and coming back moved nothing: each formula the height it had parked.
+      expect(shifted.cls, shifted.shifts.join('; ')).toBeLessThanOrEqual(0.001);
+      const afterNow = await page.evaluate(
+        () => document.querySelector('#after')!.getBoundingClientRect().top + window.scrollY,
+      );
+      expect(Math.abs(afterNow - after)).toBeLessThan(0.5);
+      for (const [i, f] of near.entries()) {
+        if (f.parked) continue;
+        expect(Math.abs(f.height - far[i]!.height), `formula ${i}`).toBeLessThan(0.5);
+        // What comes back shows the new numbers, as its TeX (and MathML) says (KaTeX's HTML
+        // holds a matrix column by column: compared as sets of numbers).
+        expect([...f.html].sort(), `formula ${i}`).toEqual([...f.tex].sort());
+      }
+      expect(near.filter((f) => !f.parked).length).toBeGreaterThanOrEqual(2);
+      expect(near[0]!.tex).not.toEqual(far[0]!.tex);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+});
+
 describe('the lab’s parts not loaded yet', () => {
   it('are on the page with their headings, for find-in-page and a screen reader, and load when reached', async () => {
     const { page, context, errors } = await openPage(
