@@ -9,7 +9,15 @@
  * in Chromium nothing fails to load and the formulas draw with the element's KaTeX faces.
  */
 import { execFile, execFileSync } from 'node:child_process';
-import { cpSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import {
+  cpSync,
+  mkdirSync,
+  mkdtempSync,
+  readFileSync,
+  readdirSync,
+  rmSync,
+  writeFileSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { promisify } from 'node:util';
@@ -128,15 +136,41 @@ const ESBUILD_MAIN = `import { setAssetPath } from 'perspective-lab';
 setAssetPath(new URL('./fonts/', import.meta.url));
 `;
 const ESBUILD_BUILD = `import { build } from 'esbuild';
+const [entry, outdir] = process.argv.slice(2);
 await build({
-  entryPoints: ['main.js'],
+  entryPoints: [entry],
   bundle: true,
   format: 'esm',
   splitting: true,
-  outdir: 'out',
+  outdir,
   logLevel: 'error',
 });
 `;
+/** A host with three.js of its own: the element's module entry shares it (peer dependencies). */
+const ESBUILD_MODULE = `import * as THREE from 'three';
+import katex from 'katex';
+import { setAssetPath } from 'perspective-lab/module';
+setAssetPath(new URL('./fonts/', import.meta.url));
+window.hostThree = THREE.REVISION;
+window.hostKatex = katex.renderToString('x^2');
+`;
+/** The same host with the self-contained entry: two copies of three.js. */
+const ESBUILD_BOTH = `import * as THREE from 'three';
+import katex from 'katex';
+import 'perspective-lab';
+window.hostThree = THREE.REVISION;
+window.hostKatex = katex.renderToString('x^2');
+`;
+/**
+ * How many copies of a library a folder of bundled scripts holds, by a warning each copy has
+ * once: three.js's of another copy, KaTeX's of quirks mode.
+ */
+const copies = (folder: string, marker: RegExp): number =>
+  readdirSync(folder)
+    .filter((f) => f.endsWith('.js'))
+    .reduce((n, f) => n + (readFileSync(join(folder, f), 'utf8').match(marker)?.length ?? 0), 0);
+const THREE_COPY = /Multiple instances of Three\.js/g;
+const KATEX_COPY = /quirks mode\. Make sure your/g;
 
 const tsc = resolve('node_modules/.bin/tsc');
 let react = '';
@@ -171,10 +205,25 @@ beforeAll(async () => {
         include: ['src/**/*.svelte', 'src/**/*.ts'],
       }),
     }),
-    project('esbuild', ['esbuild@0.25'], {
-      'main.js': ESBUILD_MAIN,
-      'build.mjs': ESBUILD_BUILD,
-    }),
+    // The host's own three.js, KaTeX and d3, at the versions the package is built with.
+    project(
+      'esbuild',
+      [
+        'esbuild@0.25',
+        'three@0.187',
+        'katex@0.19',
+        'd3-axis@3',
+        'd3-scale@4',
+        'd3-selection@3',
+        'd3-shape@3',
+      ],
+      {
+        'main.js': ESBUILD_MAIN,
+        'module.js': ESBUILD_MODULE,
+        'both.js': ESBUILD_BOTH,
+        'build.mjs': ESBUILD_BUILD,
+      },
+    ),
   ]);
 }, 300_000);
 
@@ -184,7 +233,7 @@ describe('a plain esbuild page (issue 27)', () => {
   it('finds its fonts where setAssetPath says: nothing fails to load, formulas in the element’s faces', async () => {
     // esbuild's own binary comes from the registry as an optional dependency; its install script
     // (skipped) only checks it.
-    await exec('node', ['build.mjs'], { cwd: esbuild });
+    await exec('node', ['build.mjs', 'main.js', 'out'], { cwd: esbuild });
     const out = join(esbuild, 'out');
     mkdirSync(join(out, 'fonts'));
     const fonts = join(esbuild, 'node_modules/perspective-lab/dist/perspective-lab');
@@ -215,6 +264,65 @@ describe('a plain esbuild page (issue 27)', () => {
           ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
       undefined,
       { timeout: 30_000 },
+    );
+    expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
+    expect(failed).toEqual([]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('one three.js (issue 27): perspective-lab/module', () => {
+  it('a host with three.js, KaTeX and d3 of its own bundles one copy of each; rotation and airy panels draw', async () => {
+    await Promise.all([
+      exec('node', ['build.mjs', 'module.js', 'out-module'], { cwd: esbuild }),
+      exec('node', ['build.mjs', 'both.js', 'out-both'], { cwd: esbuild }),
+    ]);
+    const out = join(esbuild, 'out-module');
+    expect(copies(out, THREE_COPY)).toBe(1);
+    expect(copies(out, KATEX_COPY)).toBe(1);
+    // The self-contained entry brings its own: the copies that the module entry saves.
+    const both = join(esbuild, 'out-both');
+    expect(copies(both, THREE_COPY)).toBe(2);
+    expect(copies(both, KATEX_COPY)).toBe(2);
+    mkdirSync(join(out, 'fonts'));
+    const fonts = join(esbuild, 'node_modules/perspective-lab/dist/module/perspective-lab');
+    for (const f of readdirSync(fonts))
+      if (f.endsWith('.woff2')) cpSync(join(fonts, f), join(out, 'fonts', f));
+    writeFileSync(
+      join(out, 'index.html'),
+      `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>module</title>
+<script type="module" src="./module.js"></script></head>
+<body><perspective-lab panel="rotation" preset="eq9"></perspective-lab>
+<perspective-lab panel="airy"></perspective-lab></body></html>`,
+    );
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    const failed: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('requestfailed', (r) => failed.push(r.url()));
+    page.on('response', (r) => {
+      if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
+    });
+    const root = await serveFolder(page, 'module-site', out, 'http://scratch-module.test/');
+    await page.goto(`${root}index.html`);
+    await page.waitForFunction(
+      () => {
+        const [rotation, airy] = [...document.querySelectorAll('perspective-lab')].map(
+          (el) => el.shadowRoot,
+        );
+        return (
+          !!rotation?.querySelector('[data-readout="matrix"] .katex') &&
+          !!rotation.querySelector('canvas') &&
+          !!airy?.querySelector('svg .tick')
+        );
+      },
+      undefined,
+      { timeout: 30_000 },
+    );
+    expect(await page.evaluate(() => (window as unknown as { hostThree: string }).hostThree)).toBe(
+      '187',
     );
     expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
     expect(failed).toEqual([]);
