@@ -1,16 +1,22 @@
 /**
  * The package in other people's projects (issue 27): the packed tarball installed beside a
- * framework from the npm registry, in scratch projects set up side by side, and their template
- * checkers run as their users run them. React 19 TSX (tsc, strict, no skipLibCheck), Vue 3.5
- * with vue-tsc's strictTemplates, Svelte 5 with svelte-check: each accepts the element with its
- * attributes and its `statechange` handler once the package's framework types are opted into,
- * and refuses a panel that does not exist and a misspelt handler. A plain esbuild page, which
- * moves the loader and leaves the fonts behind, copies them and says where with setAssetPath:
- * in Chromium nothing fails to load and the formulas draw with the element's KaTeX faces.
+ * framework from the npm registry, in scratch projects (frameworkProjects.ts, installed in the
+ * background by the e2e global setup), checked and built as their users do, and opened in
+ * Chromium:
+ * - React 19 TSX (tsc, strict, no skipLibCheck), Vue 3.5 with vue-tsc's strictTemplates, Svelte 5
+ *   with svelte-check accept the element with its attributes and its `statechange` handler once
+ *   the package's framework types are opted into, and refuse a panel that does not exist and a
+ *   misspelt handler;
+ * - a React, a Vue and a Svelte app built with Vite show the element's state through their own;
+ * - an Astro 5 site imports the element in its frontmatter (the server) and in an MDX page;
+ * - a plain esbuild page, which moves the loader and leaves the fonts behind, copies them and
+ *   says where with setAssetPath; a host with its own three.js and KaTeX takes the module entry.
+ * In Chromium nothing fails to load and the formulas draw with the element's KaTeX faces.
  */
-import { execFile, execFileSync } from 'node:child_process';
+import { execFile } from 'node:child_process';
 import {
   cpSync,
+  existsSync,
   mkdirSync,
   mkdtempSync,
   readFileSync,
@@ -21,45 +27,18 @@ import {
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { promisify } from 'node:util';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { loadedFonts, serveFolder, useBrowser } from './browser';
+import { installProjects, READY, type ProjectName } from './frameworkProjects';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
 
 const exec = promisify(execFile);
-const dir = mkdtempSync(join(tmpdir(), 'perspective-lab-frameworks-'));
-let tarball = '';
-
-/** A scratch project with these registry dependencies and the tarball installed. */
-async function project(name: string, deps: readonly string[], files: Record<string, string>) {
-  const root = join(dir, name);
-  mkdirSync(root, { recursive: true });
-  writeFileSync(
-    join(root, 'package.json'),
-    JSON.stringify({ name: `scratch-${name}`, private: true, type: 'module' }),
-  );
-  for (const [path, text] of Object.entries(files)) {
-    mkdirSync(join(root, path, '..'), { recursive: true });
-    writeFileSync(join(root, path), text);
-  }
-  await exec(
-    'npm',
-    [
-      'install',
-      '--no-audit',
-      '--no-fund',
-      '--ignore-scripts',
-      '--loglevel',
-      'error',
-      tarball,
-      ...deps,
-    ],
-    { cwd: root, maxBuffer: 1 << 24 },
-  );
-  return root;
-}
+let dir = inject('frameworksDir');
+const ownDir = !dir;
+const at = (name: ProjectName): string => join(dir, name);
 
 /** Runs a checker; its exit code and output (a failing check is a result here, not a throw). */
 async function check(cmd: string, args: readonly string[], cwd: string) {
@@ -72,95 +51,6 @@ async function check(cmd: string, args: readonly string[], cwd: string) {
   }
 }
 
-const TSCONFIG = (extra: Record<string, unknown>, files: readonly string[]) =>
-  JSON.stringify({
-    compilerOptions: {
-      target: 'ES2022',
-      module: 'ESNext',
-      moduleResolution: 'Bundler',
-      lib: ['ES2022', 'DOM'],
-      strict: true,
-      noEmit: true,
-      skipLibCheck: false,
-      ...extra,
-    },
-    files,
-  });
-
-const REACT = `import type {} from 'perspective-lab/react';
-import 'perspective-lab';
-
-export function Turn() {
-  return (
-    <>
-      <perspective-lab
-        panel="rotation"
-        angles="45,30,18"
-        onstatechange={(e) => console.log(e.detail.angles[0].toFixed(1))}
-      />
-      {/* @ts-expect-error: no such panel */}
-      <perspective-lab panel="nonsense" />
-      {/* @ts-expect-error: React 19 calls only the lowercase onstatechange */}
-      <perspective-lab onStateChange={() => {}} />
-    </>
-  );
-}
-`;
-
-const VUE = `<script setup lang="ts">
-import type {} from 'perspective-lab/vue';
-import 'perspective-lab';
-const seen = (e: CustomEvent<{ angles: readonly number[] }>) => console.log(e.detail.angles[0]);
-</script>
-<template>
-  <perspective-lab panel="rotation" angles="45,30,18" @statechange="seen" />
-  <!-- @vue-expect-error no such panel -->
-  <perspective-lab panel="nonsense" />
-</template>
-`;
-
-const SVELTE_GOOD = `<script lang="ts">
-  import type {} from 'perspective-lab/svelte';
-  import 'perspective-lab';
-</script>
-<perspective-lab panel="rotation" angles="45,30,18" onstatechange={(e) => console.log(e.detail.angles[0])}></perspective-lab>
-`;
-const SVELTE_BAD = `<script lang="ts">
-  import type {} from 'perspective-lab/svelte';
-</script>
-<perspective-lab panel="nonsense"></perspective-lab>
-`;
-
-const ESBUILD_MAIN = `import { setAssetPath } from 'perspective-lab';
-// esbuild puts the loader in out/; its fonts are copied to out/fonts/ (docs/frameworks.md).
-setAssetPath(new URL('./fonts/', import.meta.url));
-`;
-const ESBUILD_BUILD = `import { build } from 'esbuild';
-const [entry, outdir] = process.argv.slice(2);
-await build({
-  entryPoints: [entry],
-  bundle: true,
-  format: 'esm',
-  splitting: true,
-  outdir,
-  logLevel: 'error',
-});
-`;
-/** A host with three.js of its own: the element's module entry shares it (peer dependencies). */
-const ESBUILD_MODULE = `import * as THREE from 'three';
-import katex from 'katex';
-import { setAssetPath } from 'perspective-lab/module';
-setAssetPath(new URL('./fonts/', import.meta.url));
-window.hostThree = THREE.REVISION;
-window.hostKatex = katex.renderToString('x^2');
-`;
-/** The same host with the self-contained entry: two copies of three.js. */
-const ESBUILD_BOTH = `import * as THREE from 'three';
-import katex from 'katex';
-import 'perspective-lab';
-window.hostThree = THREE.REVISION;
-window.hostKatex = katex.renderToString('x^2');
-`;
 /**
  * How many copies of a library a folder of bundled scripts holds, by a warning each copy has
  * once: three.js's of another copy, KaTeX's of quirks mode.
@@ -172,68 +62,138 @@ const copies = (folder: string, marker: RegExp): number =>
 const THREE_COPY = /Multiple instances of Three\.js/g;
 const KATEX_COPY = /quirks mode\. Make sure your/g;
 
+/**
+ * A built site in Chromium at a made-up origin (this file runs beside the other browser tests,
+ * without their server): its page, and what failed to load or threw.
+ */
+async function openSite(folder: string, name: string, path = 'index.html') {
+  const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  const failed: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('requestfailed', (r) => failed.push(r.url()));
+  page.on('response', (r) => {
+    if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
+  });
+  const root = await serveFolder(page, name, folder, `http://${name}.test/`);
+  await page.goto(`${root}${path}`);
+  return { page, errors, failed, close: () => context.close() };
+}
+
+/** Waits until the page's first element has drawn: its panel, a formula typeset by KaTeX. */
+const drawn = (page: Page, selector = '.katex') =>
+  page.waitForFunction(
+    (s) => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector(s),
+    selector,
+    { timeout: 30_000 },
+  );
+
+/** The app shows the element's state through its framework's, from the first statechange on. */
+async function showsState(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () => document.querySelector('#seen')?.textContent === '45.0',
+    undefined,
+    {
+      timeout: 30_000,
+    },
+  );
+  await page.evaluate(() =>
+    (
+      document.querySelector('perspective-lab') as unknown as { setState(x: unknown): void }
+    ).setState({ angles: [10, 20, 30] }),
+  );
+  await page.waitForFunction(() => document.querySelector('#seen')?.textContent === '10.0');
+}
+
 const tsc = resolve('node_modules/.bin/tsc');
-let react = '';
-let vue = '';
-let svelte = '';
-let esbuild = '';
+const bin = (name: ProjectName, tool: string): string => join(at(name), 'node_modules/.bin', tool);
+
+/**
+ * The builds and checks, each a command in a project: all started once the installs are done,
+ * three at a time (they are most of this file's time, and a 2-core machine runs two at once).
+ */
+const JOBS = {
+  // The longest first.
+  astroSite: () => [bin('astro', 'astro'), ['build'], 'astro'],
+  svelteGood: () => [
+    bin('svelte', 'svelte-check'),
+    ['--tsconfig', 'tsconfig.json', '--threshold', 'error'],
+    'svelte',
+  ],
+  svelteBad: () => [
+    bin('svelte', 'svelte-check'),
+    ['--tsconfig', 'tsconfig.bad.json', '--threshold', 'error'],
+    'svelte',
+  ],
+  vueTypes: () => [bin('vue', 'vue-tsc'), ['--noEmit', '-p', 'tsconfig.json'], 'vue'],
+  esbuildMain: () => ['node', ['build.mjs', 'main.js', 'out'], 'esbuild'],
+  esbuildModule: () => ['node', ['build.mjs', 'module.js', 'out-module'], 'esbuild'],
+  esbuildBoth: () => ['node', ['build.mjs', 'both.js', 'out-both'], 'esbuild'],
+  reactTypes: () => [tsc, ['-p', 'tsconfig.json'], 'react'],
+  reactApp: () => [bin('react', 'vite'), ['build'], 'react'],
+  vueApp: () => [bin('vue', 'vite'), ['build'], 'vue'],
+  svelteApp: () => [bin('svelte', 'vite'), ['build'], 'svelte'],
+} satisfies Record<string, () => [string, string[], ProjectName]>;
+type Job = keyof typeof JOBS;
+const results = new Map<Job, Promise<{ code: number; out: string }>>();
+
+/** Starts every job, at most `width` at once; each test awaits its own with `done`. */
+function startJobs(width: number): void {
+  const queue = Object.keys(JOBS) as Job[];
+  const gates: (() => void)[] = [];
+  let running = 0;
+  const next = (): void => {
+    running--;
+    gates.shift()?.();
+  };
+  for (const job of queue)
+    results.set(
+      job,
+      (async () => {
+        if (running >= width) await new Promise<void>((r) => gates.push(r));
+        running++;
+        const [cmd, args, project] = JOBS[job]();
+        try {
+          return await check(cmd, args, at(project));
+        } finally {
+          next();
+        }
+      })(),
+    );
+}
+const done = (job: Job) => results.get(job)!;
+/** A job that must succeed: its output on failure. */
+async function succeeded(job: Job): Promise<void> {
+  const r = await done(job);
+  expect(r.code, r.out).toBe(0);
+}
 
 beforeAll(async () => {
-  const packed = JSON.parse(
-    execFileSync('npm', ['pack', '--json', '--pack-destination', dir], { encoding: 'utf8' }),
-  ) as { filename: string }[];
-  tarball = join(dir, packed[0]!.filename);
-  // Three installs from the registry at once: the slowest sets the time.
-  [react, vue, svelte, esbuild] = await Promise.all([
-    project('react', ['@types/react@19'], {
-      'main.tsx': REACT,
-      'tsconfig.json': TSCONFIG({ jsx: 'react-jsx', types: [] }, ['main.tsx']),
-    }),
-    project('vue', ['vue@3.5', 'vue-tsc@2', 'typescript@5'], {
-      'src/App.vue': VUE,
-      'src/env.d.ts': 'export {};\n',
-      'tsconfig.json': JSON.stringify({
-        compilerOptions: JSON.parse(TSCONFIG({ jsx: 'preserve', types: [] }, [])).compilerOptions,
-        vueCompilerOptions: { strictTemplates: true },
-        include: ['src/**/*.ts', 'src/**/*.vue'],
-      }),
-    }),
-    project('svelte', ['svelte@5', 'svelte-check@4', 'typescript@5'], {
-      'src/Good.svelte': SVELTE_GOOD,
-      'tsconfig.json': JSON.stringify({
-        compilerOptions: JSON.parse(TSCONFIG({ types: [] }, [])).compilerOptions,
-        include: ['src/**/*.svelte', 'src/**/*.ts'],
-      }),
-    }),
-    // The host's own three.js, KaTeX and d3, at the versions the package is built with.
-    project(
-      'esbuild',
-      [
-        'esbuild@0.25',
-        'three@0.187',
-        'katex@0.19',
-        'd3-axis@3',
-        'd3-scale@4',
-        'd3-selection@3',
-        'd3-shape@3',
-      ],
-      {
-        'main.js': ESBUILD_MAIN,
-        'module.js': ESBUILD_MODULE,
-        'both.js': ESBUILD_BOTH,
-        'build.mjs': ESBUILD_BUILD,
-      },
-    ),
-  ]);
-}, 300_000);
+  if (ownDir) {
+    dir = mkdtempSync(join(tmpdir(), 'perspective-lab-frameworks-'));
+    await installProjects(dir);
+  }
+  // The global setup's installs: the slowest (Astro's) sets the time.
+  const ready = join(dir, READY);
+  const until = Date.now() + 540_000;
+  while (!existsSync(ready) && Date.now() < until) await new Promise((r) => setTimeout(r, 250));
+  const result = JSON.parse(readFileSync(ready, 'utf8')) as { ok?: true; error?: string };
+  if (!result.ok) throw new Error(`installing the scratch projects: ${result.error}`);
+  process.env.ASTRO_TELEMETRY_DISABLED = '1';
+  startJobs(3);
+}, 600_000);
 
-afterAll(() => rmSync(dir, { recursive: true, force: true }));
+afterAll(() => {
+  if (ownDir) rmSync(dir, { recursive: true, force: true });
+});
 
 describe('a plain esbuild page (issue 27)', () => {
   it('finds its fonts where setAssetPath says: nothing fails to load, formulas in the element’s faces', async () => {
     // esbuild's own binary comes from the registry as an optional dependency; its install script
     // (skipped) only checks it.
-    await exec('node', ['build.mjs', 'main.js', 'out'], { cwd: esbuild });
+    const esbuild = at('esbuild');
+    await succeeded('esbuildMain');
     const out = join(esbuild, 'out');
     mkdirSync(join(out, 'fonts'));
     const fonts = join(esbuild, 'node_modules/perspective-lab/dist/perspective-lab');
@@ -245,39 +205,20 @@ describe('a plain esbuild page (issue 27)', () => {
 <script type="module" src="./main.js"></script></head>
 <body><perspective-lab panel="rotation" preset="eq9"></perspective-lab></body></html>`,
     );
-    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    const failed: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('requestfailed', (r) => failed.push(r.url()));
-    page.on('response', (r) => {
-      if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
-    });
-    // A made-up origin: this file runs beside the other browser tests, without their server.
-    const root = await serveFolder(page, 'esbuild-site', out, 'http://scratch.test/');
-    await page.goto(`${root}index.html`);
-    await page.waitForFunction(
-      () =>
-        !!document
-          .querySelector('perspective-lab')
-          ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
-      undefined,
-      { timeout: 30_000 },
-    );
-    expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
-    expect(failed).toEqual([]);
-    expect(errors).toEqual([]);
-    await context.close();
+    const site = await openSite(out, 'esbuild-site');
+    await drawn(site.page, '[data-readout="matrix"] .katex');
+    expect(await loadedFonts(site.page)).toContain('PerspectiveLab-KaTeX_Main');
+    expect(site.failed).toEqual([]);
+    expect(site.errors).toEqual([]);
+    await site.close();
   });
 });
 
 describe('one three.js (issue 27): perspective-lab/module', () => {
   it('a host with three.js, KaTeX and d3 of its own bundles one copy of each; rotation and airy panels draw', async () => {
-    await Promise.all([
-      exec('node', ['build.mjs', 'module.js', 'out-module'], { cwd: esbuild }),
-      exec('node', ['build.mjs', 'both.js', 'out-both'], { cwd: esbuild }),
-    ]);
+    const esbuild = at('esbuild');
+    await succeeded('esbuildModule');
+    await succeeded('esbuildBoth');
     const out = join(esbuild, 'out-module');
     expect(copies(out, THREE_COPY)).toBe(1);
     expect(copies(out, KATEX_COPY)).toBe(1);
@@ -296,17 +237,8 @@ describe('one three.js (issue 27): perspective-lab/module', () => {
 <body><perspective-lab panel="rotation" preset="eq9"></perspective-lab>
 <perspective-lab panel="airy"></perspective-lab></body></html>`,
     );
-    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    const failed: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('requestfailed', (r) => failed.push(r.url()));
-    page.on('response', (r) => {
-      if (r.status() >= 400) failed.push(`${r.status()} ${r.url()}`);
-    });
-    const root = await serveFolder(page, 'module-site', out, 'http://scratch-module.test/');
-    await page.goto(`${root}index.html`);
+    const site = await openSite(out, 'module-site');
+    const { page } = site;
     await page.waitForFunction(
       () => {
         const [rotation, airy] = [...document.querySelectorAll('perspective-lab')].map(
@@ -325,37 +257,72 @@ describe('one three.js (issue 27): perspective-lab/module', () => {
       '187',
     );
     expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
-    expect(failed).toEqual([]);
-    expect(errors).toEqual([]);
-    await context.close();
+    expect(site.failed).toEqual([]);
+    expect(site.errors).toEqual([]);
+    await site.close();
   });
 });
 
 describe('framework types (opt-in entries perspective-lab/react, /vue, /svelte)', () => {
   it('React 19 TSX: the element, its attributes and onstatechange; no nonsense panel, no onStateChange', async () => {
-    const r = await check(tsc, ['-p', 'tsconfig.json'], react);
+    const r = await done('reactTypes');
     expect(r.out).toBe('');
     expect(r.code).toBe(0);
   });
 
   it('Vue 3.5 with strictTemplates: the element and @statechange; no nonsense panel', async () => {
-    const r = await check(
-      join(vue, 'node_modules/.bin/vue-tsc'),
-      ['--noEmit', '-p', 'tsconfig.json'],
-      vue,
-    );
+    const r = await done('vueTypes');
     expect(r.out).toBe('');
     expect(r.code).toBe(0);
   });
 
   it('Svelte 5 with svelte-check: the element and onstatechange; panel="nonsense" refused', async () => {
-    const bin = join(svelte, 'node_modules/.bin/svelte-check');
-    const good = await check(bin, ['--tsconfig', 'tsconfig.json', '--threshold', 'error'], svelte);
+    const good = await done('svelteGood');
     expect(good.out).toMatch(/0 errors/);
     expect(good.code).toBe(0);
-    writeFileSync(join(svelte, 'src/Bad.svelte'), SVELTE_BAD);
-    const bad = await check(bin, ['--tsconfig', 'tsconfig.json', '--threshold', 'error'], svelte);
+    const bad = await done('svelteBad');
     expect(bad.code).not.toBe(0);
     expect(bad.out).toMatch(/Bad\.svelte[\s\S]*"nonsense"/);
+  });
+});
+
+describe('apps built with Vite, opened in Chromium (issue 27)', () => {
+  for (const name of ['react', 'vue', 'svelte'] as const)
+    it(`${name}: the element draws, and its statechange reaches the app's own state`, async () => {
+      await succeeded(`${name}App`);
+      const site = await openSite(join(at(name), 'dist'), `${name}-app`);
+      await drawn(site.page, '[data-readout="matrix"] .katex');
+      await showsState(site.page);
+      expect(await loadedFonts(site.page)).toContain('PerspectiveLab-KaTeX_Main');
+      expect(site.failed).toEqual([]);
+      expect(site.errors).toEqual([]);
+      await site.close();
+    });
+});
+
+describe('an Astro 5 site (issue 27)', () => {
+  it('imports the element in its frontmatter and in an MDX page: built, both pages draw', async () => {
+    const root = at('astro');
+    await succeeded('astroSite');
+    const out = join(root, 'dist');
+    // The server's render left the bare tags in the HTML, for the browser to define.
+    expect(readFileSync(join(out, 'index.html'), 'utf8')).toMatch(
+      /<perspective-lab panel="rotation" preset="eq9"><\/perspective-lab>/,
+    );
+    for (const [path, panel] of [
+      ['index.html', 'rotation'],
+      ['notes/index.html', 'gimbal'],
+    ] as const) {
+      const site = await openSite(out, 'astro-site', path);
+      await drawn(site.page);
+      expect(
+        await site.page.evaluate(() =>
+          document.querySelector('perspective-lab')?.getAttribute('panel'),
+        ),
+      ).toBe(panel);
+      expect(site.failed).toEqual([]);
+      expect(site.errors).toEqual([]);
+      await site.close();
+    }
   });
 });
