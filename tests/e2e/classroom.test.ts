@@ -163,10 +163,9 @@ describe('presentation mode', () => {
     await context.close();
   });
 
-  it.each([
-    [1280, 720],
-    [1920, 1080],
-  ])(
+  // At 1280 × 720 the same checks are made on each step's own link (below): here the steps
+  // are reached with the arrow key in one presentation, on a projector's screen.
+  it.each([[1920, 1080]])(
     'presents each step as a slide: its panel beside its text, every formula unclipped at %i × %i',
     async (width, height) => {
       const { page, context, errors } = await openPage(browser, 'index.html#tour=W1', {
@@ -214,11 +213,6 @@ describe('presentation mode', () => {
         if (step === 'W6' || step === 'W5')
           await page.screenshot({ path: shot(`slide-${step}-${width}x${height}`) });
       }
-      if (width !== 1280) {
-        expect(errors).toEqual([]);
-        await context.close();
-        return;
-      }
       await page.keyboard.press('Escape');
       expect((await shownParts(page)).length).toBe(8);
       // The index goes straight to a step.
@@ -234,7 +228,8 @@ describe('presentation mode', () => {
 
 describe('slides entered by their own links', () => {
   // Five or six steps a test, each a fresh page load of its own link: about 3 s a step on an
-  // idle 2-core machine, so a busy one has room.
+  // idle 2-core machine, so a busy one has room. Each slide is checked as the arrow-key
+  // presentation above checks its own at 1920 × 1080.
   const groups = [TOUR.slice(0, 5), TOUR.slice(5, 10), TOUR.slice(10)].map((g) =>
     g.map((step) => step.id),
   );
@@ -277,6 +272,15 @@ describe('slides entered by their own links', () => {
           .toEqual([]);
         // Nothing else of the lab: one part, and of it the step's target and what it names.
         expect((await shownParts(page)).length).toBe(1);
+        expect(
+          await page.evaluate(findOverflow, 'perspective-lab'),
+          `${id}: nothing clipped`,
+        ).toEqual([]);
+        // The step's text is beside the panel, not over it, the screen's height.
+        const card = (await page.locator('#tour').boundingBox())!;
+        const lab = (await page.locator('perspective-lab').boundingBox())!;
+        expect(card.x, id).toBeGreaterThanOrEqual(lab.x + lab.width - 1);
+        expect(card.height, id).toBeCloseTo(720, 0);
         if (id === 'W5') {
           // Fig 8's picture shows, dashed, the ellipse its steps build, from step 0.
           expect(
