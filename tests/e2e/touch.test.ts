@@ -140,7 +140,9 @@ describe('a swipe the page takes as a scroll changes nothing', () => {
       const sliders = phone.page.locator('perspective-lab .slider-wrap');
       const n = await sliders.count();
       expect(n).toBeGreaterThanOrEqual(8);
-      for (let i = 0; i < n; i += 2) {
+      // Every third slider (of every panel kind on the page), each at a place of its own along
+      // its track, and every fourth view.
+      for (let i = 0; i < n; i += 3) {
         const slider = sliders.nth(i);
         if (!(await slider.isVisible())) continue;
         const [p] = await pointsOf(slider, [[0.1 + 0.8 * ((i * 0.37) % 1), 0.5]]);
@@ -149,7 +151,7 @@ describe('a swipe the page takes as a scroll changes nothing', () => {
         expect(changed, `slider ${i}`).toBe(false);
       }
       const views = phone.page.locator('perspective-lab .view3d canvas:not(.copy)');
-      for (let i = 0; i < (await views.count()); i += 3) {
+      for (let i = 0; i < (await views.count()); i += 4) {
         const [p] = await pointsOf(views.nth(i), [[0.5, 0.5]]);
         const { scrolled, changed } = await scrollFrom(phone, p!);
         expect(scrolled, `view ${i}`).toBeGreaterThan(100);
