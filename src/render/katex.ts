@@ -204,7 +204,8 @@ const resizes =
           }
           if (Math.abs(width - last.width) < 1) continue;
           const now = latest(element, last);
-          typesetNow(element, now.forms, now.display, 0);
+          // Off the screen, chosen after the frame, all in one layout (not one each).
+          typesetNow(element, now.forms, now.display, 0, false, near.get(element) === false);
         }
       });
 
@@ -239,8 +240,9 @@ function refitAll(): void {
       continue;
     }
     const now = latest(element, last);
-    // Again in slices (a page of panels holds hundreds), each choosing its form at once.
-    arrive(element, now.forms, now.display, true);
+    // Again in slices (a page of panels holds hundreds), each on show choosing its form at once;
+    // those away from the screen after a frame, all measured in one layout.
+    arrive(element, now.forms, now.display, near.get(element) !== false);
   }
 }
 /**
@@ -396,7 +398,14 @@ function measureWaiting(): void {
     last.width = width;
     const over = scroll > width + 1;
     if (over && last.form < last.forms.length - 1) {
-      typesetNow(element, last.forms, last.display, last.form + 1);
+      typesetNow(
+        element,
+        last.forms,
+        last.display,
+        last.form + 1,
+        false,
+        near.get(element) === false,
+      );
       if (live) {
         narrowed.add(element);
         armStill();

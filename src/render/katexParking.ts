@@ -72,7 +72,9 @@ const far =
             const stands = parked.get(element)?.stand === target;
             if (stands && entry.isIntersecting) toReturn.push(element);
             else if (!stands && !entry.isIntersecting && !isBusy(element)) {
-              const wide = target.scrollWidth > target.clientWidth + 1;
+              // Only a formula that scrolls sideways (mathScroll.ts) is wider than its box: its
+              // stand takes its width, so that its scroll bar stays. No other size is read.
+              const wide = element.classList.contains('scrolls');
               toPark.push({
                 element,
                 html: target,

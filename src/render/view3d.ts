@@ -25,7 +25,7 @@ import { lettersOf } from './labelSet';
 import type { ViewDrag } from './viewDrags';
 import { ViewDrags } from './viewDrags';
 import { TOUCH_WORDS, showTouchHint } from './touchHint';
-import { ProgramGate, takeHeavyDraw } from './drawGates';
+import { ProgramGate, takeHeavyDraw, type CompilingRenderer } from './drawGates';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -103,6 +103,8 @@ export class View3D {
   #fineTimer: ReturnType<typeof setTimeout> | undefined;
   /** When the view last drew at its everyday resolution (performance.now()). */
   #lastDraw = 0;
+  /** The renderer of the context this view last drew through (a new one draws fine at once). */
+  #drawnBy: unknown = null;
   /** Its programs, compiled for each renderer before its first draw through it. */
   readonly #programs = new ProgramGate();
   /** Since when the view's context has been on its way back (see `drawNow`). */
@@ -244,14 +246,14 @@ export class View3D {
    */
   #waitForHeavy(heavy: boolean, frameTime: number | undefined): boolean {
     if (!heavy || frameTime === undefined) return false;
-    if (takeHeavyDraw(frameTime)) return false;
+    if (takeHeavyDraw(frameTime, counters.software)) return false;
     this.#dirty = true;
     requestAnimationFrame(() => this.requestDraw());
     return true;
   }
 
   /** Whether the scene's programs are ready for `renderer` (drawGates.ts); if not, a draw follows once they are. */
-  #compiled(renderer: { compileAsync(s: Scene, c: PerspectiveCamera): Promise<unknown> }): boolean {
+  #compiled(renderer: CompilingRenderer): boolean {
     return this.#programs.ready(
       renderer,
       this.scene,
@@ -315,11 +317,15 @@ export class View3D {
         this.#dirty = true;
         return;
       }
-      if (this.#waitForHeavy(this.draws === 0 || this.#fineNext, frameTime)) return;
+      // The first draw through this context (the view's first, or after its context came back).
+      const first = own.renderer !== this.#drawnBy;
+      if (this.#waitForHeavy(first || this.#fineNext, frameTime)) return;
       // Without multisampling (a software rasteriser), a view that has been still for a moment
       // is drawn once more at twice the resolution, which the browser scales down: smooth
-      // edges at rest, at no cost to the frames of a drag.
-      const fine = this.#fineNext;
+      // edges at rest, at no cost to the frames of a drag. A first draw is made fine at once:
+      // on a reader's page the canvas is sized once, not at 1× and then again at 2× (each
+      // size a new drawing buffer, and a new layer for the compositor).
+      const fine = this.#fineNext || (counters.software && first);
       this.#fineNext = false;
       if (counters.software && !fine) {
         this.#lastDraw = performance.now();
@@ -333,6 +339,7 @@ export class View3D {
       this.#markLetters();
       this.#markLetters();
       own.renderer.render(this.scene, this.camera);
+      this.#drawnBy = own.renderer;
       counters.lastDraw.triangles = own.renderer.info.render.triangles;
       counters.lastDraw.calls = own.renderer.info.render.calls;
       if (this.#copy) this.#copy.hidden = true;

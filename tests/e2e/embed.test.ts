@@ -390,10 +390,14 @@ describe('other ways in', () => {
           .shadowRoot!.querySelector('[data-readout="matrix"] annotation')!.textContent,
     );
     expect(tex).toContain('0.612 & -0.612 & 0.500');
-    await page.waitForTimeout(300);
-    expect(
-      (await pixelCounts(page.locator('perspective-lab .rotation-view canvas'))).ink,
-    ).toBeGreaterThan(1000);
+    // The view draws once its programs have compiled (behind the page, on a software
+    // rasteriser: drawGates.ts).
+    await expect
+      .poll(
+        async () => (await pixelCounts(page.locator('perspective-lab .rotation-view canvas'))).ink,
+        { timeout: 10_000 },
+      )
+      .toBeGreaterThan(1000);
     expect(errors).toEqual([]);
     await context.close();
   });
