@@ -43,6 +43,13 @@ export function configureParking(hooks: {
   onReturn = hooks.returned;
 }
 
+/** Between `beforeprint` and `afterprint` nothing is parked: a printed page shows every formula. */
+let printing = false;
+if (typeof window !== 'undefined') {
+  window.addEventListener('beforeprint', () => (printing = true));
+  window.addEventListener('afterprint', () => (printing = false));
+}
+
 /** Parked formulas, for `parkedCount` and `unparkAll`. */
 const all = new Set<HTMLElement>();
 
@@ -71,7 +78,7 @@ const far =
             if (!element || watched.get(element) !== target || !target.isConnected) continue;
             const stands = parked.get(element)?.stand === target;
             if (stands && entry.isIntersecting) toReturn.push(element);
-            else if (!stands && !entry.isIntersecting && !isBusy(element)) {
+            else if (!stands && !entry.isIntersecting && !printing && !isBusy(element)) {
               // Only a formula that scrolls sideways (mathScroll.ts) is wider than its box: its
               // stand takes its width, so that its scroll bar stays. No other size is read.
               const wide = element.classList.contains('scrolls');
