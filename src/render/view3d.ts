@@ -229,6 +229,14 @@ export class View3D {
     }, DESCRIBE_DELAY_MS);
   }
 
+  /**
+   * Counts a draw; the first is marked on the canvas (`data-drawn`), where a test or a host
+   * can wait for the view's first picture instead of for a time.
+   */
+  #drew(): void {
+    if (this.draws++ === 0) this.canvas.dataset.drawn = '';
+  }
+
   /** Schedules one draw on the next animation frame. */
   requestDraw(): void {
     this.#dirty = true;
@@ -345,7 +353,7 @@ export class View3D {
       if (this.#copy) this.#copy.hidden = true;
       if (fine) this.canvas.dataset.detail = 'fine';
       else delete this.canvas.dataset.detail;
-      this.draws++;
+      this.#drew();
       if (this.#message.textContent) this.#message.textContent = '';
       return;
     }
@@ -356,7 +364,7 @@ export class View3D {
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
     const size = { width: this.#width * dpr, height: this.#height * dpr };
     if (shared.draw(this.scene, this.camera, this.#copyTarget(), size)) {
-      this.draws++;
+      this.#drew();
       if (this.#message.textContent) this.#message.textContent = '';
     } else if (shared.lost) {
       this.#message.textContent = PAUSED;

@@ -233,10 +233,12 @@ export const PROJECTS = {
       'src/main.js': `import { mount } from 'svelte';\nimport Run from './Run.svelte';\nmount(Run, { target: document.getElementById('app') });\n`,
       'index.html': INDEX('app', '/src/main.js'),
       'vite.config.js': VITE_CONFIG("{ svelte } from '@sveltejs/vite-plugin-svelte'", 'svelte()'),
-      'tsconfig.json': TSCONFIG({}, { include: ['src/**/*.svelte', 'src/**/*.ts'] }),
-      // Checked on its own (svelte-check reads only what its tsconfig includes): must fail.
+      // The app and a file that must fail, checked in one run: one error, that file's.
+      'tsconfig.json': TSCONFIG(
+        {},
+        { include: ['src/**/*.svelte', 'src/**/*.ts', 'bad/**/*.svelte'] },
+      ),
       'bad/Bad.svelte': SVELTE_BAD,
-      'tsconfig.bad.json': TSCONFIG({}, { include: ['bad/**/*.svelte'] }),
     },
   },
   // The host's own three.js, KaTeX and d3, at the versions the package is built with.

@@ -116,14 +116,9 @@ const bin = (name: ProjectName, tool: string): string => join(at(name), 'node_mo
 const JOBS = {
   // The longest first.
   astroSite: () => [bin('astro', 'astro'), ['build'], 'astro'],
-  svelteGood: () => [
+  svelte: () => [
     bin('svelte', 'svelte-check'),
     ['--tsconfig', 'tsconfig.json', '--threshold', 'error'],
-    'svelte',
-  ],
-  svelteBad: () => [
-    bin('svelte', 'svelte-check'),
-    ['--tsconfig', 'tsconfig.bad.json', '--threshold', 'error'],
     'svelte',
   ],
   vueTypes: () => [bin('vue', 'vue-tsc'), ['--noEmit', '-p', 'tsconfig.json'], 'vue'],
@@ -277,12 +272,12 @@ describe('framework types (opt-in entries perspective-lab/react, /vue, /svelte)'
   });
 
   it('Svelte 5 with svelte-check: the element and onstatechange; panel="nonsense" refused', async () => {
-    const good = await done('svelteGood');
-    expect(good.out).toMatch(/0 errors/);
-    expect(good.code).toBe(0);
-    const bad = await done('svelteBad');
-    expect(bad.code).not.toBe(0);
-    expect(bad.out).toMatch(/Bad\.svelte[\s\S]*"nonsense"/);
+    // The app (src/Run.svelte) and bad/Bad.svelte in one run: one error, Bad's "nonsense".
+    const r = await done('svelte');
+    expect(r.code).not.toBe(0);
+    expect(r.out).toMatch(/found 1 error\b/);
+    expect(r.out).toMatch(/Bad\.svelte[\s\S]*"nonsense"/);
+    expect(r.out).not.toMatch(/Run\.svelte/);
   });
 });
 

@@ -24,9 +24,26 @@ export async function setLabState(
   );
 }
 
-/** Waits until every 3-D view has drawn at least once (its canvas has pixels). */
+/**
+ * Waits until every 3-D view on the screen has drawn at least once (its canvas marked
+ * `data-drawn` by view3d.ts), then for two frames more, so that a change just made is drawn too.
+ */
 export async function waitForDraw(page: Page): Promise<void> {
-  await page.waitForTimeout(150);
+  await page.waitForFunction(
+    () =>
+      [...document.querySelectorAll('perspective-lab')]
+        .flatMap((el) => [
+          ...(el.shadowRoot?.querySelectorAll<HTMLCanvasElement>('.view3d canvas:not(.copy)') ??
+            []),
+        ])
+        .every((c) => {
+          const r = c.getBoundingClientRect();
+          const shown = r.width > 0 && r.height > 0 && r.bottom > 0 && r.top < innerHeight;
+          return !shown || c.dataset.drawn !== undefined;
+        }),
+    undefined,
+    { timeout: 20_000 },
+  );
   await page.evaluate(
     () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
   );
