@@ -319,6 +319,9 @@ export class View3D {
       this.camera.aspect = aspect;
       this.camera.updateProjectionMatrix();
     }
+    // What is read from the camera before the render (a panel's beforeDraw, the letters'
+    // anchors) sees where it is now: renderer.render() would bring it up to date only after.
+    this.camera.updateMatrixWorld();
     if (own) {
       this.#hadGl = true;
       if (!this.#compiled(own.renderer)) {
@@ -344,7 +347,6 @@ export class View3D {
       const h = Math.max(1, Math.round(this.#height * dpr));
       if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
       this.beforeDraw?.();
-      this.#markLetters();
       this.#markLetters();
       own.renderer.render(this.scene, this.camera);
       this.#drawnBy = own.renderer;
