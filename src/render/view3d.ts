@@ -254,7 +254,7 @@ export class View3D {
    */
   #waitForHeavy(heavy: boolean, frameTime: number | undefined): boolean {
     if (!heavy || frameTime === undefined) return false;
-    if (takeHeavyDraw(frameTime, counters.software)) return false;
+    if (takeHeavyDraw(frameTime)) return false;
     this.#dirty = true;
     requestAnimationFrame(() => this.requestDraw());
     return true;
