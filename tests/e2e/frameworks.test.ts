@@ -78,7 +78,18 @@ async function openSite(folder: string, name: string, path = 'index.html') {
   });
   const root = await serveFolder(page, name, folder, `http://${name}.test/`);
   await page.goto(`${root}${path}`);
-  return { page, errors, failed, close: () => context.close() };
+  return {
+    page,
+    errors,
+    failed,
+    /** Expects nothing to have failed to load or thrown (and, `fonts`, KaTeX's faces the element's own), then closes. */
+    async done(fonts = true): Promise<void> {
+      if (fonts) expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
+      expect(failed).toEqual([]);
+      expect(errors).toEqual([]);
+      await context.close();
+    },
+  };
 }
 
 /** Waits until the page's first element has drawn: its panel, a formula typeset by KaTeX. */
@@ -202,10 +213,7 @@ describe('a plain esbuild page (issue 27)', () => {
     );
     const site = await openSite(out, 'esbuild-site');
     await drawn(site.page, '[data-readout="matrix"] .katex');
-    expect(await loadedFonts(site.page)).toContain('PerspectiveLab-KaTeX_Main');
-    expect(site.failed).toEqual([]);
-    expect(site.errors).toEqual([]);
-    await site.close();
+    await site.done();
   });
 });
 
@@ -251,10 +259,7 @@ describe('one three.js (issue 27): perspective-lab/module', () => {
     expect(await page.evaluate(() => (window as unknown as { hostThree: string }).hostThree)).toBe(
       '187',
     );
-    expect(await loadedFonts(page)).toContain('PerspectiveLab-KaTeX_Main');
-    expect(site.failed).toEqual([]);
-    expect(site.errors).toEqual([]);
-    await site.close();
+    await site.done();
   });
 });
 
@@ -288,10 +293,7 @@ describe('apps built with Vite, opened in Chromium (issue 27)', () => {
       const site = await openSite(join(at(name), 'dist'), `${name}-app`);
       await drawn(site.page, '[data-readout="matrix"] .katex');
       await showsState(site.page);
-      expect(await loadedFonts(site.page)).toContain('PerspectiveLab-KaTeX_Main');
-      expect(site.failed).toEqual([]);
-      expect(site.errors).toEqual([]);
-      await site.close();
+      await site.done();
     });
 });
 
@@ -315,9 +317,7 @@ describe('an Astro 5 site (issue 27)', () => {
           document.querySelector('perspective-lab')?.getAttribute('panel'),
         ),
       ).toBe(panel);
-      expect(site.failed).toEqual([]);
-      expect(site.errors).toEqual([]);
-      await site.close();
+      await site.done(false);
     }
   });
 });
