@@ -23,7 +23,6 @@ export function takeHeavyDraw(frameTime: number): boolean {
   return true;
 }
 
-
 /** What the gate needs of a three.js WebGLRenderer. */
 export interface CompilingRenderer {
   compileAsync(s: Scene, c: PerspectiveCamera): Promise<unknown>;
