@@ -26,7 +26,7 @@ export async function setLabState(
 
 /**
  * Waits until every 3-D view on the screen has drawn at least once (its canvas marked
- * `data-drawn` by view3d.ts), then for two frames more, so that a change just made is drawn too.
+ * `data-drawn` by view3d.ts), then a moment more, so that a change just made is drawn too.
  */
 export async function waitForDraw(page: Page): Promise<void> {
   await page.waitForFunction(
@@ -44,6 +44,9 @@ export async function waitForDraw(page: Page): Promise<void> {
     undefined,
     { timeout: 20_000 },
   );
+  // A change just made reaches a view through the store's own frame and then the view's: 150 ms
+  // and two frames more leave room for both on a busy machine (no signal says "nothing is due").
+  await page.waitForTimeout(150);
   await page.evaluate(
     () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
   );
