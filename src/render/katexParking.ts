@@ -171,5 +171,11 @@ export function unparkAll(): void {
   for (const element of [...all]) unpark(element);
 }
 
+// A stand keeps the height its formula had when parked: when fonts arrive (KaTeX's own, whose
+// glyphs are not the fallback's size), every parked formula comes back to be laid out with them,
+// and is parked again, at its new height, if it is still far from the screen.
+if (typeof document !== 'undefined' && document.fonts)
+  document.fonts.addEventListener('loadingdone', unparkAll);
+
 /** How many formulas have their HTML parked now. */
 export const parkedCount = (): number => all.size;
