@@ -12,12 +12,13 @@ export type {
   Mat3,
   ProperEulerOrder,
   Quat,
-  Radians,
   TaitBryanOrder,
   Vec2,
   Vec3,
 } from './types';
 export { EULER_FRAMES, EULER_ORDERS } from './types';
+export type { Degrees, Radians } from './units';
+export { DEG, degrees, radians, withoutNegativeZero } from './units';
 
 export { cross, dot, length, normalize } from './vec3';
 export {

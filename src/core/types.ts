@@ -3,8 +3,8 @@
  * arguments, and results can be shared freely.
  */
 
-/** A number of radians. The core works in radians only; the UI converts to degrees. */
-export type Radians = number;
+export type { Degrees, Radians } from './units';
+import type { Radians } from './units';
 
 /** A 3-vector. */
 export type Vec3 = readonly [number, number, number];

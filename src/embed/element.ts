@@ -18,7 +18,8 @@ import {
 import { setContextMode } from '../render/contextMode';
 import { counters } from '../render/counters';
 import { setTimings, timings } from '../render/timing';
-import { whenSettled } from '../render/settle';
+import { whenSettled, working } from '../render/settle';
+import { usePageEvents } from '../render/pageEvents';
 import type { Derived } from '../state';
 import type { LoadingPanel } from '../panels';
 import { mountPanel, panelCss } from '../panels';
@@ -113,6 +114,8 @@ const ElementBase: typeof HTMLElement =
  */
 export class PerspectiveLabElement extends ElementBase {
   static #mounted = 0;
+  /** Gives back this element's use of the page events (pageEvents.ts). */
+  #releasePage: (() => void) | null = null;
 
   /** Counts for leak tests and diagnostics: live views, mounted panels, groups, WebGL contexts. */
   static debug(): {
@@ -125,6 +128,8 @@ export class PerspectiveLabElement extends ElementBase {
     software: boolean;
     lastDraw: { triangles: number; calls: number };
     typeset: { full: number; patched: number };
+    /** Whether anything on the page is still due (what `whenSettled` waits for). */
+    working: boolean;
   } {
     return {
       views: counters.views,
@@ -136,6 +141,7 @@ export class PerspectiveLabElement extends ElementBase {
       software: counters.software,
       lastDraw: { ...counters.lastDraw },
       typeset: { ...counters.typeset },
+      working: working(),
     };
   }
 
@@ -181,16 +187,15 @@ export class PerspectiveLabElement extends ElementBase {
   }
 
   /**
-   * Settles once the page's work in pieces (first typesettings, formulas choosing their forms
-   * again after a change of size) is done and a frame has been drawn after it: the panel shows
-   * what it will go on showing. Never rejects; settles after a few seconds regardless.
+   * Settles once nothing on the page is due any more and two frames have passed so: the work in
+   * pieces (first typesettings, formulas choosing their forms again after a change of size),
+   * every 3-D view's draw that was asked for (its fine redraw too), fields and readouts waiting
+   * for their beat, and a spoken summary waiting for quiet. The panel then shows what it will go
+   * on showing until something changes. Never rejects; settles after a few seconds regardless
+   * (an animation that goes on, a tab in the background).
    */
   whenSettled(): Promise<void> {
-    const frame = (): Promise<void> =>
-      new Promise((resolve) => requestAnimationFrame(() => resolve()));
-    return frame()
-      .then(() => whenSettled(SETTLE_WAIT_MS))
-      .then(frame);
+    return whenSettled(SETTLE_WAIT_MS);
   }
 
   /** Validates and applies; on bad input throws a RangeError naming the key and changes nothing. */
@@ -218,6 +223,8 @@ export class PerspectiveLabElement extends ElementBase {
   }
 
   connectedCallback(): void {
+    // The page events the panels follow (printing, fonts arriving), while an element is here.
+    this.#releasePage ??= usePageEvents();
     try {
       if (this.getAttribute('webgl') === 'shared') setContextMode('shared');
       registerKatexFonts(this.ownerDocument);
@@ -255,6 +262,8 @@ export class PerspectiveLabElement extends ElementBase {
   disconnectedCallback(): void {
     this.#unmount();
     this.#disconnectStore();
+    this.#releasePage?.();
+    this.#releasePage = null;
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {

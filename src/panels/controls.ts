@@ -7,6 +7,7 @@ import type { EulerFrame, EulerOrder } from '../core';
 import { EULER_ORDERS } from '../core';
 import type { LabStore } from '../state';
 import { inNextFrame, noteChange, pace } from '../render/pace';
+import { onPageEvent } from '../render/pageEvents';
 import { h, setAttr, setText } from './panel';
 import { touchSlider } from './touchSlider';
 import { rangeMessage } from '../state';
@@ -214,11 +215,9 @@ export function numberField(o: NumberFieldOptions): Control {
 // the message's line would vanish under the pointer and the button pressed would move away
 // before the release, losing the click.
 let pressed = false;
-if (typeof window !== 'undefined') {
-  window.addEventListener('pointerdown', () => (pressed = true), true);
-  window.addEventListener('pointerup', () => (pressed = false), true);
-  window.addEventListener('pointercancel', () => (pressed = false), true);
-}
+onPageEvent('window', 'pointerdown', () => (pressed = true), true);
+onPageEvent('window', 'pointerup', () => (pressed = false), true);
+onPageEvent('window', 'pointercancel', () => (pressed = false), true);
 
 /** Runs `then` now, or, while a pointer is pressed, just after its release and click. */
 function afterPress(then: () => void): void {

@@ -8,7 +8,7 @@ import { PANEL_NAMES } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
 import { placeholderContent, reserveHeight } from './placeholder';
-import { whenSettledWithin } from '../render/settle';
+import { trackDue, whenSettledWithin } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -103,8 +103,11 @@ function part(
   let started: Promise<void> | null = null;
   let done!: () => void;
   const loaded = new Promise<void>((r) => (done = r));
-  const start = (): Promise<void> =>
-    (started ??= LOADERS[name]()
+  // Loading, and until shown whole, the part is work due (settle.ts).
+  let loading = false;
+  const untrack = trackDue(() => loading);
+  const load = (): Promise<void> =>
+    LOADERS[name]()
       .then((factory) => {
         if (destroyed) return;
         // The panel mounts behind its placeholder and shows itself whole once its first
@@ -137,7 +140,17 @@ function part(
           ),
         );
       })
-      .finally(done));
+      .finally(() => {
+        loading = false;
+        done();
+      });
+  const start = (): Promise<void> => {
+    if (!started) {
+      loading = true;
+      started = load();
+    }
+    return started;
+  };
   return {
     slot,
     loaded,
@@ -146,6 +159,8 @@ function part(
     update: () => panel?.update(),
     destroy() {
       destroyed = true;
+      loading = false;
+      untrack();
       reserved.release();
       panel?.destroy();
       slot.remove();

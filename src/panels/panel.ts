@@ -4,6 +4,7 @@
  * `store.setState`, and draw again when told.
  */
 import type { LabStore } from '../state';
+import { trackDue } from '../render/settle';
 
 export interface PanelContext {
   /** The store of the panel's group. */
@@ -136,6 +137,8 @@ export function whileVisible(panel: Panel, root: Element): Panel {
   nearby.observe(root);
   shown.observe(root);
   window.addEventListener('beforeprint', catchUp);
+  // Catching up once still is work due (settle.ts).
+  const untrack = trackDue(() => timer !== null);
   return {
     update() {
       if (onScreen) {
@@ -149,6 +152,7 @@ export function whileVisible(panel: Panel, root: Element): Panel {
     },
     destroy() {
       stopWaiting();
+      untrack();
       nearby.disconnect();
       shown.disconnect();
       window.removeEventListener('beforeprint', catchUp);
@@ -188,6 +192,8 @@ export function liveSummary(within: () => Element | null): LiveSummary {
     while (active?.shadowRoot?.activeElement) active = active.shadowRoot.activeElement;
     return !!active && root.contains(active);
   };
+  // A summary that will be spoken (focus is inside) is work due (settle.ts).
+  const untrack = trackDue(() => timer !== null && focusInside());
   return {
     element,
     say(text) {
@@ -204,6 +210,7 @@ export function liveSummary(within: () => Element | null): LiveSummary {
     },
     destroy() {
       if (timer) clearTimeout(timer);
+      untrack();
     },
   };
 }

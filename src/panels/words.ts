@@ -8,7 +8,7 @@ import type { Derived, LabState } from '../state';
 /** A number to `digits` decimals, without trailing zeros, "minus" for a negative sign. */
 export function spoken(x: number, digits = 1): string {
   const v = Number(x.toFixed(digits));
-  const s = String(Object.is(v, -0) ? 0 : Math.abs(v));
+  const s = String(Math.abs(v)); // −0 too: its sign is not spoken
   return v < 0 ? `minus ${s}` : s;
 }
 

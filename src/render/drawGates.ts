@@ -33,6 +33,11 @@ export class ProgramGate {
   #compiledFor: unknown = null;
   #compiling = false;
 
+  /** Whether programs are being compiled (a draw follows once they are). */
+  get compiling(): boolean {
+    return this.#compiling;
+  }
+
   /**
    * Whether the scene's programs are compiled for `renderer`. If not, compiles them (calling
    * `before` first, so that the scene is complete) and calls `then` once they are.

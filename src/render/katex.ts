@@ -15,7 +15,8 @@ import {
 } from './katexParking';
 import { markScroller, overflows } from './mathScroll';
 import { noteChange, pace } from './pace';
-import { beginWork, runInSlices, trackPending, workProgressed } from './settle';
+import { beginWork, runInSlices, trackDue, trackPending, workProgressed } from './settle';
+import { onPageEvent } from './pageEvents';
 
 /**
  * A formula, or the same formula in forms from the widest to the narrowest (a product of
@@ -231,7 +232,6 @@ function latest(
 const measured = new Set<HTMLElement>();
 /** Elements with one form: only whether they must scroll can change. */
 const singles = new Set<HTMLElement>();
-let fontsWatched = false;
 function refitAll(): void {
   for (const element of [...measured]) {
     const last = typeset.get(element);
@@ -260,12 +260,6 @@ export function refitMath(): void {
       over: element.clientWidth > 0 && overflows(element),
     }));
   for (const { element, over } of read) markScroller(element, over);
-}
-
-function watchFonts(): void {
-  if (fontsWatched || typeof document === 'undefined' || !document.fonts) return;
-  fontsWatched = true;
-  document.fonts.addEventListener('loadingdone', refitAll);
 }
 
 /**
@@ -347,7 +341,6 @@ function remember(
   if (forms.length > 1) {
     resizes?.observe(element);
     measured.add(element);
-    watchFonts();
   } else {
     singles.add(element);
     // A formula typeset before it is on the page is measured when it gets its size.
@@ -430,6 +423,8 @@ const arrivals = new Map<
 let arriving = false;
 // A panel shows itself once none of its formulas waits to be typeset or measured.
 trackPending(() => [...arrivals.keys(), ...unmeasured.keys()]);
+// Readouts waiting for their beat, and what waits for the values to be still, are work due.
+trackDue(() => pending.size > 0 || stillTimer !== 0);
 // A formula is parked off the page (its HTML, far from the screen) only when nothing waits to
 // measure it; one measured while parked is measured again when it comes back.
 configureParking({
@@ -559,9 +554,10 @@ export function renderMathStrict(tex: string): string {
   return katex.renderToString(tex, { throwOnError: true, strict: 'error', trust: false });
 }
 
+// KaTeX's fonts arriving change glyphs' widths: every formula measured chooses its form again.
+onPageEvent('fonts', 'loadingdone', refitAll);
 // A change of type size that no box's width shows (presentation mode): choose forms again.
-if (typeof window !== 'undefined')
-  window.addEventListener('perspective-lab:refit', () => requestAnimationFrame(refitMath));
+onPageEvent('window', 'perspective-lab:refit', () => requestAnimationFrame(refitMath));
 
 // A printed page shows every readout with its latest value.
-if (typeof window !== 'undefined') window.addEventListener('beforeprint', flushMath);
+onPageEvent('window', 'beforeprint', flushMath);

@@ -7,6 +7,7 @@
  * nears the screen. A parked HTML is still patched when its numbers change (katexSlots.ts), so
  * coming back costs no typesetting.
  */
+import { onPageEvent } from './pageEvents';
 
 /** How far from the screen a formula's HTML stays on the page (above and below). */
 const MARGIN = '150% 0px';
@@ -45,10 +46,8 @@ export function configureParking(hooks: {
 
 /** Between `beforeprint` and `afterprint` nothing is parked: a printed page shows every formula. */
 let printing = false;
-if (typeof window !== 'undefined') {
-  window.addEventListener('beforeprint', () => (printing = true));
-  window.addEventListener('afterprint', () => (printing = false));
-}
+onPageEvent('window', 'beforeprint', () => (printing = true));
+onPageEvent('window', 'afterprint', () => (printing = false));
 
 /** Parked formulas, for `parkedCount` and `unparkAll`. */
 const all = new Set<HTMLElement>();
@@ -174,8 +173,7 @@ export function unparkAll(): void {
 // A stand keeps the height its formula had when parked: when fonts arrive (KaTeX's own, whose
 // glyphs are not the fallback's size), every parked formula comes back to be laid out with them,
 // and is parked again, at its new height, if it is still far from the screen.
-if (typeof document !== 'undefined' && document.fonts)
-  document.fonts.addEventListener('loadingdone', unparkAll);
+onPageEvent('fonts', 'loadingdone', unparkAll);
 
 /** How many formulas have their HTML parked now. */
 export const parkedCount = (): number => all.size;

@@ -9,6 +9,7 @@
  * The gap is counted in frames too (`FramePace`): a gap in time alone costs more of each frame
  * as the frames get slower.
  */
+import { trackDue } from './settle';
 
 /** The beat: about seven writes a second, which the eye can still read. */
 export const BEAT_MS = 150;
@@ -137,6 +138,8 @@ const jobs = new Set<() => void>();
 let frame = 0;
 let idle: ReturnType<typeof setTimeout> | 0 = 0;
 const IDLE_MS = 2 * BEAT_MS;
+// A field waiting for its beat is work due (settle.ts).
+trackDue(() => jobs.size > 0);
 
 /** Runs `job` in the next animation frame (once, however often it is asked for before then). */
 export function inNextFrame(job: () => void): void {

@@ -3,6 +3,7 @@
  * label's box (on a 2-D canvas, so no layout of the page is forced while a drag redraws), and
  * the geometry that keeps labels apart.
  */
+import { onPageEvent } from './pageEvents';
 
 export const NS = 'http://www.w3.org/2000/svg';
 
@@ -99,9 +100,8 @@ export interface PlotType {
  * panel presenting (which asks every formula to fit again). A measure made before is stale.
  */
 let epoch = 0;
-if (typeof document !== 'undefined' && document.fonts)
-  document.fonts.addEventListener('loadingdone', () => epoch++);
-if (typeof window !== 'undefined') window.addEventListener('perspective-lab:refit', () => epoch++);
+onPageEvent('fonts', 'loadingdone', () => epoch++);
+onPageEvent('window', 'perspective-lab:refit', () => epoch++);
 
 export const typeEpoch = (): number => epoch;
 

@@ -6,7 +6,6 @@
  */
 
 let busy = 0;
-let waiters: (() => void)[] = [];
 
 /** What the page's work in pieces still waits to do, element by element (katex.ts's queues). */
 const pendingSources = new Set<() => Iterable<Element>>();
@@ -64,30 +63,59 @@ export function beginWork(): () => void {
     if (done) return;
     done = true;
     busy--;
-    if (busy === 0) {
-      const woken = waiters;
-      waiters = [];
-      for (const wake of woken) wake();
-    }
   };
 }
 
-/** Resolves once no work is marked (at once if none is), or after `timeoutMs` regardless. */
-export function whenSettled(timeoutMs = Infinity): Promise<void> {
-  if (busy === 0) return Promise.resolve();
+/**
+ * Sources of work that is due but not marked: each says whether something of its own is
+ * scheduled to happen without further input (a view's draw asked for, a field waiting for its
+ * beat, a spoken summary waiting for quiet).
+ */
+const dueSources = new Set<() => boolean>();
+
+/**
+ * Registers `isDue`, asked by `whenSettled` whether its owner still has work scheduled; the
+ * function returned unregisters it (call it when the owner is destroyed).
+ */
+export function trackDue(isDue: () => boolean): () => void {
+  dueSources.add(isDue);
+  return () => dueSources.delete(isDue);
+}
+
+/** Whether any work is marked or due. */
+export function working(): boolean {
+  if (busy > 0) return true;
+  for (const isDue of dueSources) if (isDue()) return true;
+  return false;
+}
+
+/** Whether `whenSettled` may resolve: a frame has passed and the page has been quiet through it. */
+const QUIET_FRAMES = 2;
+
+/** The next animation frame, or 100 ms where none comes (a tab in the background). */
+function nextFrame(): Promise<void> {
   return new Promise((resolve) => {
-    let timer: ReturnType<typeof setTimeout> | 0 = 0;
-    const wake = (): void => {
-      clearTimeout(timer);
-      resolve();
-    };
-    waiters.push(wake);
-    if (Number.isFinite(timeoutMs))
-      timer = setTimeout(() => {
-        waiters = waiters.filter((w) => w !== wake);
+    const timer = setTimeout(resolve, 100);
+    if (typeof requestAnimationFrame === 'function')
+      requestAnimationFrame(() => {
+        clearTimeout(timer);
         resolve();
-      }, timeoutMs);
+      });
   });
+}
+
+/**
+ * Resolves once no work is marked or due (`working()` false) at the start of `QUIET_FRAMES`
+ * animation frames in a row — what an observer reports about the last frame (its visibility, a
+ * new size) has been delivered by then — or after `timeoutMs` regardless. Never rejects.
+ */
+export async function whenSettled(timeoutMs = Infinity): Promise<void> {
+  const end = performance.now() + timeoutMs;
+  let quiet = 0;
+  while (quiet < QUIET_FRAMES && performance.now() < end) {
+    await nextFrame();
+    quiet = working() ? 0 : quiet + 1;
+  }
 }
 
 /** The time one slice of work may take before it yields to the browser, ms. */

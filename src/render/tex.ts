@@ -6,9 +6,9 @@ import type { Mat3 } from '../core';
 /** x to `digits` decimals, without "−0.000"; non-finite values as "\text{—}". */
 export function texNumber(x: number, digits: number): string {
   if (!Number.isFinite(x)) return '\\text{—}';
-  let s = x.toFixed(digits);
-  if (/^-0\.?0*$/.test(s)) s = s.slice(1);
-  return s;
+  const s = x.toFixed(digits);
+  // What rounds to zero is shown as zero, with no sign ("-0.000" → "0.000").
+  return Number(s) === 0 && s.startsWith('-') ? s.slice(1) : s;
 }
 
 /** x to `digits` decimals, as plain text with a true minus sign. */

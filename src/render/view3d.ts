@@ -18,7 +18,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { getSharedRenderer, webglFailure } from './sharedRenderer';
 import { counters } from './counters';
 import type { ContextClient } from './viewContexts';
-import { contextFor, releaseContext } from './viewContexts';
+import { contextFor, releaseContext, softwareRendering } from './viewContexts';
 import { contextMode } from './contextMode';
 import { CornerMask } from './cornerMask';
 import { lettersOf } from './labelSet';
@@ -26,6 +26,7 @@ import type { ViewDrag } from './viewDrags';
 import { ViewDrags } from './viewDrags';
 import { TOUCH_WORDS, showTouchHint } from './touchHint';
 import { ProgramGate, takeHeavyDraw, type CompilingRenderer } from './drawGates';
+import { trackDue } from './settle';
 
 export interface View3DOptions {
   /** What the view shows, in words: its accessible name. */
@@ -111,6 +112,10 @@ export class View3D {
   #pendingSince: number | undefined;
   /** Destroyed: a draw asked for before (a program compiled, a heavy draw put off) does nothing. */
   #destroyed = false;
+  /** A draw asked for in a frame to come: after a heavy draw of another view, or a context's return. */
+  #waiting = 0;
+  /** Unregisters the view from what `whenSettled` waits for (settle.ts). */
+  readonly #untrack: () => void;
   #said: string | (() => string) = '';
   #describing: ReturnType<typeof setTimeout> | undefined;
   draws = 0;
@@ -190,6 +195,7 @@ export class View3D {
       this.requestDraw();
     });
     this.#resize.observe(this.canvas);
+    this.#untrack = trackDue(() => this.#due());
 
     // WebGL starts lazily, when a view first nears the viewport; views off screen do not draw.
     if (typeof IntersectionObserver !== 'undefined') {
@@ -224,6 +230,7 @@ export class View3D {
     this.#said = text;
     clearTimeout(this.#describing);
     this.#describing = setTimeout(() => {
+      this.#describing = undefined;
       const said = typeof this.#said === 'string' ? this.#said : this.#said();
       if (this.#now.textContent !== said) this.#now.textContent = said;
     }, DESCRIBE_DELAY_MS);
@@ -235,6 +242,32 @@ export class View3D {
    */
   #drew(): void {
     if (this.draws++ === 0) this.canvas.dataset.drawn = '';
+  }
+
+  /**
+   * Whether a draw is on its way without further input: a frame asked for, a fine redraw armed,
+   * programs compiling, a heavy draw or a context waited for, the description still to write.
+   */
+  #due(): boolean {
+    return (
+      !this.#destroyed &&
+      (this.#frame !== 0 ||
+        this.#fineTimer !== undefined ||
+        this.#programs.compiling ||
+        this.#waiting > 0 ||
+        this.#describing !== undefined)
+    );
+  }
+
+  /** Asks for a draw in `ms` ms (a frame, when `ms` is undefined), counted as due meanwhile. */
+  #drawLater(ms?: number): void {
+    this.#waiting++;
+    const then = (): void => {
+      this.#waiting--;
+      this.requestDraw();
+    };
+    if (ms === undefined) requestAnimationFrame(then);
+    else setTimeout(then, ms);
   }
 
   /** Schedules one draw on the next animation frame. */
@@ -256,7 +289,7 @@ export class View3D {
     if (!heavy || frameTime === undefined) return false;
     if (takeHeavyDraw(frameTime)) return false;
     this.#dirty = true;
-    requestAnimationFrame(() => this.requestDraw());
+    this.#drawLater();
     return true;
   }
 
@@ -304,7 +337,7 @@ export class View3D {
       this.#pendingSince ??= performance.now();
       if (performance.now() - this.#pendingSince < PENDING_MS) {
         this.#dirty = true;
-        setTimeout(() => this.requestDraw(), PENDING_MS);
+        this.#drawLater(PENDING_MS);
         return;
       }
       own = null;
@@ -336,9 +369,9 @@ export class View3D {
       // edges at rest, at no cost to the frames of a drag. A first draw is made fine at once:
       // on a reader's page the canvas is sized once, not at 1× and then again at 2× (each
       // size a new drawing buffer, and a new layer for the compositor).
-      const fine = this.#fineNext || (counters.software && first);
+      const fine = this.#fineNext || (softwareRendering() && first);
       this.#fineNext = false;
-      if (counters.software && !fine) {
+      if (softwareRendering() && !fine) {
         this.#lastDraw = performance.now();
         if (this.#fineTimer === undefined) this.#armFine(FINE_DELAY_MS);
       }
@@ -454,6 +487,7 @@ export class View3D {
     counters.views--;
     cancelAnimationFrame(this.#frame);
     clearTimeout(this.#describing);
+    this.#untrack();
     clearTimeout(this.#fineTimer);
     this.#fineTimer = undefined;
     this.#resize.disconnect();

@@ -46,6 +46,7 @@ export type OwnContext = { readonly renderer: WebGLRenderer; readonly lost: bool
 const entries = new Map<ContextClient, Entry>();
 let clock = 0;
 let antialias: boolean | null = null;
+let software = false;
 let available = true;
 
 /** True when the renderer's name is that of a software rasteriser. */
@@ -67,9 +68,19 @@ export function wantAntialias(): boolean {
   } catch {
     name = '';
   }
-  counters.software = isSoftwareRenderer(name);
-  antialias = name !== '' && !counters.software;
+  software = isSoftwareRenderer(name);
+  counters.software = software; // for diagnostics only
+  antialias = name !== '' && !software;
   return antialias;
+}
+
+/**
+ * Whether the page's WebGL is a software rasteriser (no multisampling): views then draw once
+ * more at twice the resolution when still. False until the probe of `wantAntialias` has run,
+ * which happens before a view's first context is made.
+ */
+export function softwareRendering(): boolean {
+  return software;
 }
 
 const liveCount = (): number =>

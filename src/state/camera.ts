@@ -18,12 +18,12 @@ import type { CameraUncertainty } from './cameraUncertainty';
 import { UNKNOWN_UNCERTAINTY, solveCamera, uncertaintyOf } from './cameraUncertainty';
 import { offCentreOf, warningsOf } from './cameraWarnings';
 import type { LabState, SceneAxis } from './keys';
+import { DEG } from '../core/units';
 
 export type { LensDerived, StraightLine } from './cameraLens';
 export type { CameraUncertainty } from './cameraUncertainty';
 export { OFF_CENTRE } from './cameraWarnings';
 
-const DEG = Math.PI / 180;
 export const SCENE_AXES: readonly SceneAxis[] = ['x', 'y', 'z'];
 
 /** How one direction's lines meet. */

@@ -14,8 +14,8 @@ import { vanishingPointOfLines, viewerFromVanishingPoints } from '../core';
 import type { SceneAxis } from './cameraKeys';
 import type { StraightLine } from './cameraLens';
 import { straighten } from './cameraLens';
+import { DEG } from '../core/units';
 
-const DEG = Math.PI / 180;
 const AXES: readonly SceneAxis[] = ['x', 'y', 'z'];
 
 /** One standard deviation of each of the camera's numbers (degrees for the angles); null: not known. */

@@ -6,8 +6,8 @@
 import type { Vec2 } from '../core';
 import type { SceneAxis } from './cameraKeys';
 import type { LensDerived, StraightLine } from './cameraLens';
+import { DEG } from '../core/units';
 
-const DEG = Math.PI / 180;
 const AXES: readonly SceneAxis[] = ['x', 'y', 'z'];
 
 /** A vanishing point farther than this many half-widths from the principal point is fragile. */

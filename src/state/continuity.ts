@@ -6,8 +6,7 @@
 import type { Mat3, Quat } from '../core';
 import { eulerToMatrix, matrixToEuler, quatToAxisAngle, quatToMatrix } from '../core';
 import type { LabState, StateInput, Triple } from './keys';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../core/units';
 
 /** x + 360k for the whole k that brings it nearest to `near`. */
 export function unwrapNear(x: number, near: number): number {

@@ -33,7 +33,8 @@ import { rotationOf } from './rotation';
 import type { CameraDerived } from './camera';
 import { cameraOf } from './camera';
 
-export const DEG = Math.PI / 180;
+export { DEG } from '../core/units';
+import { DEG } from '../core/units';
 
 export interface Derived {
   readonly matrix: Mat3;

@@ -4,7 +4,7 @@
  * and a validator (for typed values); both throw a RangeError that names the key.
  * Angles are in degrees here, as in the contract.
  */
-import type { EulerFrame, EulerOrder, PictureProjection, Q8Element } from '../core';
+import type { Degrees, EulerFrame, EulerOrder, PictureProjection, Q8Element } from '../core';
 import { EULER_ORDERS, PICTURE_PROJECTIONS, Q8_ELEMENTS, q8Parse } from '../core';
 import type { CameraLine, CameraLineInput, LensSetting } from './cameraKeys';
 import { cameraLines, formatLines, lensSetting } from './cameraKeys';
@@ -21,6 +21,8 @@ export type ProjectionName = PictureProjection;
 /** The family of Airy perturbations: a·sin(nπθ/θmax), or a bump a·16(θ/θmax)²(1 − θ/θmax)². */
 export type PerturbShape = 'sine' | 'bump';
 export type Triple = readonly [number, number, number];
+/** Three angles in degrees (Euler angles, as the fields show them). */
+export type DegreeTriple = readonly [Degrees, Degrees, Degrees];
 /** Two eyes (§1): one (the article's), a side-by-side pair for parallel or crossed viewing, or a red–cyan anaglyph. */
 export type StereoMode = 'off' | 'parallel' | 'cross' | 'anaglyph';
 /** The state of a panel group. Angles in degrees. */
@@ -28,19 +30,19 @@ export interface LabState {
   readonly mode: Mode;
   readonly order: EulerOrder;
   readonly frame: EulerFrame;
-  readonly angles: Triple;
+  readonly angles: DegreeTriple;
   readonly axis: Triple;
-  readonly angle: number;
+  readonly angle: Degrees;
   readonly quat: readonly [number, number, number, number];
   readonly scene: SceneName;
   readonly eye: Triple;
-  readonly yaw: number;
-  readonly pitch: number;
+  readonly yaw: Degrees;
+  readonly pitch: Degrees;
   readonly d: number;
   readonly projection: ProjectionName;
-  readonly balance: number;
-  readonly fov: number;
-  readonly thetaMax: number;
+  readonly balance: Degrees;
+  readonly fov: Degrees;
+  readonly thetaMax: Degrees;
   readonly perturb: readonly [number, number];
   /** The wheel of the `wheels` scene (an addition): centre x, y, z, axle yaw and tilt in degrees. */
   readonly wheel: readonly [number, number, number, number, number];

@@ -3,6 +3,7 @@
  * them, a choice among names; each throws a RangeError that names the key and shows, safely
  * and briefly, what it got.
  */
+import { withoutNegativeZero } from '../core';
 
 /** Largest magnitude accepted for a coordinate or an angle: beyond it nothing is drawable. */
 export const MAX_MAGNITUDE = 1e6;
@@ -19,7 +20,7 @@ export function show(value: unknown): string {
   }
   if (Array.isArray(value))
     return `[${value.slice(0, 5).map(show).join(', ')}${value.length > 5 ? ', …' : ''}]`;
-  if (typeof value === 'number') return Object.is(value, -0) ? '0' : String(value);
+  if (typeof value === 'number') return String(withoutNegativeZero(value));
   if (value === null || value === undefined) return String(value);
   return typeof value;
 }
@@ -40,7 +41,7 @@ export function checkNumber(
   if (typeof value !== 'number' || !Number.isFinite(value))
     fail(key, 'expected a finite number', value);
   if (value < min || value > max) fail(key, `expected a number from ${min} to ${max}`, value);
-  return value === 0 ? 0 : value; // no −0 in the state
+  return withoutNegativeZero(value);
 }
 
 export function numbers(key: string, value: unknown, count: number): number[] {

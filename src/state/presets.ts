@@ -5,8 +5,7 @@
 import type { Mat3, Vec3 } from '../core';
 import { composeAxisAngle, matrixToEuler, rotationsFromDirectionCosines } from '../core';
 import type { LabState, Triple } from './keys';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../core/units';
 
 /**
  * §3.2.1's "sudoku": u at 70° from x, w at 30° from x and 80° from z. Of the four proper

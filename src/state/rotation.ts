@@ -14,8 +14,7 @@ import {
   quatToMatrix,
 } from '../core';
 import type { LabState, Mode, Triple } from './keys';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../core/units';
 
 /** The unit quaternion of the rotation defined by the mode's own keys. */
 export function rotationOf(state: LabState): Quat {

@@ -13,8 +13,7 @@ import {
   wheelScene,
 } from '../core';
 import type { LabState } from './keys';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../core/units';
 
 export interface World {
   readonly lines: Polyline[];

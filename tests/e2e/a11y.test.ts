@@ -11,7 +11,7 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { baseUrl, openPage, useBrowser, whenLoaded } from './browser';
-import { labState } from './helpers';
+import { labState, settled } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -262,7 +262,7 @@ describe('live regions', () => {
     await watchLiveRegions(page);
     await inLab(page, '.rotation-panel .rotation-view canvas').focus();
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(1200);
+    await settled(page); // the panel's summary is spoken after half a second of quiet
     const changed = await changedRegions(page);
     expect(changed.length).toBeGreaterThanOrEqual(1);
     expect(changed.length).toBeLessThanOrEqual(2);
@@ -279,7 +279,7 @@ describe('live regions', () => {
     await watchLiveRegions(page);
     await inLab(page, '.rotation-panel [data-slider="angles-0"]').focus();
     for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(1200);
+    await settled(page);
     const after = await changedRegions(page);
     expect(after.reduce((n, c) => n + c.n, 0)).toBeLessThanOrEqual(2);
     // The slider says its value with its unit.
@@ -292,7 +292,7 @@ describe('live regions', () => {
     const box = (await svg.boundingBox())!;
     for (let i = 0; i < 20; i++)
       await page.mouse.move(box.x + (box.width * (i + 1)) / 22, box.y + box.height / 2);
-    await page.waitForTimeout(900);
+    await settled(page);
     expect(await changedRegions(page)).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();

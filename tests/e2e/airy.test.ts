@@ -6,22 +6,11 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
-import { openPage, readoutTex, shot, useBrowser } from './browser';
+import { openSettled, readoutTex, shot, useBrowser } from './browser';
 import { drag, labState } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
-
-async function open(path: string, viewport?: { width: number; height: number }) {
-  const o = await openPage(browser, path, viewport);
-  await o.page.waitForFunction(
-    () =>
-      !!document
-        .querySelector('perspective-lab')
-        ?.shadowRoot?.querySelector('.airy-panel svg path'),
-  );
-  return o;
-}
 
 const derivedI = (page: Page) =>
   page.evaluate(
@@ -35,7 +24,10 @@ const derivedI = (page: Page) =>
 
 describe('Table 2 and note 7 through the panel', () => {
   it('every row of Table 2, shown with one click, gives the printed value (W13)', async () => {
-    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=airy&preset=table2',
+    );
     const lab = page.locator('perspective-lab');
     const rows = await lab.locator('table.table2 tbody tr').all();
     expect(rows).toHaveLength(9);
@@ -53,7 +45,10 @@ describe('Table 2 and note 7 through the panel', () => {
   });
 
   it('Table 2 downloads as CSV and as LaTeX, its worksheet code loaded only when asked for', async () => {
-    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=airy&preset=table2',
+    );
     const lab = page.locator('perspective-lab');
     const worksheets = () =>
       page.evaluate(
@@ -83,7 +78,7 @@ describe('Table 2 and note 7 through the panel', () => {
   });
 
   it('note 7: balancing over the whole map gives 0.002604, 0.03909, 0.4407 (2.8×, 3.4×, 6.9× lower)', async () => {
-    const { page, context } = await open('index.html?panel=airy');
+    const { page, context } = await openSettled(browser, 'index.html?panel=airy');
     const lab = page.locator('perspective-lab');
     for (const [thetaMax, value, ratio] of [
       [180 / Math.PI, '0.002604', '2.8'],
@@ -110,7 +105,10 @@ describe('Table 2 and note 7 through the panel', () => {
 
 describe('shaping the perturbation', () => {
   it('dragging on the h plot changes the integral, which never falls below h = 0', async () => {
-    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=airy&preset=table2',
+    );
     const lab = page.locator('perspective-lab');
     const svg = lab.locator('figure.plot > svg').nth(3); // the h(θ) plot
     await svg.scrollIntoViewIfNeeded(); // a person scrolls to it before dragging on it
@@ -157,7 +155,8 @@ describe('plots', () => {
       ['wide', { width: 1280, height: 900 }],
       ['phone', { width: 390, height: 844 }],
     ] as const) {
-      const { page, context } = await open(
+      const { page, context } = await openSettled(
+        browser,
         'index.html?panel=airy&preset=table2&balance=60',
         viewport,
       );
@@ -241,7 +240,10 @@ describe('plots', () => {
 
 describe('the picture sphere’s family on Airy’s measure (issue 29, note 12)', () => {
   it('a folded section, built when opened, whose table follows θmax; derived.comparison agrees', async () => {
-    const { page, context, errors } = await open('index.html?panel=airy&preset=table2');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=airy&preset=table2',
+    );
     const lab = page.locator('perspective-lab');
     const section = lab.locator('details[data-section="map-comparison"]');
     // Folded and not yet built: the panel's first paint is as it was.
@@ -299,7 +301,10 @@ describe('the picture sphere’s family on Airy’s measure (issue 29, note 12)'
   });
 
   it('puts another map’s ε_A, ε_D and Q sin θ beside Airy’s on the plots', async () => {
-    const { page, context, errors } = await open('index.html?panel=airy&preset=compare-90');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=airy&preset=compare-90',
+    );
     const lab = page.locator('perspective-lab');
     const curves = () => lab.locator('.map-plots path[data-series]').count();
     const before = await curves();

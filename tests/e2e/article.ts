@@ -5,6 +5,7 @@
  */
 import type { Browser, Page, Request } from 'playwright-core';
 import { baseUrl, collectErrors } from './browser';
+import { scrollThrough, settled } from './helpers';
 
 export interface Article {
   readonly page: Page;
@@ -71,14 +72,7 @@ export async function settle(page: Page): Promise<void> {
       (el) => el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
     ),
   );
-  const height = await page.evaluate(() => document.documentElement.scrollHeight);
-  for (let y = 0; y <= height; y += 700) {
-    await page.evaluate((top) => window.scrollTo(0, top), y);
-    await page.waitForTimeout(30);
-  }
-  await page.evaluate(async () => {
-    await document.fonts.ready;
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  });
-  await page.waitForTimeout(200);
+  await scrollThrough(page, 700, false); // left at the bottom, as the tests expect
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await settled(page);
 }

@@ -7,6 +7,7 @@ import { extname, join } from 'node:path';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, inject } from 'vitest';
 import { launch } from '../../scripts/chromium';
+import { waitForDraw } from './helpers';
 
 export { CHROMIUM, FLAGS, launch } from '../../scripts/chromium';
 
@@ -42,6 +43,21 @@ export async function openPage(
   await page.goto(new URL(path, baseUrl()).href);
   if (loadAll) await whenLoaded(page);
   return { page, context, errors };
+}
+
+/**
+ * `openPage`, then waits until KaTeX's fonts are in and the page has settled (`waitForDraw`):
+ * every view on the screen drawn, every formula typeset, as most tests want before they read.
+ */
+export async function openSettled(
+  browser: Browser,
+  path: string,
+  viewport?: { width: number; height: number },
+): Promise<{ page: Page; context: BrowserContext; errors: string[] }> {
+  const o = await openPage(browser, path, viewport);
+  await o.page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await waitForDraw(o.page);
+  return o;
 }
 
 /**

@@ -6,7 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser, whenLoaded } from './browser';
 import type { LabState } from '../../src/state';
 import { TOUR } from '../../src/app/tour';
-import { labState } from './helpers';
+import { labState, settled } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
 let browser: Browser;
@@ -32,7 +32,7 @@ describe('the guided tour', () => {
     const seen: string[] = [];
     for (let i = 0; i < TOUR.length; i++) {
       await page.keyboard.press('ArrowRight');
-      await page.waitForTimeout(120);
+      await settled(page);
       const step = await page.locator('#tour').getAttribute('data-step');
       seen.push(step!);
       const pointed = await page.evaluate(
@@ -175,7 +175,7 @@ describe('presentation mode', () => {
       await page.keyboard.press('p');
       for (let i = 0; i < TOUR.length; i++) {
         if (i) await page.keyboard.press('ArrowRight');
-        await page.waitForTimeout(250);
+        await settled(page);
         const step = await page.locator('#tour').getAttribute('data-step');
         const parts = await shownParts(page);
         expect(parts, `${step}: one panel on the slide`).toHaveLength(1);

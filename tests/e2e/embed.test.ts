@@ -8,7 +8,16 @@ import { resolve } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { baseUrl, shot, useBrowser } from './browser';
-import { colourAt, keepWebglContexts, liveWebglContexts, pixelCounts } from './helpers';
+import {
+  colourAt,
+  keepWebglContexts,
+  liveWebglContexts,
+  pixelCounts,
+  scrollStill,
+  scrollThrough,
+  settled,
+  waitForDraw,
+} from './helpers';
 import { findOverflow } from './overflow';
 import { findLowContrast } from './contrast';
 
@@ -45,15 +54,6 @@ const debug = (page: Page) =>
       }
     ).debug(),
   );
-
-async function scrollThrough(page: Page): Promise<void> {
-  const height = await page.evaluate(() => document.documentElement.scrollHeight);
-  for (let y = 0; y <= height; y += 600) {
-    await page.evaluate((top) => window.scrollTo(0, top), y);
-    await page.waitForTimeout(60);
-  }
-  await page.evaluate(() => window.scrollTo(0, 0));
-}
 
 describe('the embed demo page', () => {
   it('renders every panel under a strict CSP, with at most 8 WebGL contexts of the views’ own', async () => {
@@ -142,7 +142,10 @@ describe('the embed demo page', () => {
           el.setAttribute('element', '-k');
           el.addEventListener('statechange', (e) => heard.push((e as CustomEvent).detail.element));
           document.body.append(el);
-          setTimeout(() => resolve(heard), 300);
+          // Loaded, drawn and typeset: a second statechange would have come by then.
+          void (el as unknown as { whenSettled(): Promise<void> })
+            .whenSettled()
+            .then(() => resolve(heard));
         }),
     );
     expect(initial).toEqual(['-k']);
@@ -181,7 +184,7 @@ describe('the embed demo page', () => {
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     const y0 = await page.evaluate(() => window.scrollY);
     await page.mouse.wheel(0, 300);
-    await page.waitForTimeout(200);
+    await scrollStill(page);
     const y1 = await page.evaluate(() => window.scrollY);
     expect(y1).toBeGreaterThan(y0);
     const b2 = (await canvas.boundingBox())!;
@@ -190,7 +193,8 @@ describe('the embed demo page', () => {
     await page.keyboard.down('Control');
     await page.mouse.wheel(0, -200);
     await page.keyboard.up('Control');
-    await page.waitForTimeout(200);
+    await scrollStill(page);
+    await settled(page);
     expect(await page.evaluate(() => window.scrollY)).toBe(y1);
     expect((await canvas.screenshot()).equals(before)).toBe(false);
     await close();
@@ -236,7 +240,7 @@ describe('the layouts authors use', () => {
       const { page, errors, close } = await demo(viewport, schemes[0]);
       await scrollThrough(page);
       await page.evaluate(() => document.fonts.ready.then(() => undefined));
-      await page.waitForTimeout(300);
+      await settled(page);
       const column = await page.evaluate(
         () => document.querySelector('article')!.getBoundingClientRect().width,
       );
@@ -409,7 +413,7 @@ describe('WebGL contexts', () => {
     const a = await article(browser, { body, viewport: { width: 1600, height: 1200 } });
     const views = a.page.locator('perspective-lab .rotation-view canvas:not(.copy)');
     expect(await views.count()).toBe(16);
-    await a.page.waitForTimeout(800);
+    await settled(a.page);
     const counts = await debug(a.page);
     expect(counts.ownContexts).toBe(8);
     expect(counts.maxOwnContexts).toBe(8);
@@ -481,7 +485,7 @@ describe('WebGL contexts', () => {
       });
       const view = a.page.locator('perspective-lab .scene-panel .view3d');
       await view.scrollIntoViewIfNeeded();
-      await a.page.waitForTimeout(400);
+      await waitForDraw(a.page);
       const box = (await view.boundingBox())!;
       const bottom = box.y + box.height;
       const outside = await colourAt(a.page, box.x - 3, bottom - 2);
@@ -509,7 +513,6 @@ describe('WebGL contexts', () => {
         `<perspective-lab panel="rotation" group="g${i}"${i === 0 ? ' webgl="shared"' : ''}></perspective-lab>`,
     ).join('');
     const a = await article(browser, { body });
-    await a.page.waitForTimeout(500);
     await scrollThrough(a.page);
     const counts = await debug(a.page);
     expect(counts.maxOwnContexts).toBe(0);
@@ -542,7 +545,8 @@ describe('panels of a group off the screen', () => {
         const gap = document.getElementById('gap')!;
         const b = document.getElementById('b')!;
         gap.style.height = `${Math.max(0, gap.offsetHeight + innerHeight + by - b.getBoundingClientRect().top)}px`;
-        await new Promise((r) => setTimeout(r, 300)); // the visibility reports
+        // The visibility reports for the new place (delivered after a frame's layout).
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
         const w = window as unknown as { changes: number[] };
         w.changes = [];
         new MutationObserver(() => w.changes.push(performance.now())).observe(b.shadowRoot!, {
@@ -576,7 +580,7 @@ describe('panels of a group off the screen', () => {
     expect(await place(150)).toBe(150);
     const end = await drag(10);
     expect(await changes()).toEqual([]);
-    await page.waitForTimeout(600);
+    await settled(page); // it catches up once the drag has paused (panel.ts, whileVisible)
     const after = await changes();
     expect(after.length).toBeGreaterThan(0);
     expect(Math.min(...after)).toBeGreaterThanOrEqual(end);
@@ -585,7 +589,7 @@ describe('panels of a group off the screen', () => {
     // Far (1500 px below): it stays behind, even when still, until it is scrolled near.
     expect(await place(1500)).toBe(1500);
     await drag(60);
-    await page.waitForTimeout(600);
+    await settled(page); // nothing is due: a panel far away does not catch up even when still
     expect(await changes()).toEqual([]);
     expect(await firstAngle()).toBe('40');
     await page.evaluate(() => window.scrollBy(0, 1200)); // now 300 px below the window
@@ -627,9 +631,23 @@ describe('form controls', () => {
     // Enter in a field applies it and submits nothing: the page stays.
     const url = page.url();
     const field = page.locator('perspective-lab').first().locator('input[data-field="angles-0"]');
+    // Every submit event reaching the panel's shadow root (after the form's own listener).
+    await page.evaluate(() => {
+      const w = window as unknown as { submits: boolean[] };
+      w.submits = [];
+      document
+        .querySelector('perspective-lab')!
+        .shadowRoot!.addEventListener('submit', (e) => w.submits.push(e.defaultPrevented));
+    });
     await field.fill('25');
     await field.press('Enter');
-    await page.waitForTimeout(300);
+    await settled(page);
+    // No submission the panel did not refuse (a form of many fields and no submit button asks
+    // for none), and nothing navigates.
+    const submits = await page.evaluate(
+      () => (window as unknown as { submits: boolean[] }).submits,
+    );
+    expect(submits.filter((refused) => !refused)).toEqual([]);
     expect(page.url()).toBe(url);
     const state = await page.evaluate(
       () =>

@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { openPage, useBrowser, whenLoaded } from './browser';
+import { settled } from './helpers';
 import { PRESET_NAMES } from '../../src/state';
 
 let browser: Browser;
@@ -112,7 +113,7 @@ describe('formulas', () => {
     };
     // Once KaTeX's fonts are in (their arrival typesets every formula again, to measure it).
     await page.evaluate(() => document.fonts.ready.then(() => undefined));
-    await page.waitForTimeout(400);
+    await settled(page);
     await mark();
     // 18° → 19° about x: the same signs and digit counts, so the numbers are patched.
     await set('45,30,19');
@@ -150,7 +151,7 @@ describe('formulas', () => {
     expect(still.html).toBe(dragged.html);
     // −45° about z: signs change. Where a minus is unary (a matrix entry, an angle after a
     // bracket) it is put in or taken out in place, and what follows moves as a fresh page has it.
-    await page.waitForTimeout(400);
+    await settled(page);
     const signed = await read(page, '-45,30,20.8');
     expect(signed.marked).toBe(true);
     const expectedSigned = await fresh('-45,30,20.8');
@@ -186,15 +187,10 @@ describe('formulas', () => {
         };
       });
     const set = (angles: string) => setAngles(page, angles);
-    // Typeset, and measured after the frame that shows it (two frames and a task later).
+    // Typeset, and measured after the frame that shows it.
     const settle = async () => {
       await expect.poll(async () => (await read()).pending).toBe(false);
-      await page.evaluate(
-        () =>
-          new Promise<void>((done) =>
-            requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(done, 50))),
-          ),
-      );
+      await settled(page);
     };
     let switched = 0;
     for (const width of [680, 690, 700, 710, 720, 730]) {
@@ -209,11 +205,9 @@ describe('formulas', () => {
       // Short numbers again: once the values are still, the widest form that fits comes back.
       await set('10,20,30');
       await settle();
-      await page.waitForTimeout(400);
       expect(structure((await read()).tex), `back at ${width} px`).toBe(structure(short.tex));
       await set('-123.457,-67.891,-45.678');
       await settle();
-      await page.waitForTimeout(400);
       const still = await read();
       // A change of width chooses from the widest form again: what a fresh page shows.
       await page.setViewportSize({ width: width + 1, height: 900 });

@@ -1,4 +1,4 @@
-import type { Locator, Page } from 'playwright-core';
+import type { Frame, Locator, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import type { LabState } from '../../src/state';
 
@@ -25,8 +25,34 @@ export async function setLabState(
 }
 
 /**
+ * Waits until nothing on the page is due (`el.whenSettled()`: no draw asked for, no readout or
+ * field waiting for its beat, no formula waiting to be typeset or measured, no spoken summary
+ * waiting while focus is in a panel), two frames in a row. Fails if the page is still busy after
+ * `timeout` ms, rather than going on as though it had settled.
+ */
+export async function settled(page: Page | Frame, timeout = 10_000): Promise<void> {
+  const quiet = await page.evaluate(async (ms) => {
+    await customElements.whenDefined('perspective-lab');
+    const el = document.querySelector('perspective-lab') as unknown as {
+      whenSettled(): Promise<void>;
+    };
+    const busy = (): boolean =>
+      (
+        customElements.get('perspective-lab') as unknown as { debug(): { working: boolean } }
+      ).debug().working;
+    const end = performance.now() + ms;
+    // whenSettled gives up after a few seconds; a busy machine may need longer.
+    do await el.whenSettled();
+    while (busy() && performance.now() < end);
+    return !busy();
+  }, timeout);
+  if (!quiet) throw new Error(`the page was still busy after ${timeout} ms`);
+}
+
+/**
  * Waits until every 3-D view on the screen has drawn at least once (its canvas marked
- * `data-drawn` by view3d.ts), then a moment more, so that a change just made is drawn too.
+ * `data-drawn` by view3d.ts), and then until the page has settled (`settled`): a change just
+ * made has been drawn too.
  */
 export async function waitForDraw(page: Page): Promise<void> {
   await page.waitForFunction(
@@ -44,12 +70,7 @@ export async function waitForDraw(page: Page): Promise<void> {
     undefined,
     { timeout: 20_000 },
   );
-  // A change just made reaches a view through the store's own frame and then the view's: 150 ms
-  // and two frames more leave room for both on a busy machine (no signal says "nothing is due").
-  await page.waitForTimeout(150);
-  await page.evaluate(
-    () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
-  );
+  await settled(page);
 }
 
 /** The centre of an element in page coordinates. */
@@ -171,4 +192,45 @@ export function imageDifference(
     max = Math.max(max, d);
   }
   return { pixels, max };
+}
+
+/**
+ * Waits until the page has not scrolled or zoomed for three frames in a row: a swipe's fling, a
+ * smooth scroll into view or a pinch has come to rest (there is no event for "did not scroll").
+ */
+export async function scrollStill(page: Page): Promise<void> {
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        const at = (): string =>
+          `${scrollX},${scrollY},${visualViewport?.scale ?? 1},${visualViewport?.offsetTop ?? 0}`;
+        let last = at();
+        let still = 0;
+        const look = (): void => {
+          const now = at();
+          still = now === last ? still + 1 : 0;
+          last = now;
+          if (still >= 3) resolve();
+          else requestAnimationFrame(look);
+        };
+        requestAnimationFrame(look);
+      }),
+  );
+}
+
+/**
+ * Scrolls the page from top to bottom a `step` at a time, two frames at each place (the
+ * observers' reports for it delivered, what nears the screen starting to load), then back to
+ * the top, or left at the bottom (`back` false).
+ */
+export async function scrollThrough(page: Page, step = 600, back = true): Promise<void> {
+  await page.evaluate(async ([by, toTop]) => {
+    const frames = (): Promise<unknown> =>
+      new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    for (let y = 0; y <= document.documentElement.scrollHeight; y += by) {
+      window.scrollTo(0, y);
+      await frames();
+    }
+    if (toTop) window.scrollTo(0, 0);
+  }, [step, back] as const);
 }

@@ -10,6 +10,7 @@ import type { Browser } from 'playwright-core';
 import { article } from './article';
 import { baseUrl, loadedFonts, shot, useBrowser } from './browser';
 import { findLowContrast } from './contrast';
+import { settled } from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -189,24 +190,24 @@ describe('an iframe', () => {
       });
       document.body.prepend(f);
     }, new URL('index.html?panel=rotation&preset=eq9', baseUrl()).href);
-    const settled = async (): Promise<number> => {
-      let last = -1;
-      for (let i = 0; i < 40; i++) {
-        await page.waitForTimeout(250);
-        const now = await page.evaluate(() => {
-          const h = (window as unknown as { heights: number[] }).heights;
-          return h[h.length - 1] ?? -1;
-        });
-        if (now === last && now > 0) return now;
-        last = now;
-      }
-      return last;
+    // The height the frame last announced, once its panel has settled (the message is posted
+    // after a frame's layout, and reaches this page a task or two later).
+    const settledHeight = async (): Promise<number> => {
+      await page.frameLocator('#frame').locator('perspective-lab').waitFor({ state: 'attached' });
+      await settled(page.frame({ url: /index\.html/ })!);
+      await page.evaluate(
+        () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+      );
+      return page.evaluate(() => {
+        const h = (window as unknown as { heights: number[] }).heights;
+        return h[h.length - 1] ?? -1;
+      });
     };
-    const wide = await settled();
+    const wide = await settledHeight();
     await page.evaluate(() => (document.getElementById('frame')!.style.width = '360px'));
-    const narrow = await settled();
+    const narrow = await settledHeight();
     await page.evaluate(() => (document.getElementById('frame')!.style.width = '1000px'));
-    const wideAgain = await settled();
+    const wideAgain = await settledHeight();
     expect(narrow).toBeGreaterThan(wide + 300);
     expect(Math.abs(wideAgain - wide)).toBeLessThan(40);
     await context.close();
@@ -268,7 +269,9 @@ describe('weight: only what a panel needs', () => {
           .querySelector('perspective-lab')
           ?.shadowRoot?.querySelector('[data-readout="matrix"] .katex'),
     );
-    await page.waitForTimeout(500);
+    await settled(page);
+    // Whatever the browser fetches of itself after the load (an icon) has been asked for by now.
+    await page.waitForLoadState('networkidle');
     const others = asked.filter((u) => !u.startsWith(file) && !/^(data|blob):/.test(u));
     expect(others).toEqual([]);
     await context.close();

@@ -17,21 +17,12 @@ import {
   projector,
   toViewer,
 } from '../../src/core';
-import { openPage, readoutTex, shot, useBrowser } from './browser';
+import { openPage, openSettled, readoutTex, shot, useBrowser } from './browser';
 import { differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
 
 const DEG = Math.PI / 180;
 let browser: Browser;
 useBrowser((b) => (browser = b));
-
-async function open(path: string, viewport?: { width: number; height: number }) {
-  const o = await openPage(browser, path, viewport);
-  await o.page.waitForFunction(
-    () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
-  );
-  await waitForDraw(o.page);
-  return o;
-}
 
 /** Table 1's rows as shown: [label, x, y, z, u, v]. */
 async function table1(page: Page): Promise<string[][]> {
@@ -53,7 +44,10 @@ async function cornerImage(page: Page, id: string): Promise<[number, number]> {
 
 describe('presets show the article’s figures (§2)', () => {
   it('table1: Table 1 (with z = 4, note 2) and the blue box’s vanishing points (W1, W2)', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=table1');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=table1',
+    );
     const rows = await table1(page);
     expect(rows.map((r) => r.slice(1).join(' '))).toEqual([
       '1.000 −1.000 4.000 0.250 −0.250',
@@ -72,7 +66,7 @@ describe('presets show the article’s figures (§2)', () => {
   });
 
   it('fig7: 3 m lower, looking up 30°: (0.381, −0.106) and the third vanishing point (0, √3) (W3)', async () => {
-    const { page, context } = await open('index.html?panel=picture&preset=fig7');
+    const { page, context } = await openSettled(browser, 'index.html?panel=picture&preset=fig7');
     const rows = await table1(page);
     // Eq 5 per corner: the scene point, the turned point, the picture point (W3).
     expect(rows[1]!.slice(1)).toEqual([
@@ -135,7 +129,10 @@ describe('presets show the article’s figures (§2)', () => {
 
 describe('vanishing points you can see (issue 13)', () => {
   it('labels never overlap each other or the boxes; off the picture, an arrow with coordinates; construction lines on request', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=140');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=table1&fov=140',
+    );
     const boxes = () =>
       page.evaluate(() => {
         const root = document.querySelector('perspective-lab')!.shadowRoot!;
@@ -313,7 +310,10 @@ describe('a vanishing point off the picture', () => {
 
 describe('the viewer', () => {
   it('dragging the aim and the eye moves the picture exactly as the core projects it', async () => {
-    const { page, context, errors } = await open('index.html?panel=lab&preset=table1');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=lab&preset=table1',
+    );
     const lab = page.locator('perspective-lab');
     const canvas = lab.locator('.scene-panel canvas');
     await canvas.scrollIntoViewIfNeeded();
@@ -375,7 +375,7 @@ describe('the viewer', () => {
   });
 
   it('keyboard: W moves forward, arrows turn, [ ] change d', async () => {
-    const { page, context } = await open('index.html?panel=scene&preset=table1');
+    const { page, context } = await openSettled(browser, 'index.html?panel=scene&preset=table1');
     const canvas = page.locator('perspective-lab .scene-panel canvas');
     await canvas.focus();
     await page.keyboard.press('w');
@@ -391,7 +391,10 @@ describe('the viewer', () => {
 
 describe('linear and Airy', () => {
   it('switching changes the picture and keeps the state', async () => {
-    const { page, context } = await open('index.html?panel=picture&preset=fig23&projection=linear');
+    const { page, context } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=fig23&projection=linear',
+    );
     const lab = page.locator('perspective-lab');
     const paths = () =>
       lab
@@ -414,10 +417,12 @@ describe('linear and Airy', () => {
   });
 
   it('the solid views render and agree with the wireframe at sampled points', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=120');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=table1&fov=120',
+    );
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-field="projection:airy"]').click();
-    await page.waitForTimeout(300);
     await waitForDraw(page);
     const s = await labState(page);
     const probe = async (which: 'linear' | 'airy', p: Vec3): Promise<[number, number, number]> => {
@@ -468,7 +473,10 @@ describe('linear and Airy', () => {
   });
 
   it('fields of view past 180° show Airy and say why linear cannot', async () => {
-    const { page, context } = await open('index.html?panel=picture&preset=fig23&fov=220');
+    const { page, context } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=fig23&fov=220',
+    );
     const captions = await page
       .locator('perspective-lab .solid-views figcaption')
       .allTextContents();
@@ -484,7 +492,10 @@ describe('every map of the picture sphere (issue 29)', () => {
   const MAPS = PICTURE_PROJECTIONS.filter((k) => k !== 'linear' && k !== 'airy');
 
   it('draws the scene through each map, wireframe and solid alike, keeping the viewer', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=table1&fov=120');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=table1&fov=120',
+    );
     const lab = page.locator('perspective-lab');
     const s0 = await labState(page);
     const boxes = figure6Boxes();
@@ -576,7 +587,10 @@ describe('every map of the picture sphere (issue 29)', () => {
   });
 
   it('draws Tissot’s indicatrices: round where the map keeps angles, stretched in linear perspective', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=fig23&fov=150');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=fig23&fov=150',
+    );
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-field="tissot"]').check();
     /** Each indicatrix's radial and across extent, by its place (θ, φ). */
@@ -612,7 +626,10 @@ describe('every map of the picture sphere (issue 29)', () => {
 
 describe('the glass sphere (§1, issue 29)', () => {
   it('shows the sphere round the eye in the scene, and beside it the sphere unrolled by the picture’s map', async () => {
-    const { page, context, errors } = await open('index.html?panel=scene&preset=table1&fov=120');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=scene&preset=table1&fov=120',
+    );
     const lab = page.locator('perspective-lab');
     const canvas = lab.locator('canvas').first();
     const before = await pixels(canvas);
@@ -644,7 +661,7 @@ describe('the glass sphere (§1, issue 29)', () => {
 
 describe('Table 1, circles and wheels', () => {
   it('pointing at a row of Table 1 highlights its corner in the picture', async () => {
-    const { page, context } = await open('index.html?panel=picture&preset=table1');
+    const { page, context } = await openSettled(browser, 'index.html?panel=picture&preset=table1');
     const lab = page.locator('perspective-lab');
     await lab.locator('table.table1 tr[data-corner="blue-3"]').hover();
     expect(
@@ -656,7 +673,7 @@ describe('Table 1, circles and wheels', () => {
     ).toContain('hot');
     await context.close();
     // In the whole lab the 3-D scene marks the same corner.
-    const whole = await open('index.html?preset=table1');
+    const whole = await openSettled(browser, 'index.html?preset=table1');
     const all = whole.page.locator('perspective-lab');
     // The 3-D view draws only when on screen: bring it into view, then point at the row
     // (a synthetic pointer event, so that the mouse itself stays where it is).
@@ -668,7 +685,7 @@ describe('Table 1, circles and wheels', () => {
   });
 
   it('Fig 8 step by step, with the semi-axes of §2.2 (W5)', async () => {
-    const { page, context } = await open('index.html?panel=picture');
+    const { page, context } = await openSettled(browser, 'index.html?panel=picture');
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-picture-preset="Fig 8 view"]').click();
     const circle = await readoutTex(page, 'circle');
@@ -722,7 +739,7 @@ describe('Table 1, circles and wheels', () => {
   });
 
   it('Wootton’s rule: exactly 90° at the centre of the picture, not to the side (W15, Fig 12, 13)', async () => {
-    const { page, context } = await open('index.html?panel=picture');
+    const { page, context } = await openSettled(browser, 'index.html?panel=picture');
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-picture-preset="Wheel (Fig 12)"]').click();
     expect(await lab.locator('[data-readout="wootton"]').textContent()).toContain('is 90.00°');
@@ -740,10 +757,14 @@ describe('Table 1, circles and wheels', () => {
   });
 
   it('works on a phone', async () => {
-    const { page, context, errors } = await open('index.html?panel=picture&preset=fig23', {
-      width: 390,
-      height: 844,
-    });
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=picture&preset=fig23',
+      {
+        width: 390,
+        height: 844,
+      },
+    );
     const overflow = await page.evaluate(
       () => document.documentElement.scrollWidth - window.innerWidth,
     );

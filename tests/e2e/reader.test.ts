@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { openPage, useBrowser } from './browser';
+import { settled } from './helpers';
 import { SLOW_NETWORK, readToEnd as readScreens } from '../../bench/reader';
 
 let browser: Browser;
@@ -277,7 +278,7 @@ describe('a formula far from the screen', () => {
           angles: [-50, 20, 75],
         }),
       );
-      await page.waitForTimeout(400); // the readouts' pace: several beats, then stillness
+      await settled(page); // the readouts' pace: several beats, then stillness
       await page.evaluate(() => {
         const root = document.querySelector('#far')!.shadowRoot!;
         root.querySelector('.katex-display')!.scrollIntoView({ block: 'start' });

@@ -10,7 +10,13 @@ import { STATE_KEYS } from '../../src/state';
 import type { LabState } from '../../src/state';
 import { rotationError } from '../state/support';
 import { baseUrl, whenLoaded, openPage, useBrowser } from './browser';
-import { imageDifference, keepWebglContexts, labState, liveWebglContexts } from './helpers';
+import {
+  imageDifference,
+  keepWebglContexts,
+  labState,
+  liveWebglContexts,
+  settled,
+} from './helpers';
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -220,10 +226,9 @@ describe('WebGL unavailable', () => {
     await whenLoaded(page);
     const lab = page.locator('perspective-lab');
     await lab.locator('.rotation-panel .rotation-view canvas').scrollIntoViewIfNeeded();
-    await page.waitForTimeout(300);
-    expect(await lab.locator('.rotation-panel .rotation-view .view-message').textContent()).toMatch(
-      /WebGL could not start/,
-    );
+    await expect
+      .poll(() => lab.locator('.rotation-panel .rotation-view .view-message').textContent())
+      .toMatch(/WebGL could not start/);
     expect(await lab.locator('[data-readout="matrix"] .katex').count()).toBe(1);
     expect(await lab.locator('.picture-svg .scene-lines path').count()).toBeGreaterThan(10);
     expect(await lab.locator('[data-readout="solid-note"]').textContent()).toMatch(/need WebGL/);
@@ -260,7 +265,7 @@ describe('exact singular cases through the UI', () => {
           ).setState(x),
         c,
       );
-      await page.waitForTimeout(30);
+      await settled(page);
       valid(await labState(page));
       const text = await page.evaluate(() => {
         const root = document.querySelector('perspective-lab')!.shadowRoot!;
@@ -284,6 +289,8 @@ describe('WebGL context lost and restored', () => {
   /**
    * WEBGL_lose_context, taken while the context is alive (a lost context hands out none): of a
    * view's own context (its canvas on the page), or of the shared renderer's (off the page).
+   * Resolves once the canvas's `webglcontextlost` or `webglcontextrestored` event has reached
+   * the page's own listeners (registered before this one, so run before it).
    */
   const loseContext = (
     page: Page,
@@ -294,16 +301,23 @@ describe('WebGL context lost and restored', () => {
       ([h, which]) => {
         const w = window as unknown as {
           __gl: WebGLRenderingContext[];
-          __lose?: WEBGL_lose_context;
+          __lose?: { gl: WebGLRenderingContext; ext: WEBGL_lose_context };
         };
-        w.__lose ??= w
-          .__gl!.find(
+        if (!w.__lose) {
+          const gl = w.__gl.find(
             (g) =>
               !g.isContextLost() &&
               (g.canvas as HTMLCanvasElement).isConnected === (which === 'view'),
-          )!
-          .getExtension('WEBGL_lose_context')!;
-        w.__lose[h]();
+          )!;
+          w.__lose = { gl, ext: gl.getExtension('WEBGL_lose_context')! };
+        }
+        const { gl, ext } = w.__lose;
+        const event = h === 'loseContext' ? 'webglcontextlost' : 'webglcontextrestored';
+        const arrived = new Promise<void>((resolve) =>
+          gl.canvas.addEventListener(event, () => resolve(), { once: true }),
+        );
+        ext[h]();
+        return arrived;
       },
       [how, whose] as const,
     );
@@ -326,13 +340,12 @@ describe('WebGL context lost and restored', () => {
     const before = await canvas.screenshot();
 
     await loseContext(page, 'loseContext');
-    await page.waitForTimeout(200);
     await page.evaluate(() =>
       (
         document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }
       ).setState({ angles: '10,20,30' }),
     );
-    await page.waitForTimeout(200);
+    await settled(page);
     await expect.poll(() => message.textContent()).toMatch(/paused: the graphics context was lost/);
     // The last picture stays; the numbers follow the new state.
     const s = await labState(page);
@@ -374,7 +387,7 @@ describe('WebGL context lost and restored', () => {
     const shoot = async (p: Page): Promise<Buffer> => {
       const solid = p.locator('perspective-lab canvas[data-solid="airy"]');
       await solid.scrollIntoViewIfNeeded();
-      await p.waitForTimeout(600);
+      await settled(p);
       return solid.screenshot();
     };
     // What a fresh page draws, turned 5° to the left.
@@ -385,9 +398,8 @@ describe('WebGL context lost and restored', () => {
     await page.goto(address);
     const before = await shoot(page);
     await loseContext(page, 'loseContext', 'shared');
-    await page.waitForTimeout(200);
     await loseContext(page, 'restoreContext', 'shared');
-    await page.waitForTimeout(300);
+    await settled(page);
     await page.evaluate(() =>
       (
         document.querySelector('perspective-lab') as unknown as { setState(p: unknown): void }

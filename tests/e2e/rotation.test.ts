@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { openPage, readoutTex, shot, useBrowser } from './browser';
+import { openSettled, readoutTex, shot, useBrowser } from './browser';
 import { decodePng, differs, drag, labState, pixels, setLabState, waitForDraw } from './helpers';
 import { rotationError } from '../state/support';
 
@@ -24,19 +24,12 @@ async function tPoint(page: Page): Promise<[number, number]> {
   return [box.x + x, box.y + y];
 }
 
-async function open(path: string, viewport?: { width: number; height: number }) {
-  const o = await openPage(browser, path, viewport);
-  await o.page.waitForFunction(
-    () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.panel'),
-  );
-  await o.page.evaluate(() => document.fonts.ready);
-  await waitForDraw(o.page);
-  return o;
-}
-
 describe('preset links reproduce the article (§3)', () => {
   it('eq9: the Eq 9 matrix, both Euler solutions, the axis and angle (W6)', async () => {
-    const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
     expect(await readoutTex(page, 'matrix')).toContain('0.612 & -0.612 & 0.500');
     const euler = await readoutTex(page, 'euler');
     expect(euler).toContain('45.000^\\circ');
@@ -47,7 +40,10 @@ describe('preset links reproduce the article (§3)', () => {
   });
 
   it('eq11 and eq12: the two completions of the sudoku and their Euler angles (W7)', async () => {
-    const { page, context } = await open('index.html?panel=rotation&preset=eq11&digits=1');
+    const { page, context } = await openSettled(
+      browser,
+      'index.html?panel=rotation&preset=eq11&digits=1',
+    );
     const s = await labState(page);
     expect(s.angles.map((a) => a.toFixed(1))).toEqual(['67.1', '28.6', '78.6']);
     expect(await readoutTex(page, 'matrix')).toContain('0.342 & -0.809 & 0.478');
@@ -61,7 +57,7 @@ describe('preset links reproduce the article (§3)', () => {
   });
 
   it('fig16: Rx90 then Rz90 leaves the face towards +x; the figures show both orders (W8, W11)', async () => {
-    const { page, context } = await open('index.html?panel=rotation&preset=fig16');
+    const { page, context } = await openSettled(browser, 'index.html?panel=rotation&preset=fig16');
     expect(await readoutTex(page, 'quat')).toContain(
       'q^{*} = \\left(0,\\ 1.000,\\ 0.000,\\ 0.000\\right)',
     );
@@ -93,7 +89,7 @@ describe('preset links reproduce the article (§3)', () => {
   });
 
   it('app2 on the compose panel: r, γ and the angle at R of Appendix 2 (W10)', async () => {
-    const { page, context } = await open('index.html?panel=compose&preset=app2');
+    const { page, context } = await openSettled(browser, 'index.html?panel=compose&preset=app2');
     expect(await readoutTex(page, 'compose-vectors')).toContain(
       '\\mathbf{p}\\cdot\\mathbf{q} = 0.7377',
     );
@@ -107,7 +103,10 @@ describe('preset links reproduce the article (§3)', () => {
 
 describe('the view', () => {
   it("draws in 11 calls, each triad's three letters one of them, every letter beyond its arrow's tip", async () => {
-    const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
     await page.emulateMedia({ colorScheme: 'dark' });
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     await tPoint(page); // asks for the anchors, and redraws
@@ -163,7 +162,7 @@ describe('the view', () => {
 
 describe('the compose view', () => {
   it('frames its axis letters whole, wide and on a phone', async () => {
-    const { page, context, errors } = await open('index.html?panel=compose');
+    const { page, context, errors } = await openSettled(browser, 'index.html?panel=compose');
     const canvas = page.locator('perspective-lab canvas').first();
     await canvas.evaluate((c) => ((c as HTMLCanvasElement).dataset.wantAnchors = ''));
     for (const width of [1190, 320]) {
@@ -199,7 +198,10 @@ describe('the compose view', () => {
 
 describe('dragging', () => {
   it('dragging the t turns it; every representation stays consistent; the URL follows', async () => {
-    const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     const before = await pixels(canvas);
     const s0 = await labState(page);
@@ -222,7 +224,7 @@ describe('dragging', () => {
   });
 
   it('dragging empty space orbits the view and leaves the state alone', async () => {
-    const { page, context } = await open('index.html?panel=rotation&preset=eq9');
+    const { page, context } = await openSettled(browser, 'index.html?panel=rotation&preset=eq9');
     const canvas = page.locator('perspective-lab .rotation-view canvas');
     const box = (await canvas.boundingBox())!;
     const before = await pixels(canvas);
@@ -236,7 +238,10 @@ describe('dragging', () => {
 
   it('in quaternion and axis modes a drag keeps the sign and the axis continuous', async () => {
     for (const mode of ['quat', 'axis'] as const) {
-      const { page, context } = await open(`index.html?panel=rotation&preset=eq9&mode=${mode}`);
+      const { page, context } = await openSettled(
+        browser,
+        `index.html?panel=rotation&preset=eq9&mode=${mode}`,
+      );
       const [cx, cy] = await tPoint(page);
       const s0 = await labState(page);
       await drag(page, [cx, cy], [cx - 40, cy + 50], 20);
@@ -251,7 +256,8 @@ describe('dragging', () => {
   });
 
   it('dragging the axis handle over the sphere sets the axis and keeps the angle', async () => {
-    const { page, context, errors } = await open(
+    const { page, context, errors } = await openSettled(
+      browser,
       'index.html?panel=rotation&mode=axis&axis=0,0,1&angle=50',
     );
     const canvas = page.locator('perspective-lab .rotation-view canvas');
@@ -276,7 +282,8 @@ describe('dragging', () => {
   });
 
   it('each gimbal ring turns its own angle when dragged', async () => {
-    const { page, context, errors } = await open(
+    const { page, context, errors } = await openSettled(
+      browser,
       'index.html?panel=gimbal&order=ZYX&frame=intrinsic&angles=20,30,40',
     );
     const canvas = page.locator('perspective-lab .gimbal-panel canvas').first();
@@ -308,7 +315,8 @@ describe('dragging', () => {
 
 describe('gimbal lock', () => {
   it('at lock the rings light up, the lost axis is named, and a 5° turn makes the Euler angles jump', async () => {
-    const { page, context } = await open(
+    const { page, context } = await openSettled(
+      browser,
       'index.html?panel=gimbal&order=ZYX&frame=extrinsic&angles=30,80,20',
     );
     const lab = page.locator('perspective-lab');
@@ -337,7 +345,10 @@ describe('gimbal lock', () => {
 
   it('the buttons in order, animated: Go to gimbal lock, then Turn the t 5° about the lost axis', async () => {
     // Animated (no reduced motion): a frame's timestamp may precede the click; no RangeError.
-    const { page, context, errors } = await open('index.html?panel=gimbal&angles=45,60,18');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=gimbal&angles=45,60,18',
+    );
     const lab = page.locator('perspective-lab');
     await lab.locator('[data-action="lock-pose"]').click();
     expect((await labState(page)).angles).toEqual([45, 90, 18]);
@@ -358,7 +369,7 @@ describe('gimbal lock', () => {
   });
 
   it('Euler interpolation and slerp start and end together and part in between', async () => {
-    const { page, context } = await open('index.html?panel=gimbal');
+    const { page, context } = await openSettled(browser, 'index.html?panel=gimbal');
     const lab = page.locator('perspective-lab');
     const scrub = lab.locator('[data-field="interp-t"]');
     for (const [t, expectSame] of [
@@ -378,7 +389,10 @@ describe('gimbal lock', () => {
 
 describe('bad input never crashes and never loses state', () => {
   it('every text field of the rotation panel rejects bad values with a message and keeps the state', async () => {
-    const { page, context, errors } = await open('index.html?panel=rotation&preset=eq9');
+    const { page, context, errors } = await openSettled(
+      browser,
+      'index.html?panel=rotation&preset=eq9',
+    );
     const lab = page.locator('perspective-lab');
     const fields = lab.locator('.rotation-panel input[type="text"]');
     const count = await fields.count();
@@ -429,7 +443,8 @@ describe('bad input never crashes and never loses state', () => {
   });
 
   it('bad URL values are reported and the rest of the link still applies', async () => {
-    const { page, context, errors } = await open(
+    const { page, context, errors } = await openSettled(
+      browser,
       'index.html?panel=rotation&order=XYZ&angles=1,2,oops&frame=sideways',
     );
     const s = await labState(page);
@@ -452,7 +467,11 @@ describe('the picture follows the orientation, wide and on a phone', () => {
       ['wide', { width: 1280, height: 900 }],
       ['phone', { width: 390, height: 844 }],
     ] as const) {
-      const { page, context } = await open('index.html?panel=rotation&preset=eq9', viewport);
+      const { page, context } = await openSettled(
+        browser,
+        'index.html?panel=rotation&preset=eq9',
+        viewport,
+      );
       const canvas = page.locator('perspective-lab .rotation-view canvas');
       const a = await pixels(canvas);
       await page.screenshot({ path: shot(`rotation-${name}-eq9`), fullPage: true });

@@ -62,18 +62,15 @@ describe('two eyes', () => {
     const solid = lab.locator('canvas[data-solid="linear"]');
     await solid.scrollIntoViewIfNeeded();
     await waitForDraw(page);
-    await page.waitForTimeout(500);
     const two = await pixelCounts(solid);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
-    await page.waitForTimeout(500);
     const one = await pixelCounts(solid);
     expect(two.cyan).toBeGreaterThan(100);
     expect(one.cyan).toBeLessThan(10);
     expect(two.red).toBeGreaterThan(one.red);
     await setLabState(page, { stereo: 'anaglyph' });
     await waitForDraw(page);
-    await page.waitForTimeout(400);
     await lab.locator('.stereo-section').screenshot({ path: shot('stereo-anaglyph') });
     expect(errors).toEqual([]);
     await context.close();
@@ -137,7 +134,6 @@ describe('two eyes', () => {
     const two = await pixelCounts(canvas);
     await setLabState(page, { stereo: 'off' });
     await waitForDraw(page);
-    await page.waitForTimeout(300);
     const one = await pixelCounts(canvas);
     expect(two.cyan).toBeGreaterThan(one.cyan + 20);
     await context.close();

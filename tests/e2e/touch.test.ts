@@ -7,7 +7,7 @@
 import type { Browser, Locator, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { baseUrl, useBrowser, whenLoaded } from './browser';
-import { pixels, differs } from './helpers';
+import { pixels, differs, scrollStill, settled } from './helpers';
 import type { Phone, Point } from './touch';
 import { onPhone, onScreen, pinch, swipe, tap } from './touch';
 
@@ -57,7 +57,7 @@ async function scrollFrom(
   const before = await states(phone.page);
   const y0 = await scrollY(phone.page);
   await swipe(phone, from, [from[0] + 6, from[1] - 220], 10);
-  await phone.page.waitForTimeout(120);
+  await scrollStill(phone.page);
   const scrolled = (await scrollY(phone.page)) - y0;
   const changed = (await states(phone.page)) !== before;
   return { scrolled, changed };
@@ -209,9 +209,8 @@ describe('a finger that means the panel', () => {
       const before = Number(await input.inputValue());
       const [left] = await pointsOf(slider, [[0.15, 0.5]]);
       await tap(phone, left!);
-      await phone.page.waitForTimeout(100);
+      await expect.poll(async () => Number(await input.inputValue())).toBeLessThan(before);
       const tapped = Number(await input.inputValue());
-      expect(tapped).toBeLessThan(before);
       const box = (await input.boundingBox())!;
       const min = Number(await input.getAttribute('min'));
       const max = Number(await input.getAttribute('max'));
@@ -326,7 +325,8 @@ describe('a finger that means the panel', () => {
         const shown = await pixels(target);
         const y0 = await scrollY(phone.page);
         await pinch(phone, centre!, 60, 180);
-        await phone.page.waitForTimeout(100);
+        await scrollStill(phone.page);
+        await settled(phone.page);
         expect(await states(phone.page), panel).toBe(before);
         // A 3-D view came nearer (its picture changed, the page neither scrolled nor zoomed).
         if (at.includes('view3d')) {
@@ -481,7 +481,8 @@ describe('the classroom on a phone', () => {
           await expect
             .poll(() => phone.page.evaluate(() => document.body.classList.contains('present')))
             .toBe(true);
-          await phone.page.waitForTimeout(400);
+          await settled(phone.page);
+          await scrollStill(phone.page);
           for (let i = 0; i < 3; i++) {
             const step = await phone.page.locator('#tour').getAttribute('data-step');
             // Every control of the card is on the screen (none above its top edge).
@@ -520,7 +521,8 @@ describe('the classroom on a phone', () => {
             }
             expect(part.view, `${step}: its picture`).toBeGreaterThan(200);
             await tap(phone, await onScreen(phone.page.locator('#tour [data-tour="next"]')));
-            await phone.page.waitForTimeout(400);
+            await settled(phone.page);
+            await scrollStill(phone.page);
           }
         },
         viewport,

@@ -71,21 +71,19 @@ const between = (a: Point, b: Point, t: number): Point => [
   a[1] + (b[1] - a[1]) * t,
 ];
 
+/** The next animation frame of the page: a touch screen reports a finger's moves once a frame. */
+const frame = (page: Page): Promise<unknown> =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
+
 /**
- * One finger from `from` to `to` in `steps` moves, about a frame apart, then lifted: a swipe or
- * a drag, as the page decides.
+ * One finger from `from` to `to` in `steps` moves, a frame apart, then lifted: a swipe or a
+ * drag, as the page decides.
  */
-export async function swipe(
-  phone: Phone,
-  from: Point,
-  to: Point,
-  steps = 12,
-  stepMs = 16,
-): Promise<void> {
+export async function swipe(phone: Phone, from: Point, to: Point, steps = 12): Promise<void> {
   await touch(phone.cdp, 'touchStart', [from]);
   for (let i = 1; i <= steps; i++) {
     await touch(phone.cdp, 'touchMove', [between(from, to, i / steps)]);
-    await phone.page.waitForTimeout(stepMs);
+    await frame(phone.page);
   }
   await touch(phone.cdp, 'touchEnd', []);
   // The page's scroll and the panel's last update settle.
@@ -111,7 +109,7 @@ export async function pinch(
   await touch(phone.cdp, 'touchStart', at(d0));
   for (let i = 1; i <= steps; i++) {
     await touch(phone.cdp, 'touchMove', at(d0 + ((d1 - d0) * i) / steps));
-    await phone.page.waitForTimeout(16);
+    await frame(phone.page);
   }
   await touch(phone.cdp, 'touchEnd', []);
   await phone.page.evaluate(

@@ -19,8 +19,8 @@ import { createTable2 } from './table2';
 import { createMapComparison } from './mapComparison';
 import { shapeByDrag } from './hPlotDrag';
 import { drawTissot } from './tissot';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 const C = AIRY_COLOURS;
 
 export function createAiryPanel({ store, container, report }: PanelContext): Panel {

@@ -9,8 +9,7 @@ import { perturbation } from '../../state';
 import type { LinePlot } from '../../render/plot';
 import { fingerGestures } from '../../render/fingers';
 import { attempt } from '../controls';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 /** Lets a drag on `plot` (θ across, h up) set the amplitude of the state's perturbation. */
 export function shapeByDrag(

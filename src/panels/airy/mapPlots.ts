@@ -17,8 +17,8 @@ import { MAP_WORDS } from '../mapNames';
 import { LinePlot, sample } from '../../render/plot';
 import { textNumber } from '../../render/tex';
 import { h } from '../panel';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 export const AIRY_COLOURS = {
   airy: '#2f6fd6',
   general: '#1e8449',

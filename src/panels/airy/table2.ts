@@ -9,8 +9,7 @@ import { attempt } from '../controls';
 import { h } from '../panel';
 import type { TableText } from '../worksheet';
 import { downloadButtons } from '../downloads';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 /** Table 2 of the article: θmax (degrees), perturbation (a, n, with n as in the `perturb` key), printed value. */
 export const TABLE2: readonly {

@@ -7,8 +7,7 @@ import type { Vec3 } from '../../core';
 import { airyRadius, projectAiry, projectLinear } from '../../core';
 import type { LabState } from '../../state';
 import { textNumber } from '../../render/tex';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 /** Draws Tissot indicatrices through one projection: small circles of angular radius 4°. */
 export function drawTissot(target: HTMLElement, kind: 'linear' | 'airy', s: LabState): void {

@@ -7,8 +7,7 @@
  */
 import type { Mat3, Vec2, Vec3 } from '../../core';
 import { directionFromViewer, quatFromMatrix } from '../../core';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 export interface RecoveredCamera {
   readonly d: number;

@@ -24,7 +24,7 @@ import { createLineEditor } from './lineEditor';
 import { createLensSection } from './lensSection';
 import { drawOwnPicture, lineToAdd, platePicks, shaken, traceBox } from './ownPicture';
 import type { Photo } from './photo';
-import { closePhoto, openPhoto } from './photo';
+import { PhotoError, closePhoto, openPhoto } from './photo';
 
 export function createCameraPanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
@@ -90,7 +90,8 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       report(null);
       draw(true);
     } catch (e) {
-      report(e instanceof Error ? e.message : String(e));
+      if (!(e instanceof PhotoError)) throw e;
+      report(e.message);
     }
   };
   fileInput.addEventListener('change', () => {

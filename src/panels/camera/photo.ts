@@ -15,21 +15,26 @@ export interface Photo {
   readonly focal35: number | null;
 }
 
+/** A file that cannot be opened as a photograph: its message is for the learner. */
+export class PhotoError extends Error {
+  override name = 'PhotoError';
+}
+
 /** The largest side kept: enough for placing lines, small enough for a phone's memory. */
 const MAX_SIDE = 2400;
 
 /**
- * Decodes an image file. Throws an Error with a message for the learner when the file is not an
- * image that the browser can open.
+ * Decodes an image file. Throws a PhotoError with a message for the learner when the file is not
+ * an image that the browser can open.
  */
 export async function openPhoto(file: File): Promise<Photo> {
   if (file.type && !file.type.startsWith('image/'))
-    throw new Error(`${file.name} is not an image (${file.type})`);
+    throw new PhotoError(`${file.name} is not an image (${file.type})`);
   let upright: ImageBitmap;
   try {
     upright = await createImageBitmap(file, { imageOrientation: 'from-image' });
   } catch {
-    throw new Error(`${file.name || 'That file'} is not an image this browser can open`);
+    throw new PhotoError(`${file.name || 'That file'} is not an image this browser can open`);
   }
   const { orientation, focal35 } = await readExif(file);
   const scale = Math.min(1, MAX_SIDE / Math.max(upright.width, upright.height));
@@ -43,7 +48,7 @@ export async function openPhoto(file: File): Promise<Photo> {
   const blob = await new Promise<Blob | null>((resolve) =>
     canvas.toBlob(resolve, 'image/jpeg', 0.92),
   );
-  if (!blob) throw new Error(`${file.name} could not be drawn`);
+  if (!blob) throw new PhotoError(`${file.name} could not be drawn`);
   return {
     url: URL.createObjectURL(blob),
     width: w,

@@ -24,8 +24,7 @@ import { dragPoles } from './poleDrag';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { degrees, sentence, triple } from '../words';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 /** The construction's numbers for two turns given as (θ, φ, angle) in degrees. */
 export function composition(pTurn: Triple, qTurn: Triple) {

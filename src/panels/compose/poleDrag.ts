@@ -11,8 +11,7 @@ import { grabRadius } from '../../render/fingers';
 import type { View3D } from '../../render/view3d';
 import { pointerNdc, spherePoint } from '../../render/viewDrags';
 import { attempt } from '../controls';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 type Pole = 'p' | 'q';
 

@@ -21,8 +21,8 @@ import { h, liveSummary } from '../panel';
 import { degrees, sentence, spoken } from '../words';
 import { eulerLabel } from '../rotation/rotationPanel';
 import { createInterpolationRace } from './interpolationRace';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
 const reducedMotion = (): boolean =>
   window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;

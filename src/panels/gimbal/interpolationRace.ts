@@ -12,8 +12,8 @@ import { textNumber } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { h } from '../panel';
 import { touchSlider } from '../touchSlider';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
 const reducedMotion = (): boolean =>
   window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;

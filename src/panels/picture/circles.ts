@@ -14,8 +14,7 @@ import { drawFig8 } from './fig8';
 import type { PictureFrame } from './svg';
 import { svgEl } from './svg';
 import { rangeMessage } from '../../state';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 export interface Circles {
   readonly element: HTMLElement;

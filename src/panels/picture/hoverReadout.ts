@@ -11,8 +11,7 @@ import { renderMath } from '../../render/katex';
 import { texNumber } from '../../render/tex';
 import { h } from '../panel';
 import { pictureAt } from './svg';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 export interface HoverReadout {
   readonly element: HTMLElement;

@@ -23,8 +23,8 @@ import { timed } from '../../render/timing';
 import { createWorldMeshes } from '../../render/worldMeshes';
 import { textNumber } from '../../render/tex';
 import { h } from '../panel';
-
-const DEG = Math.PI / 180;
+import { trackDue } from '../../render/settle';
+import { DEG } from '../../core/units';
 
 export interface SolidViews {
   readonly element: HTMLElement;
@@ -97,7 +97,9 @@ export function createSolidViews(store: LabStore): SolidViews {
     if (!solid) return;
     cancelAnimationFrame(solidFrame);
     cancelAnimationFrame(airyFrame);
+    airyFrame = 0;
     solidFrame = requestAnimationFrame(() => {
+      solidFrame = 0;
       const s = st();
       const key = `${s.scene}/${s.wheel.join(',')}/${s.scene === 't' ? store.derived.quat.join(',') : ''}`;
       if (key !== worldKey) {
@@ -181,7 +183,8 @@ export function createSolidViews(store: LabStore): SolidViews {
         }),
       );
       // The first time, each picture in a frame of its own (each compiles its program).
-      const drawOther = (): void =>
+      const drawOther = (): void => {
+        airyFrame = 0;
         timed('solid-airy', () =>
           view(solidCanvases[1]!, {
             map: other,
@@ -192,6 +195,7 @@ export function createSolidViews(store: LabStore): SolidViews {
             eye: s.eye as [number, number, number],
           }),
         );
+      };
       if (first) airyFrame = requestAnimationFrame(drawOther);
       else drawOther();
       solidCanvases[1]!.setAttribute('data-solid', other);
@@ -223,11 +227,14 @@ export function createSolidViews(store: LabStore): SolidViews {
     drawSolid();
   });
   solidCanvases.forEach((c) => resize.observe(c));
+  // A picture asked for in the next frame is work due (settle.ts).
+  const untrack = trackDue(() => solidFrame !== 0 || airyFrame !== 0);
   return {
     element: solidSection,
     draw: drawSolid,
     destroy() {
       stopRestore?.();
+      untrack();
       cancelAnimationFrame(solidFrame);
       cancelAnimationFrame(airyFrame);
       resize.disconnect();

@@ -7,8 +7,8 @@ import { clipPolylines, pictureHalfWidth, projectPolyline, projector } from '../
 import type { Projector } from '../../core';
 import type { LabState, World } from '../../state';
 import { viewerOf } from '../../state';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 export const W = 800;
 export const H = 600;
 /** The margin, SVG units, between the picture's frame (its extent either side) and the pane's sides. */

@@ -9,8 +9,8 @@ import type { Vec2, Vec3 } from '../../core';
 import { isCylindrical, projectionLimit } from '../../core';
 import type { PictureFrame } from './svg';
 import { svgEl } from './svg';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 /** The indicatrices' angular radius. */
 export const TISSOT_RADIUS = 5 * DEG;
 

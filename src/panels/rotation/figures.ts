@@ -21,8 +21,7 @@ import { texMatrix, textNumber } from '../../render/tex';
 import { View3D } from '../../render/view3d';
 import { attempt, numberField } from '../controls';
 import { h } from '../panel';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 interface Tile {
   readonly title: string;

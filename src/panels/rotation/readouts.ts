@@ -12,8 +12,8 @@ import type { Derived } from '../../state';
 import { renderMath } from '../../render/katex';
 import { texDegrees, texMatrix, texNumber, texTuple } from '../../render/tex';
 import { h } from '../panel';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 const AXIS_TEX: Record<string, string> = { X: 'x', Y: 'y', Z: 'z' };
 const BODY_TEX: Record<string, string> = { X: 'u', Y: 'v', Z: 'w' };
 

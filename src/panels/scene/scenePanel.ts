@@ -24,8 +24,7 @@ import { sentence, viewerWords } from '../words';
 import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/svg';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 export function createScenePanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;

@@ -12,8 +12,7 @@ import { checkField } from '../controls';
 import { h } from '../panel';
 import { pictureExtent } from '../picture/svg';
 import { createUnrolledSphere } from './unrolledSphere';
-
-const DEG = Math.PI / 180;
+import { DEG } from '../../core/units';
 
 export interface SphereSection {
   readonly field: HTMLElement;

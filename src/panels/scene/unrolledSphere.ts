@@ -12,8 +12,8 @@ import { viewerOf } from '../../state';
 import { h, svgEl } from '../panel';
 import { MAP_WORDS } from '../mapNames';
 import { pictureExtent } from '../picture/svg';
+import { DEG } from '../../core/units';
 
-const DEG = Math.PI / 180;
 const [W, H] = [400, 300];
 
 export interface UnrolledSphere {
