@@ -224,13 +224,16 @@ export async function scrollStill(page: Page): Promise<void> {
  * the top, or left at the bottom (`back` false).
  */
 export async function scrollThrough(page: Page, step = 600, back = true): Promise<void> {
-  await page.evaluate(async ([by, toTop]) => {
-    const frames = (): Promise<unknown> =>
-      new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    for (let y = 0; y <= document.documentElement.scrollHeight; y += by) {
-      window.scrollTo(0, y);
-      await frames();
-    }
-    if (toTop) window.scrollTo(0, 0);
-  }, [step, back] as const);
+  await page.evaluate(
+    async ([by, toTop]) => {
+      const frames = (): Promise<unknown> =>
+        new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      for (let y = 0; y <= document.documentElement.scrollHeight; y += by) {
+        window.scrollTo(0, y);
+        await frames();
+      }
+      if (toTop) window.scrollTo(0, 0);
+    },
+    [step, back] as const,
+  );
 }
