@@ -4,6 +4,8 @@
  * `store.setState`, and draw again when told.
  */
 import type { LabStore } from '../state';
+import type { InputName } from '../state/inputs';
+import { inputValues } from '../state/inputs';
 import { trackDue } from '../render/settle';
 
 export interface PanelContext {
@@ -65,14 +67,19 @@ export function svgEl<K extends keyof SVGElementTagNameMap>(
 }
 
 /**
- * A gate that opens only when the values a panel draws from have changed since it last opened
- * (and the first time): panels of a group skip redrawing for changes that are not theirs — a
- * drag of the t need not redraw Airy's plots.
+ * A gate that opens only when what a part of a panel draws from has changed since it last
+ * opened (and the first time): the `inputs` it shows (state/inputs.ts, where each is named once)
+ * and, given `own`, values of the panel's own (a step of a construction, say). Parts of a group
+ * skip redrawing for changes that are not theirs — a drag of the t need not redraw Airy's plots.
  */
-export function changeGate(select: () => readonly unknown[]): () => boolean {
+export function changeGate(
+  store: LabStore,
+  inputs: readonly InputName[],
+  own: () => readonly unknown[] = () => [],
+): () => boolean {
   let last: string | null = null;
   return () => {
-    const now = JSON.stringify(select());
+    const now = JSON.stringify([...inputValues(store.state, store.derived, inputs), ...own()]);
     if (now === last) return false;
     last = now;
     return true;

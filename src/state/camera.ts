@@ -110,74 +110,15 @@ export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): Came
   const straight: StraightLine[] = (points ?? state.lines.map((l) => l.points as Vec2[])).map(
     straighten,
   );
-  const byAxis = (a: SceneAxis): { line: StraightLine; index: number }[] =>
-    straight
-      .map((line, index) => ({ line, index }))
-      .filter(({ index }) => state.lines[index]!.dir === a);
-  const vps: Record<SceneAxis, Vec2 | null> = { x: null, y: null, z: null };
-  const rms: Record<SceneAxis, number | null> = { x: null, y: null, z: null };
-  const status: Record<SceneAxis, DirectionStatus> = { x: 'missing', y: 'missing', z: 'missing' };
-  const infinity: Record<SceneAxis, Vec2 | null> = { x: null, y: null, z: null };
-  const residuals: (number | null)[] = state.lines.map(() => null);
-  const flagged: boolean[] = state.lines.map(() => false);
-  for (const a of SCENE_AXES) {
-    const mine = byAxis(a);
-    if (mine.length === 0) continue;
-    if (mine.length === 1) {
-      status[a] = 'single';
-      continue;
-    }
-    const r = vanishingPointOfLines(mine.map(({ line }) => [line.from, line.to] as const));
-    rms[a] = r.rms;
-    if (!r.point) {
-      status[a] = 'parallel';
-      infinity[a] = r.direction;
-      continue;
-    }
-    status[a] = 'finite';
-    vps[a] = r.point;
-    const p = r.point;
-    const flags = flagsOf(
-      mine.map(({ line }) => line),
-      halfWidth,
-    );
-    mine.forEach(({ line, index }, k) => {
-      residuals[index] = distance(line, p);
-      flagged[index] = flags[k]!;
-    });
-  }
+  const { vps, rms, status, infinity, residuals, flagged } = directionsOf(
+    state,
+    straight,
+    halfWidth,
+  );
   const finite = SCENE_AXES.filter((a) => vps[a]);
-  let viewer: ReturnType<typeof viewerFromVanishingPoints> | null = null;
-  let problem: string | null = null;
-  if (state.lines.length === 0) {
-    problem = 'No lines yet: draw some along the picture’s edges, or trace a box.';
-  } else if (!points) {
-    problem = lens.problem;
-  } else if (finite.length < 2) {
-    const why = SCENE_AXES.map((a) =>
-      status[a] === 'missing'
-        ? `${a} has no lines`
-        : status[a] === 'single'
-          ? `${a} has one line (it needs two)`
-          : status[a] === 'parallel'
-            ? `${a}’s lines are parallel in the picture (their vanishing point is at infinity)`
-            : `${a} meets`,
-    ).filter((w) => !w.endsWith('meets'));
-    problem = `Too few vanishing points: the viewer needs two directions whose lines meet; ${why.join('; ')}.`;
-  } else {
-    try {
-      viewer = viewerFromVanishingPoints(vps, { principal: given });
-    } catch (e) {
-      problem = message(e);
-    }
-    // Eq 4 gives a viewer for any two vanishing points on opposite sides of the principal point,
-    // however close to it one lies; no lens takes in a field of view near 180°.
-    const wide = viewer ? (2 * Math.atan(halfWidth / viewer.d)) / DEG : 0;
-    if (viewer && !(wide <= MAX_LENS_FOV)) {
-      problem = `No lens could take this picture: its lines put the eye ${viewer.d.toPrecision(2)} from the picture plane, a field of view of ${wide.toFixed(1)}° (a real lens stops short of about ${MAX_LENS_FOV}°). A vanishing point lies almost at the principal point: move the lines that meet there.`;
-      viewer = null;
-    }
-  }
+  const { viewer, problem } = points
+    ? recoverViewer(state, status, vps, given, halfWidth)
+    : { viewer: null, problem: state.lines.length === 0 ? NO_LINES : lens.problem };
   const d = viewer?.d ?? null;
   const principal = viewer ? viewer.principal : given;
   const dirs = state.lines.map((l) => l.dir);
@@ -231,6 +172,108 @@ export function cameraOf(state: LabState, halfWidth = ownHalfWidth(state)): Came
         : UNKNOWN_UNCERTAINTY),
   });
   return Object.freeze(out) as CameraDerived;
+}
+
+const NO_LINES = 'No lines yet: draw some along the picture’s edges, or trace a box.';
+
+/** What the lines of each scene direction give: its vanishing point and how well they meet. */
+interface Directions {
+  readonly vps: Record<SceneAxis, Vec2 | null>;
+  /** The lines' rms distance from their vanishing point (null: fewer than two lines). */
+  readonly rms: Record<SceneAxis, number | null>;
+  readonly status: Record<SceneAxis, DirectionStatus>;
+  /** Where parallel lines' vanishing point lies at infinity: their direction in the picture. */
+  readonly infinity: Record<SceneAxis, Vec2 | null>;
+  /** Each line's distance from its direction's vanishing point, and whether it is an outlier. */
+  readonly residuals: (number | null)[];
+  readonly flagged: boolean[];
+}
+
+/** Each scene direction's vanishing point from its (straightened) lines, by least squares. */
+function directionsOf(
+  state: LabState,
+  straight: readonly StraightLine[],
+  halfWidth: number,
+): Directions {
+  const vps: Record<SceneAxis, Vec2 | null> = { x: null, y: null, z: null };
+  const rms: Record<SceneAxis, number | null> = { x: null, y: null, z: null };
+  const status: Record<SceneAxis, DirectionStatus> = { x: 'missing', y: 'missing', z: 'missing' };
+  const infinity: Record<SceneAxis, Vec2 | null> = { x: null, y: null, z: null };
+  const residuals: (number | null)[] = state.lines.map(() => null);
+  const flagged: boolean[] = state.lines.map(() => false);
+  for (const a of SCENE_AXES) {
+    const mine = straight
+      .map((line, index) => ({ line, index }))
+      .filter(({ index }) => state.lines[index]!.dir === a);
+    if (mine.length === 0) continue;
+    if (mine.length === 1) {
+      status[a] = 'single';
+      continue;
+    }
+    const r = vanishingPointOfLines(mine.map(({ line }) => [line.from, line.to] as const));
+    rms[a] = r.rms;
+    if (!r.point) {
+      status[a] = 'parallel';
+      infinity[a] = r.direction;
+      continue;
+    }
+    status[a] = 'finite';
+    vps[a] = r.point;
+    const p = r.point;
+    const flags = flagsOf(
+      mine.map(({ line }) => line),
+      halfWidth,
+    );
+    mine.forEach(({ line, index }, k) => {
+      residuals[index] = distance(line, p);
+      flagged[index] = flags[k]!;
+    });
+  }
+  return { vps, rms, status, infinity, residuals, flagged };
+}
+
+/**
+ * The viewer from two or three finite vanishing points (Eq 4, viewerRecovery.ts), or why there
+ * is none: too few directions meet, or the field of view they give is wider than any lens's.
+ */
+function recoverViewer(
+  state: LabState,
+  status: Directions['status'],
+  vps: Directions['vps'],
+  given: Vec2,
+  halfWidth: number,
+): { viewer: ReturnType<typeof viewerFromVanishingPoints> | null; problem: string | null } {
+  if (state.lines.length === 0) return { viewer: null, problem: NO_LINES };
+  if (SCENE_AXES.filter((a) => vps[a]).length < 2) {
+    const why = SCENE_AXES.map((a) =>
+      status[a] === 'missing'
+        ? `${a} has no lines`
+        : status[a] === 'single'
+          ? `${a} has one line (it needs two)`
+          : status[a] === 'parallel'
+            ? `${a}’s lines are parallel in the picture (their vanishing point is at infinity)`
+            : `${a} meets`,
+    ).filter((w) => !w.endsWith('meets'));
+    return {
+      viewer: null,
+      problem: `Too few vanishing points: the viewer needs two directions whose lines meet; ${why.join('; ')}.`,
+    };
+  }
+  let viewer: ReturnType<typeof viewerFromVanishingPoints> | null = null;
+  let problem: string | null = null;
+  try {
+    viewer = viewerFromVanishingPoints(vps, { principal: given });
+  } catch (e) {
+    problem = message(e);
+  }
+  // Eq 4 gives a viewer for any two vanishing points on opposite sides of the principal point,
+  // however close to it one lies; no lens takes in a field of view near 180°.
+  const wide = viewer ? (2 * Math.atan(halfWidth / viewer.d)) / DEG : 0;
+  if (viewer && !(wide <= MAX_LENS_FOV)) {
+    problem = `No lens could take this picture: its lines put the eye ${viewer.d.toPrecision(2)} from the picture plane, a field of view of ${wide.toFixed(1)}° (a real lens stops short of about ${MAX_LENS_FOV}°). A vanishing point lies almost at the principal point: move the lines that meet there.`;
+    viewer = null;
+  }
+  return { viewer, problem };
 }
 
 /** d from the reference circle: its five points, the horizon through x's and z's vanishing points. */

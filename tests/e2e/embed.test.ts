@@ -217,8 +217,15 @@ describe('the embed demo page', () => {
       }
     });
     const end = await debug(page);
-    // The same views, panels, groups and contexts (what was drawn last aside).
-    const kept = ({ lastDraw: _, maxOwnContexts: __, typeset: ___, ...rest }: typeof end) => rest;
+    // The same views, panels, groups and contexts (what was drawn last, and whether anything
+    // is still due, aside).
+    const kept = ({
+      lastDraw: _,
+      maxOwnContexts: __,
+      typeset: ___,
+      working: ____,
+      ...rest
+    }: typeof end) => rest;
     expect(kept(end)).toEqual(kept(start));
     expect(end.maxOwnContexts).toBeLessThanOrEqual(8);
     // Every context given back is lost on purpose: no more are live than the views hold.

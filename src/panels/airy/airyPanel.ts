@@ -197,10 +197,7 @@ export function createAiryPanel({ store, container, report }: PanelContext): Pan
 
   const fields = [thetaMaxField, balanceField, ampField, nField, shapeField];
   // Redraw only for the keys this panel shows (not for a drag of the t, say).
-  const mine = changeGate(() => {
-    const s = st();
-    return [s.thetaMax, s.balance, s.perturb, s.perturbShape, s.fov];
-  });
+  const mine = changeGate(store, ['measure']);
   return {
     update() {
       if (!mine()) return;

@@ -351,14 +351,8 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     principalFields.forEach((p) => p.update());
   };
 
-  const pictureGate = changeGate(() => {
-    const s = st();
-    return [s.scene, s.eye, s.yaw, s.pitch, s.d, s.fov, s.wheel, s.scene === 't' ? s.quat : 0];
-  });
-  const mine = changeGate(() => {
-    const s = st();
-    return [s.lines, s.principal, s.lens, s.circle, s.scene, s.eye, s.yaw, s.pitch, s.d, s.fov];
-  });
+  const pictureGate = changeGate(store, ['world', 'viewer']);
+  const mine = changeGate(store, ['photo', 'world', 'viewer']);
   return {
     update() {
       const picture = pictureGate();

@@ -181,7 +181,7 @@ export function createComposePanel({ store, container, report }: PanelContext): 
   container.append(root);
   const fields = [...pFields, ...qFields];
 
-  const mine = changeGate(() => [store.state.p, store.state.q]);
+  const mine = changeGate(store, ['compose']);
   return {
     update() {
       if (!mine()) return;

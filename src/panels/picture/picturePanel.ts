@@ -267,24 +267,7 @@ export function createPicturePanel({ store, container, report }: PanelContext): 
 
   // --- drawing ------------------------------------------------------------------------------
   // What the picture is drawn from: the viewer, the projection, the scene (and the t's turn).
-  const mine = changeGate(() => {
-    const s = st();
-    return [
-      s.scene,
-      s.eye,
-      s.yaw,
-      s.pitch,
-      s.d,
-      s.projection,
-      s.balance,
-      s.fov,
-      s.wheel,
-      s.scene === 't' ? store.derived.quat : 0,
-      fig8.step,
-      s.stereo,
-      s.separation,
-    ];
-  });
+  const mine = changeGate(store, ['world', 'viewer', 'map', 'stereo'], () => [fig8.step]);
   const panel: Panel = {
     update() {
       if (!mine()) return;

@@ -146,7 +146,7 @@ export function createQ8Panel({ store, container, report }: PanelContext): Panel
   container.append(root);
   renderMath(relations, relationsTex(), { display: true });
 
-  const mine = changeGate(() => [st().element, st().times, st().quat, st().mode]);
+  const mine = changeGate(store, ['group', 'turn']);
   return {
     update() {
       view.update();

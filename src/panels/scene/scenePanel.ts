@@ -249,23 +249,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   );
   container.append(root);
 
-  const mine = changeGate(() => {
-    const s = st();
-    return [
-      s.scene,
-      s.eye,
-      s.yaw,
-      s.pitch,
-      s.d,
-      s.fov,
-      s.wheel,
-      s.scene === 't' ? store.derived.quat : 0,
-      s.stereo,
-      s.separation,
-      s.projection,
-      s.balance,
-    ];
-  });
+  const mine = changeGate(store, ['world', 'viewer', 'map', 'stereo']);
   return {
     update() {
       if (!mine()) return;
