@@ -66,7 +66,7 @@ export function constructSheet(css: string): CSSStyleSheet | null {
     sheet.replaceSync(css);
     return sheet;
   } catch {
-    return null;
+    return null; // no constructable stylesheets (an old browser, jsdom): a <style> instead
   }
 }
 

@@ -21,7 +21,7 @@ export function boxOf(el: SVGGraphicsElement | null): Box | null {
     const b = el.getBBox();
     return b.width > 0 ? { x: b.x, y: b.y, width: b.width, height: b.height } : null;
   } catch {
-    return null;
+    return null; // not rendered (Firefox throws for an element not laid out; jsdom has none)
   }
 }
 
@@ -52,7 +52,7 @@ export function measured(
     try {
       measurer = document.createElement('canvas').getContext('2d');
     } catch {
-      measurer = null;
+      measurer = null; // no canvas here (jsdom throws "not implemented"): measured by the DOM
     }
   }
   if (!measurer) return null;

@@ -66,7 +66,7 @@ export function wantAntialias(): boolean {
       gl.getExtension('WEBGL_lose_context')?.loseContext();
     }
   } catch {
-    name = '';
+    name = ''; // a browser that refuses the probe context: a renderer of unknown kind
   }
   software = isSoftwareRenderer(name);
   counters.software = software; // for diagnostics only
@@ -161,6 +161,8 @@ export function contextFor(client: ContextClient, canvas: HTMLCanvasElement): Ow
   try {
     makeRenderer(entry);
   } catch {
+    // three.js throws when the canvas gives no WebGL context (a browser's own cap, WebGL off):
+    // no more contexts of the views' own; they draw through the shared renderer.
     available = false;
     return null;
   }
@@ -182,6 +184,7 @@ export function contextFor(client: ContextClient, canvas: HTMLCanvasElement): Ow
         makeRenderer(entry);
         entry.status = 'live';
       } catch {
+        // Lost again, or no context to be had (three.js throws): the view draws shared.
         entry.status = 'evicted';
         count(-1);
       }

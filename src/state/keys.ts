@@ -8,7 +8,7 @@ import type { Degrees, EulerFrame, EulerOrder, PictureProjection, Q8Element } fr
 import { EULER_ORDERS, PICTURE_PROJECTIONS, Q8_ELEMENTS, q8Parse } from '../core';
 import type { CameraLine, CameraLineInput, LensSetting } from './cameraKeys';
 import { cameraLines, formatLines, lensSetting } from './cameraKeys';
-import { choice, fail, nonZero, numbers, one } from './parseValue';
+import { choice, fail, nonZero, numbers, one, rangeMessage } from './parseValue';
 
 export type { CameraLine, CameraLineInput, LensSetting, SceneAxis } from './cameraKeys';
 export { MAX_K1, MAX_LINES, MAX_POINTS, cameraLine } from './cameraKeys';
@@ -124,7 +124,8 @@ function q8Element(key: string, value: unknown): Q8Element {
     fail(key, `expected one of ${Q8_ELEMENTS.join(', ')} or I, A, A2, A3, B, AB, A2B, A3B`, value);
   try {
     return q8Parse(value, key);
-  } catch {
+  } catch (e) {
+    rangeMessage(e); // a RangeError (any other error goes on up), said here in the key's words
     return fail(
       key,
       `expected one of ${Q8_ELEMENTS.join(', ')} or I, A, A2, A3, B, AB, A2B, A3B`,
