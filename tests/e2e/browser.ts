@@ -5,7 +5,7 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { extname, join } from 'node:path';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { afterAll, beforeAll, inject } from 'vitest';
+import { afterAll, afterEach, beforeAll, inject } from 'vitest';
 import { launch } from '../../scripts/chromium';
 import { waitForDraw } from './helpers';
 
@@ -116,6 +116,11 @@ export function useBrowser(receive: (browser: Browser) => void, extraArgs: strin
   beforeAll(async () => {
     browser = await launch(extraArgs);
     receive(browser);
+  });
+  // Every context a test opened is closed after it, even one whose test failed before its own
+  // close(): a context left open keeps its pages drawing beside the next test's.
+  afterEach(async () => {
+    await Promise.all(browser?.contexts().map((c) => c.close()) ?? []);
   });
   afterAll(async () => {
     await browser?.close();
