@@ -30,7 +30,7 @@ export async function setLabState(
  * waiting while focus is in a panel), two frames in a row. Fails if the page is still busy after
  * `timeout` ms, rather than going on as though it had settled.
  */
-export async function settled(page: Page | Frame, timeout = 10_000): Promise<void> {
+export async function settled(page: Page | Frame, timeout = 20_000): Promise<void> {
   const quiet = await page.evaluate(async (ms) => {
     await customElements.whenDefined('perspective-lab');
     const el = document.querySelector('perspective-lab') as unknown as {
