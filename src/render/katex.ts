@@ -9,7 +9,7 @@ import { counters } from './counters';
 import { findSlots, patchSlots, render } from './katexSlots';
 import { configureParking, unparkAll, watchParking } from './katexParking';
 import type { Typeset } from './katexReadouts';
-import { markWaiting, readouts } from './katexReadouts';
+import { formShown, markWaiting, readouts } from './katexReadouts';
 import { FormChooser } from './katexMeasure';
 import { mathmlLater, writeMathml } from './katexMathml';
 import { MATH_INTERVAL_MS, TypesetSchedule } from './katexSchedule';
@@ -116,9 +116,6 @@ const nearness =
         },
         { rootMargin: '100px' },
       );
-
-/** The form a readout shows now (0 if it has none yet). */
-const formShown = (element: HTMLElement): number => readouts.typeset.get(element)?.form ?? 0;
 
 function typesetHidden(): void {
   for (const [element, job] of [...readouts.hidden]) {

@@ -86,6 +86,9 @@ export function latest(element: HTMLElement, last: Typeset): Job {
   return job;
 }
 
+/** The form a readout shows now (0 if it has none yet). */
+export const formShown = (element: Element): number => readouts.typeset.get(element)?.form ?? 0;
+
 /** Marks a readout as waiting (`data-pending`: what tests and the print stylesheet see). */
 export function markWaiting(element: HTMLElement): void {
   if (element.dataset.pending === undefined) element.dataset.pending = '';

@@ -7,7 +7,7 @@
  */
 import { counters } from './counters';
 import type { Job, TypesetNow } from './katexReadouts';
-import { markWaiting, readouts } from './katexReadouts';
+import { formShown, markWaiting, readouts } from './katexReadouts';
 import { pace } from './pace';
 import { runInSlices, workProgressed } from './settle';
 
@@ -93,13 +93,7 @@ export class TypesetSchedule {
       if (done > 0 && performance.now() - start > FRAME_BUDGET_MS) break;
       pace.wrote(start);
       pending.delete(element);
-      this.#typesetNow(
-        element,
-        job.forms,
-        job.display,
-        readouts.typeset.get(element)?.form ?? 0,
-        true,
-      );
+      this.#typesetNow(element, job.forms, job.display, formShown(element), true);
       done++;
     }
     if (pending.size) this.#flushFrame = requestAnimationFrame(() => this.#flush());

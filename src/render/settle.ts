@@ -89,7 +89,7 @@ export function working(): boolean {
   return false;
 }
 
-/** Whether `whenSettled` may resolve: a frame has passed and the page has been quiet through it. */
+/** How many animation frames in a row must start with nothing due before `whenSettled` resolves. */
 const QUIET_FRAMES = 2;
 
 /** The next animation frame, or 100 ms where none comes (a tab in the background). */

@@ -2,8 +2,8 @@
  * A 3-D view's camera: how it starts (lit, looking at the origin) and how the keyboard moves it
  * (the equivalents of a drag and of Ctrl + wheel).
  */
-import type { PerspectiveCamera, Scene, Vector3 } from 'three';
-import { AmbientLight, DirectionalLight, Vector3 as V3 } from 'three';
+import type { PerspectiveCamera, Scene } from 'three';
+import { AmbientLight, DirectionalLight, Vector3 } from 'three';
 
 /** The lights every view's scene has: a soft ambient light, a sun and a fill from below. */
 export function addLights(scene: Scene): void {
@@ -45,7 +45,7 @@ export function orbitCamera(
   dAzimuth: number,
   dPolar: number,
 ): void {
-  const offset = new V3().subVectors(camera.position, orbit.target);
+  const offset = new Vector3().subVectors(camera.position, orbit.target);
   const r = offset.length();
   let az = Math.atan2(offset.x, offset.z) + dAzimuth;
   let pol = Math.acos(Math.max(-1, Math.min(1, offset.y / r))) + dPolar;
