@@ -2,7 +2,8 @@
  * What keeps a 3-D view's costly work from stalling the page: one heavy draw a frame on the
  * whole page (a view's first draw, which sizes its canvas, or a fine one at twice the
  * resolution), and each view's shader programs compiled before its first draw, without waiting
- * for them where the context compiles in parallel (KHR_parallel_shader_compile).
+ * for them where the context compiles in parallel (KHR_parallel_shader_compile), and on a
+ * software rasteriser its pipelines made one object at a time (pipelineWarmup.ts).
  */
 import type { PerspectiveCamera, Scene } from 'three';
 
@@ -40,7 +41,10 @@ export class ProgramGate {
 
   /**
    * Whether the scene's programs are compiled for `renderer`. If not, compiles them (calling
-   * `before` first, so that the scene is complete) and calls `then` once they are.
+   * `before` first, so that the scene is complete), then runs `warm` if given (the pipelines of
+   * a software rasteriser, pipelineWarmup.ts), and calls `then` once all is done. Should the
+   * compile or the warming fail (a context lost meanwhile), `then` is called all the same: the
+   * draw that follows finds out, and says so.
    */
   ready(
     renderer: CompilingRenderer,
@@ -48,6 +52,7 @@ export class ProgramGate {
     camera: PerspectiveCamera,
     before: () => void,
     then: () => void,
+    warm?: () => Promise<void>,
   ): boolean {
     if (this.#compiledFor === renderer) return true;
     if (this.#compiling) return false;
@@ -58,7 +63,8 @@ export class ProgramGate {
       this.#compiledFor = renderer;
       then();
     };
-    renderer.compileAsync(scene, camera).then(done, done);
+    const compiled = renderer.compileAsync(scene, camera);
+    (warm ? compiled.then(warm) : compiled).then(done, done);
     return false;
   }
 }

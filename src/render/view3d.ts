@@ -6,6 +6,7 @@
  * keeps working.
  */
 import { Color, PerspectiveCamera, Scene } from 'three';
+import type { WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { webglFailure } from './sharedRenderer';
 import { counters } from './counters';
@@ -16,7 +17,8 @@ import { PENDING_MS, ViewSurface } from './viewSurface';
 import { CornerMask } from './cornerMask';
 import type { ViewDrag } from './viewDrags';
 import { ViewDrags } from './viewDrags';
-import { ProgramGate, takeHeavyDraw, type CompilingRenderer } from './drawGates';
+import { ProgramGate, takeHeavyDraw } from './drawGates';
+import { warmPipelines } from './pipelineWarmup';
 import { trackDue } from './settle';
 import { ViewWords } from './viewWords';
 import { addLights, orbitCamera, zoomCamera } from './viewCamera';
@@ -224,14 +226,20 @@ export class View3D {
   }
 
   /** Whether the scene's programs are ready for `renderer` (drawGates.ts); if not, a draw follows once they are. */
-  #compiled(renderer: CompilingRenderer): boolean {
+  #compiled(renderer: WebGLRenderer): boolean {
     return this.#programs.ready(
       renderer,
       this.scene,
       this.camera,
       () => this.beforeDraw?.(),
       () => this.requestDraw(),
+      softwareRendering() ? () => this.#warm(renderer) : undefined,
     );
+  }
+
+  /** Makes the scene's pipelines one object at a time, on a software rasteriser (pipelineWarmup.ts). */
+  #warm(renderer: WebGLRenderer): Promise<void> {
+    return this.#destroyed ? Promise.resolve() : warmPipelines(renderer, this.scene, this.camera);
   }
 
   /** Draws immediately (`frameTime`: the animation frame it draws in, when it does). */
