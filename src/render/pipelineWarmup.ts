@@ -11,8 +11,8 @@
  * the view's real first draw then finds every pipeline made. On a real GPU pipelines are cheap,
  * and this is not used (view3d.ts asks for it only on a software rasteriser).
  */
-import { Color } from 'three';
-import type { Camera, Object3D, Scene, WebGLRenderer } from 'three';
+import { Color, Vector4 } from 'three';
+import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { runInSlices } from './settle';
 
 /** What a scene draws: the objects that reach the renderer with a material of their own. */
@@ -34,47 +34,110 @@ function drawables(scene: Scene): Object3D[] {
 
 const clearColor = new Color();
 const pixel = new Uint8Array(4);
+const targetScissor = new Vector4();
 
 /**
- * Draws each visible object of `scene` alone through `renderer` (its programs compiled already),
- * into the canvas's bottom-left pixel, and reads that pixel back, so that the rasteriser builds
- * the object's pipeline now, in this step; between steps the browser runs what waits. The pixel
- * is cleared again after each step. The scene is left as it was found (every object's
- * visibility restored within the step that changed it), and a scene whose objects change between
- * steps is no harm: what was drawn has its pipeline, what was not is made at the first draw.
+ * Draws `object` alone (the other drawables hidden, itself never culled), or the whole scene
+ * when `object` is null, into one pixel of `target` (its first face, for a cube), or of the
+ * canvas when `target` is null.
+ */
+function drawAlone(
+  renderer: WebGLRenderer,
+  scene: Scene,
+  camera: Camera,
+  object: Object3D | null,
+  target: WebGLRenderTarget | null,
+): void {
+  const all = drawables(scene);
+  const shown = all.map((o) => o.visible);
+  const culled = object?.frustumCulled ?? true;
+  if (object) {
+    for (const o of all) o.visible = o === object;
+    object.frustumCulled = false;
+  }
+  const before = renderer.getRenderTarget();
+  const scissorTest = target?.scissorTest ?? false;
+  if (target) {
+    targetScissor.copy(target.scissor);
+    target.scissor.set(0, 0, 1, 1);
+    target.scissorTest = true;
+    renderer.setRenderTarget(target, 0);
+  } else {
+    renderer.setRenderTarget(null);
+    renderer.setScissorTest(true);
+    renderer.setScissor(0, 0, 1, 1);
+  }
+  try {
+    renderer.render(scene, camera);
+  } finally {
+    if (target) {
+      target.scissor.copy(targetScissor);
+      target.scissorTest = scissorTest;
+      renderer.setRenderTarget(before);
+    }
+    if (object) object.frustumCulled = culled;
+    all.forEach((o, i) => (o.visible = shown[i]!));
+  }
+}
+
+/**
+ * Reads back the canvas's bottom-left pixel, which waits for everything drawn before it, then
+ * clears that pixel (the canvas shows nothing of the step).
+ */
+function readAndClear(renderer: WebGLRenderer): void {
+  const before = renderer.getRenderTarget();
+  renderer.setRenderTarget(null);
+  renderer.getClearColor(clearColor);
+  const alpha = renderer.getClearAlpha();
+  renderer.setScissorTest(true);
+  renderer.setScissor(0, 0, 1, 1);
+  try {
+    const gl = renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+  } finally {
+    renderer.setClearColor(clearColor, alpha);
+    renderer.setScissorTest(false);
+    renderer.setRenderTarget(before);
+  }
+}
+
+/**
+ * Draws each visible object of `scene` alone through `renderer`, then the whole scene, into one pixel — of `target`
+ * (its first face, for a cube map) when given, else of the canvas — and reads a pixel of the
+ * canvas back at once, so that the rasteriser builds the object's pipeline (and three.js links
+ * its program) now, in this step; between steps the browser runs what waits. Objects are drawn
+ * even where the camera does not see them. The canvas's pixel is cleared again after each step.
+ * The scene is left as it was found (visibility and culling restored within the step that
+ * changed them), as are the renderer's target, scissor and clear colour; a scene whose objects
+ * change between steps is no harm: what was drawn has its pipeline, what was not is made at its
+ * first draw.
  *
- * Resolves once every object has been drawn, or at once for an empty scene; a lost context
+ * Resolves once all has been drawn, or at once for an empty scene; a lost context
  * (reads return nothing) only makes the steps cheap.
  */
 export function warmPipelines(
   renderer: WebGLRenderer,
   scene: Scene,
   camera: Camera,
+  target: WebGLRenderTarget | null = null,
 ): Promise<void> {
   const objects = drawables(scene);
+  if (objects.length === 0) return Promise.resolve();
+  // Each object alone, then all of them together: the rasteriser has work of its own, as long
+  // again, the first time a scene's objects are drawn in one pass (measured: about 60 ms a view
+  // here, whatever its size, and then 2–20 ms a draw).
   let next = 0;
   return runInSlices(() => {
-    if (next >= objects.length) return false;
-    const object = objects[next++]!;
-    if (!object.parent) return next < objects.length; // taken out of the scene meanwhile
-    const all = drawables(scene);
-    const shown = all.map((o) => o.visible);
-    for (const o of all) o.visible = o === object;
-    renderer.getClearColor(clearColor);
-    const alpha = renderer.getClearAlpha();
-    renderer.setScissorTest(true);
-    renderer.setScissor(0, 0, 1, 1);
-    try {
-      renderer.render(scene, camera);
-      const gl = renderer.getContext();
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      renderer.setClearColor(0x000000, 0);
-      renderer.clear();
-    } finally {
-      renderer.setClearColor(clearColor, alpha);
-      renderer.setScissorTest(false);
-      all.forEach((o, i) => (o.visible = shown[i]!));
+    if (next > objects.length) return false;
+    const object = next < objects.length ? objects[next]! : null;
+    next++;
+    if (!object || object.parent) {
+      // (An object may have been taken out of the scene meanwhile.)
+      drawAlone(renderer, scene, camera, object, target);
+      readAndClear(renderer);
     }
-    return next < objects.length;
+    return next <= objects.length;
   });
 }

@@ -20,8 +20,9 @@ import {
   Vector3,
   WebGLCubeRenderTarget,
 } from 'three';
-import type { Group } from 'three';
+import type { Camera, Group } from 'three';
 import { getSharedRenderer } from './sharedRenderer';
+import { warmPipelines } from './pipelineWarmup';
 
 const vertexShader = /* glsl */ `
 varying vec2 vUv;
@@ -178,6 +179,21 @@ export class SolidRenderer {
     });
     this.#quad = new Mesh(new PlaneGeometry(2, 2), this.material);
     this.quadScene.add(this.#quad);
+  }
+
+  /**
+   * Makes the pipelines of the world's capture and of the picture one object at a time, in
+   * tasks that yield (pipelineWarmup.ts), before the first capture through this context: on a
+   * software rasteriser each is a compile of its own, together a task of 300–450 ms otherwise.
+   * Resolves at once without WebGL or with the context lost.
+   */
+  warm(world: Scene): Promise<void> {
+    const shared = getSharedRenderer();
+    if (!shared || shared.lost) return Promise.resolve();
+    const face = this.cube.children[0] as Camera;
+    return warmPipelines(shared.renderer, world, face, this.target).then(() =>
+      warmPipelines(shared.renderer, this.quadScene, this.camera),
+    );
   }
 
   /** Renders the world's cube map at the eye (once per change of world or eye). */

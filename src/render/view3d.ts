@@ -237,9 +237,25 @@ export class View3D {
     );
   }
 
-  /** Makes the scene's pipelines one object at a time, on a software rasteriser (pipelineWarmup.ts). */
+  /**
+   * Makes the scene's pipelines one object at a time, on a software rasteriser
+   * (pipelineWarmup.ts), with the canvas sized first for the draw that follows (a first draw
+   * there is a fine one), so that the new drawing buffer's cost falls in a task of its own too.
+   */
   #warm(renderer: WebGLRenderer): Promise<void> {
-    return this.#destroyed ? Promise.resolve() : warmPipelines(renderer, this.scene, this.camera);
+    if (this.#destroyed) return Promise.resolve();
+    const [w, h] = this.#drawingSize(true);
+    if (this.canvas.width !== w || this.canvas.height !== h) renderer.setSize(w, h, false);
+    return warmPipelines(renderer, this.scene, this.camera);
+  }
+
+  /** The canvas's size in device pixels for an everyday draw, or a fine one (twice as fine). */
+  #drawingSize(fine: boolean): [number, number] {
+    const dpr = Math.min(window.devicePixelRatio || 1, 2) * (fine ? 2 : 1);
+    return [
+      Math.max(1, Math.round(this.#width * dpr)),
+      Math.max(1, Math.round(this.#height * dpr)),
+    ];
   }
 
   /** Draws immediately (`frameTime`: the animation frame it draws in, when it does). */
@@ -289,9 +305,7 @@ export class View3D {
     // at 2× (each size a new drawing buffer, and a new layer for the compositor).
     const fine = this.#fine.take() || (softwareRendering() && first);
     if (softwareRendering() && !fine) this.#fine.drewEveryday();
-    const dpr = Math.min(window.devicePixelRatio || 1, 2) * (fine ? 2 : 1);
-    const w = Math.max(1, Math.round(this.#width * dpr));
-    const h = Math.max(1, Math.round(this.#height * dpr));
+    const [w, h] = this.#drawingSize(fine);
     if (this.canvas.width !== w || this.canvas.height !== h) own.renderer.setSize(w, h, false);
     this.beforeDraw?.();
     markLetters(this.canvas, this.scene, this.camera, this.#width, this.#height);
@@ -308,12 +322,16 @@ export class View3D {
 
   /** Draws through the page's shared renderer, into a 2-D canvas (sharedRenderer.ts). */
   #drawShared(frameTime: number | undefined): void {
-    if (this.#waitForHeavy(this.draws === 0, frameTime)) return;
     const shared = this.#surface.shared();
     if (!shared) {
       this.#message.textContent = `3-D view unavailable: WebGL could not start (${webglFailure() || 'no WebGL'}). Every number and formula still works.`;
       return;
     }
+    if (!shared.lost && !this.#compiled(shared.renderer)) {
+      this.#dirty = true;
+      return;
+    }
+    if (this.#waitForHeavy(this.draws === 0, frameTime)) return;
     this.beforeDraw?.();
     const dpr = Math.min(window.devicePixelRatio || 1, 2);
     const size = { width: this.#width * dpr, height: this.#height * dpr };

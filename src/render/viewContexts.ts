@@ -76,10 +76,11 @@ export function wantAntialias(): boolean {
 
 /**
  * Whether the page's WebGL is a software rasteriser (no multisampling): views then draw once
- * more at twice the resolution when still. False until the probe of `wantAntialias` has run,
- * which happens before a view's first context is made.
+ * more at twice the resolution when still, and make their pipelines in pieces before their
+ * first draw (pipelineWarmup.ts). Runs the probe of `wantAntialias` if nothing has yet.
  */
 export function softwareRendering(): boolean {
+  if (antialias === null) wantAntialias();
   return software;
 }
 

@@ -10,8 +10,9 @@ import {
   MeshBasicMaterial,
   PerspectiveCamera,
   Scene,
+  Vector4,
 } from 'three';
-import type { Object3D, WebGLRenderer } from 'three';
+import type { Object3D, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { warmPipelines } from '../../src/render/pipelineWarmup';
 
 /**
@@ -20,7 +21,8 @@ import { warmPipelines } from '../../src/render/pipelineWarmup';
  * (a sleep stands in for the rasteriser's work), so that the test sees which steps shared a task.
  */
 function fakeRenderer(objects: readonly Object3D[], rasterMs: number) {
-  const seen: { visible: string[]; scissor: string; task: number }[] = [];
+  const seen: { visible: string[]; scissor: string; task: number; target: string }[] = [];
+  let target: { name: string; scissor: Vector4; scissorTest: boolean } | null = null;
   let scissorTest = false;
   let scissor = '';
   let clear = new Color('#123456');
@@ -33,6 +35,7 @@ function fakeRenderer(objects: readonly Object3D[], rasterMs: number) {
     RGBA: 1,
     UNSIGNED_BYTE: 2,
     readPixels() {
+      if (target) throw new Error('read from a render target');
       reads++;
       const until = Date.now() + rasterMs;
       while (Date.now() < until); // the rasteriser at work, waited for
@@ -42,9 +45,20 @@ function fakeRenderer(objects: readonly Object3D[], rasterMs: number) {
     render() {
       seen.push({
         visible: objects.filter((o) => o.visible).map((o) => o.name),
-        scissor: scissorTest ? scissor : 'none',
+        scissor: target
+          ? target.scissorTest
+            ? target.scissor.toArray().join(',')
+            : 'none'
+          : scissorTest
+            ? scissor
+            : 'none',
         task,
+        target: target?.name ?? 'canvas',
       });
+    },
+    getRenderTarget: () => target,
+    setRenderTarget(t: typeof target) {
+      target = t;
     },
     getContext: () => gl,
     getClearColor: (c: Color) => c.copy(clear),
@@ -65,7 +79,8 @@ function fakeRenderer(objects: readonly Object3D[], rasterMs: number) {
     renderer: renderer as unknown as WebGLRenderer,
     seen,
     reads: () => reads,
-    state: () => ({ scissorTest, clear: clear.getHexString(), clearAlpha }),
+    state: () => ({ scissorTest, clear: clear.getHexString(), clearAlpha, target: target?.name }),
+    setTarget: (t: typeof target) => (target = t),
     stop: () => clearInterval(tick),
   };
 }
@@ -88,17 +103,68 @@ function scene() {
 }
 
 describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
-  it('draws each visible object alone into one pixel, reads it back, and leaves the scene and the renderer as they were', async () => {
+  it('draws each visible object alone, then all together, into one pixel, reads it back, and leaves the scene and the renderer as they were', async () => {
     const { scene: s, objects } = scene();
     const fake = fakeRenderer(objects, 0);
     await warmPipelines(fake.renderer, s, new PerspectiveCamera());
     fake.stop();
-    // Every drawable that was visible, each alone; the hidden one never.
-    expect(fake.seen.map((r) => r.visible)).toEqual([['box'], ['line'], ['inner']]);
+    // Every drawable that was visible, each alone, then all of them together; the hidden one never.
+    expect(fake.seen.map((r) => r.visible)).toEqual([
+      ['box'],
+      ['line'],
+      ['inner'],
+      ['box', 'line', 'inner'],
+    ]);
     expect(fake.seen.every((r) => r.scissor === '0,0,1,1')).toBe(true);
-    expect(fake.reads()).toBe(3);
+    expect(fake.reads()).toBe(4);
     expect(objects.map((o) => o.visible)).toEqual([true, true, true, false]);
-    expect(fake.state()).toEqual({ scissorTest: false, clear: '123456', clearAlpha: 0.5 });
+    expect(fake.state()).toEqual({
+      scissorTest: false,
+      clear: '123456',
+      clearAlpha: 0.5,
+      target: undefined,
+    });
+  });
+
+  it('draws into one pixel of a render target when given one, reads the canvas, and puts the target back as it was', async () => {
+    const { scene: s, objects } = scene();
+    const fake = fakeRenderer(objects, 0);
+    const cube = { name: 'cube', scissor: new Vector4(0, 0, 512, 512), scissorTest: false };
+    const other = { name: 'other', scissor: new Vector4(), scissorTest: false };
+    fake.setTarget(other);
+    await warmPipelines(
+      fake.renderer,
+      s,
+      new PerspectiveCamera(),
+      cube as unknown as WebGLRenderTarget,
+    );
+    fake.stop();
+    expect(fake.seen.map((r) => [r.target, r.scissor])).toEqual([
+      ['cube', '0,0,1,1'],
+      ['cube', '0,0,1,1'],
+      ['cube', '0,0,1,1'],
+      ['cube', '0,0,1,1'],
+    ]);
+    expect(fake.reads()).toBe(4);
+    expect(cube.scissor.toArray()).toEqual([0, 0, 512, 512]);
+    expect(cube.scissorTest).toBe(false);
+    expect(fake.state().target).toBe('other');
+  });
+
+  it('draws an object the camera does not see, and leaves its culling as it was', async () => {
+    const { scene: s, objects } = scene();
+    const culled: boolean[] = [];
+    const fake = fakeRenderer(objects, 0);
+    const render = fake.renderer.render.bind(fake.renderer);
+    fake.renderer.render = (sc, cam) => {
+      culled.push(objects.filter((o) => o.visible).every((o) => !o.frustumCulled));
+      render(sc, cam);
+    };
+    await warmPipelines(fake.renderer, s, new PerspectiveCamera());
+    fake.stop();
+    // Alone, never culled; together, as the scene has it.
+    expect(culled).toEqual([true, true, true, false]);
+    expect(objects.map((o) => o.frustumCulled)).toEqual([true, true, true, true]);
   });
 
   it('yields to the browser between objects that take long: each costly one has a task of its own', async () => {
@@ -107,7 +173,7 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
     await warmPipelines(fake.renderer, s, new PerspectiveCamera());
     fake.stop();
     const tasks = fake.seen.map((r) => r.task);
-    expect(new Set(tasks).size).toBe(3);
+    expect(new Set(tasks).size).toBe(4);
   });
 
   it('resolves at once for a scene with nothing to draw, and skips an object taken out meanwhile', async () => {
@@ -126,6 +192,7 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
     expect(fake.seen.map((r) => r.visible.filter((n) => n !== 'line'))).toEqual([
       ['box'],
       ['inner'],
+      ['box', 'inner'],
     ]);
   });
 });

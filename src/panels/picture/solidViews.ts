@@ -16,6 +16,7 @@ import { worldOf } from '../../state';
 import { AmbientLight, Color, DirectionalLight, HemisphereLight, Scene } from 'three';
 import { Disposer } from '../../render/axes';
 import { getSharedRenderer, webglFailure } from '../../render/sharedRenderer';
+import { softwareRendering } from '../../render/viewContexts';
 import type { SolidViewSettings } from '../../render/solidView';
 import { SolidRenderer } from '../../render/solidView';
 import { composeStereo, eyeSize } from '../../render/stereo';
@@ -79,6 +80,11 @@ export function createSolidViews(store: LabStore): SolidViews {
   let airyFrame = 0;
   /** Whether the pictures have been drawn once (their first draws are spread over frames). */
   let firstDrawn = false;
+  /**
+   * The capture's and the picture's pipelines: made in pieces before the first capture through
+   * the context (SolidRenderer.warm, on a software rasteriser), being made, or not yet.
+   */
+  let warmed: 'no' | 'warming' | 'yes' = 'no';
   let leftSolid: SolidRenderer | null = null;
   let rightSolid: SolidRenderer | null = null;
   let capturedStereo = '';
@@ -88,6 +94,7 @@ export function createSolidViews(store: LabStore): SolidViews {
   const stopRestore = getSharedRenderer()?.onRestore(() => {
     captured = '';
     capturedStereo = '';
+    warmed = 'no';
     drawSolid();
   });
   if (!solid)
@@ -113,6 +120,19 @@ export function createSolidViews(store: LabStore): SolidViews {
         g.userData.world = true;
         worldScene.add(g);
         captured = '';
+      }
+      if (warmed === 'no' && !softwareRendering()) warmed = 'yes'; // a GPU makes them at once
+      if (warmed !== 'yes') {
+        // Drawn once the pipelines are made (a software rasteriser's, in pieces).
+        if (warmed === 'no') {
+          warmed = 'warming';
+          const done = (): void => {
+            warmed = 'yes';
+            drawSolid();
+          };
+          solid.warm(worldScene).then(done, done);
+        }
+        return;
       }
       const eyeKey = `${key}|${s.eye.join(',')}`;
       if (eyeKey !== captured && solid.capture(worldScene, s.eye as [number, number, number])) {
