@@ -84,15 +84,19 @@ export class FormChooser {
         continue;
       }
       if (Math.abs(width - last.width) < 1) continue;
+      // Its first measuring is arranged for after this frame already (an observer's first
+      // report comes in the frame after a formula is typeset): nothing more to do here.
+      if (readouts.unmeasured.has(element)) continue;
       const now: Job = latest(element, last);
-      // Off the screen, chosen after the frame, all in one layout (not one each).
+      // Off the screen, or never measured (not yet shown at a form of its choosing): chosen
+      // after the frame, all in one layout (not one each).
       this.#typesetter.typesetNow(
         element,
         now.forms,
         now.display,
         0,
         false,
-        readouts.near.get(element) === false,
+        readouts.near.get(element) === false || last.width === 0,
       );
     }
   }

@@ -80,6 +80,24 @@ function drawAlone(
   }
 }
 
+/** Clears one pixel of `target` (its first face), or of the canvas when `target` is null. */
+function clearPixel(renderer: WebGLRenderer, target: WebGLRenderTarget | null): void {
+  if (!target) return; // readAndClear clears the canvas's
+  const before = renderer.getRenderTarget();
+  const scissorTest = target.scissorTest;
+  targetScissor.copy(target.scissor);
+  target.scissor.set(0, 0, 1, 1);
+  target.scissorTest = true;
+  renderer.setRenderTarget(target, 0);
+  try {
+    renderer.clear();
+  } finally {
+    target.scissor.copy(targetScissor);
+    target.scissorTest = scissorTest;
+    renderer.setRenderTarget(before);
+  }
+}
+
 /**
  * Reads back the canvas's bottom-left pixel, which waits for everything drawn before it, then
  * clears that pixel (the canvas shows nothing of the step).
@@ -125,19 +143,20 @@ export function warmPipelines(
 ): Promise<void> {
   const objects = drawables(scene);
   if (objects.length === 0) return Promise.resolve();
-  // Each object alone, then all of them together: the rasteriser has work of its own, as long
-  // again, the first time a scene's objects are drawn in one pass (measured: about 60 ms a view
-  // here, whatever its size, and then 2–20 ms a draw).
+  // First a step that only clears a pixel of the target, which makes it (and, in a context used
+  // for the first time, the rasteriser's own first work) a task of its own. Then each object
+  // alone, then all of them together: the rasteriser has work of its own, as long again, the
+  // first time a scene's objects are drawn in one pass (measured: about 60 ms a view here,
+  // whatever its size; a draw after it takes 2–20 ms).
+  const steps: ('clear' | 'all' | Object3D)[] = ['clear', ...objects, 'all'];
   let next = 0;
   return runInSlices(() => {
-    if (next > objects.length) return false;
-    const object = next < objects.length ? objects[next]! : null;
-    next++;
-    if (!object || object.parent) {
-      // (An object may have been taken out of the scene meanwhile.)
-      drawAlone(renderer, scene, camera, object, target);
-      readAndClear(renderer);
-    }
-    return next <= objects.length;
+    const step = steps[next++]!;
+    if (step === 'clear') clearPixel(renderer, target);
+    else if (step === 'all') drawAlone(renderer, scene, camera, null, target);
+    // (An object may have been taken out of the scene meanwhile.)
+    else if (step.parent) drawAlone(renderer, scene, camera, step, target);
+    readAndClear(renderer);
+    return next < steps.length;
   });
 }

@@ -116,7 +116,7 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
       ['box', 'line', 'inner'],
     ]);
     expect(fake.seen.every((r) => r.scissor === '0,0,1,1')).toBe(true);
-    expect(fake.reads()).toBe(4);
+    expect(fake.reads()).toBe(5);
     expect(objects.map((o) => o.visible)).toEqual([true, true, true, false]);
     expect(fake.state()).toEqual({
       scissorTest: false,
@@ -145,7 +145,7 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
       ['cube', '0,0,1,1'],
       ['cube', '0,0,1,1'],
     ]);
-    expect(fake.reads()).toBe(4);
+    expect(fake.reads()).toBe(5);
     expect(cube.scissor.toArray()).toEqual([0, 0, 512, 512]);
     expect(cube.scissorTest).toBe(false);
     expect(fake.state().target).toBe('other');
