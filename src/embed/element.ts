@@ -128,6 +128,8 @@ export class PerspectiveLabElement extends ElementBase {
     software: boolean;
     lastDraw: { triangles: number; calls: number };
     typeset: { full: number; patched: number };
+    /** Steps of pipeline making run on a software rasteriser, each in a short task (pipelineWarmup.ts). */
+    pipelineSteps: number;
     /** Whether anything on the page is still due (what `whenSettled` waits for). */
     working: boolean;
   } {
@@ -141,6 +143,7 @@ export class PerspectiveLabElement extends ElementBase {
       software: counters.software,
       lastDraw: { ...counters.lastDraw },
       typeset: { ...counters.typeset },
+      pipelineSteps: counters.pipelineSteps,
       working: working(),
     };
   }

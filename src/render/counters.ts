@@ -20,4 +20,6 @@ export const counters = {
    * the full ones, how many were first typesettings run in slices that yield (settle.ts).
    */
   typeset: { full: 0, patched: 0, sliced: 0 },
+  /** Steps of pipeline making run (pipelineWarmup.ts): each a draw into a pixel, read back. */
+  pipelineSteps: 0,
 };

@@ -13,6 +13,7 @@
  */
 import { Color, Vector4 } from 'three';
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
+import { counters } from './counters';
 import { runInSlices } from './settle';
 
 /** What a scene draws: the objects that reach the renderer with a material of their own. */
@@ -157,6 +158,7 @@ export function warmPipelines(
     // (An object may have been taken out of the scene meanwhile.)
     else if (step.parent) drawAlone(renderer, scene, camera, step, target);
     readAndClear(renderer);
+    counters.pipelineSteps++;
     return next < steps.length;
   });
 }

@@ -217,13 +217,14 @@ describe('the embed demo page', () => {
       }
     });
     const end = await debug(page);
-    // The same views, panels, groups and contexts (what was drawn last, and whether anything
-    // is still due, aside).
+    // The same views, panels, groups and contexts (what was drawn last, what was typeset and
+    // warmed, and whether anything is still due, aside).
     const kept = ({
       lastDraw: _,
       maxOwnContexts: __,
       typeset: ___,
       working: ____,
+      pipelineSteps: _____,
       ...rest
     }: typeof end) => rest;
     expect(kept(end)).toEqual(kept(start));

@@ -220,6 +220,73 @@ describe('typesetting', () => {
   });
 });
 
+describe('a 3-D view joining the page', () => {
+  it('makes its pipelines in pieces that yield to the browser, then draws', async () => {
+    const a = await article(browser, {
+      // Side by side, so that every view is on the screen from the start.
+      body: `<div style="display:grid;grid-template-columns:repeat(3,1fr);gap:8px">${[
+        'gimbal',
+        'rotation',
+        'scene',
+      ]
+        .map((k) => `<perspective-lab panel="${k}"></perspective-lab>`)
+        .join('')}</div>`,
+      viewport: { width: 1500, height: 1000 },
+      settle: false,
+      before: (page) =>
+        page.addInitScript(() => {
+          // A reader's input stands in as before: a user-blocking task ready every millisecond,
+          // each noting how many steps of pipeline making had run by then.
+          const w = window as unknown as { __ticks: number[] };
+          w.__ticks = [];
+          const until = performance.now() + 20_000;
+          const { scheduler } = globalThis as unknown as {
+            scheduler: { postTask(f: () => void, o: { priority: string; delay: number }): unknown };
+          };
+          const post = scheduler.postTask.bind(scheduler);
+          const tick = (): void => {
+            const lab = customElements.get('perspective-lab') as unknown as
+              { debug(): { pipelineSteps: number } } | undefined;
+            w.__ticks.push(lab?.debug().pipelineSteps ?? 0);
+            if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
+          };
+          tick();
+        }),
+    });
+    try {
+      const { page } = a;
+      // Every view draws (each waits for its pipelines first, on this software rasteriser).
+      await expect
+        .poll(
+          () =>
+            page.evaluate(() =>
+              [...document.querySelectorAll('perspective-lab')].every((el) =>
+                el.shadowRoot?.querySelector('.view3d canvas[data-drawn]'),
+              ),
+            ),
+          { timeout: 20_000 },
+        )
+        .toBe(true);
+      const { ticks, software } = await page.evaluate(() => ({
+        ticks: (window as unknown as { __ticks: number[] }).__ticks,
+        software: (
+          customElements.get('perspective-lab') as unknown as { debug(): { software: boolean } }
+        ).debug().software,
+      }));
+      expect(software).toBe(true);
+      const steps = ticks[ticks.length - 1]!;
+      // The gimbal alone draws 23 objects; each view's steps are a clear, each object, and all.
+      expect(steps).toBeGreaterThanOrEqual(30);
+      // Input was answered between the steps: counts were seen part way, many of them.
+      const partWay = new Set(ticks.filter((n) => n > 0 && n < steps));
+      expect(partWay.size).toBeGreaterThanOrEqual(5);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+});
+
 describe('a formula far from the screen', () => {
   it('keeps its MathML but not its HTML, in a box of its size, patched meanwhile and back unmoved before it is reached', async () => {
     const a = await article(browser, {
