@@ -14,7 +14,7 @@
 import { Color, Vector4 } from 'three';
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { counters } from './counters';
-import { runInSlices } from './settle';
+import { beginWork, runInSlices, yieldToBrowser } from './settle';
 
 /** What a scene draws: the objects that reach the renderer with a material of their own. */
 function drawables(scene: Scene): Object3D[] {
@@ -151,7 +151,9 @@ export function warmPipelines(
   // whatever its size; a draw after it takes 2–20 ms).
   const steps: ('clear' | 'all' | Object3D)[] = ['clear', ...objects, 'all'];
   let next = 0;
-  return runInSlices(() => {
+  // Not in the task that asked (an animation frame, often, with other views' draws in it).
+  const asked = beginWork();
+  const step = (): boolean => {
     const step = steps[next++]!;
     if (step === 'clear') clearPixel(renderer, target);
     else if (step === 'all') drawAlone(renderer, scene, camera, null, target);
@@ -160,5 +162,10 @@ export function warmPipelines(
     readAndClear(renderer);
     counters.pipelineSteps++;
     return next < steps.length;
+  };
+  return yieldToBrowser().then(() => {
+    const run = runInSlices(step);
+    asked();
+    return run;
   });
 }

@@ -185,7 +185,7 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
     const { scene: s, objects } = scene();
     const fake = fakeRenderer(objects, 30);
     const warming = warmPipelines(fake.renderer, s, new PerspectiveCamera());
-    // The box is drawn in the first step; the line leaves the scene before the next one.
+    // The line leaves the scene before its step comes.
     objects[1]!.removeFromParent();
     await warming;
     fake.stop();
