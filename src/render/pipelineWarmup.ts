@@ -123,24 +123,27 @@ function readAndClear(renderer: WebGLRenderer): void {
 }
 
 /**
- * Draws each visible object of `scene` alone through `renderer`, then the whole scene, into one pixel — of `target`
- * (its first face, for a cube map) when given, else of the canvas — and reads a pixel of the
- * canvas back at once, so that the rasteriser builds the object's pipeline (and three.js links
- * its program) now, in this step; between steps the browser runs what waits. Objects are drawn
- * even where the camera does not see them. The canvas's pixel is cleared again after each step.
- * The scene is left as it was found (visibility and culling restored within the step that
- * changed them), as are the renderer's target, scissor and clear colour; a scene whose objects
- * change between steps is no harm: what was drawn has its pipeline, what was not is made at its
- * first draw.
+ * Draws each visible object of `scene` alone through `renderer`, then the whole scene, into one
+ * pixel — of `target` (its first face, for a cube map) when given, else of the canvas — and
+ * reads a pixel of the canvas back after each, so that the rasteriser builds the pipelines (and
+ * three.js links the programs) now, in that step; the steps start in a task of their own and
+ * yield to the browser between them (settle.ts's slices). Objects are drawn alone even where the
+ * camera does not see them. The canvas's pixel is cleared again after each step. The scene is
+ * left as it was found (visibility and culling restored within the step that changed them), as
+ * are the renderer's target, scissor and clear colour; a scene whose objects change between
+ * steps is no harm: what was drawn has its pipeline, what was not is made at its first draw.
  *
- * Resolves once all has been drawn, or at once for an empty scene; a lost context
- * (reads return nothing) only makes the steps cheap.
+ * Resolves once all has been drawn, or at once for an empty scene, or at the first step after
+ * `stop` says true (the reader has reached for the view: input wins, and the draw that answers
+ * it makes what is left); a lost context (reads return nothing) only makes the steps cheap. An
+ * exception from three.js rejects it.
  */
 export function warmPipelines(
   renderer: WebGLRenderer,
   scene: Scene,
   camera: Camera,
   target: WebGLRenderTarget | null = null,
+  stop: () => boolean = () => false,
 ): Promise<void> {
   const objects = drawables(scene);
   if (objects.length === 0) return Promise.resolve();
@@ -154,11 +157,12 @@ export function warmPipelines(
   // Not in the task that asked (an animation frame, often, with other views' draws in it).
   const asked = beginWork();
   const step = (): boolean => {
-    const step = steps[next++]!;
-    if (step === 'clear') clearPixel(renderer, target);
-    else if (step === 'all') drawAlone(renderer, scene, camera, null, target);
+    if (stop()) return false; // input came: the draw that answers it makes what is left
+    const what = steps[next++]!;
+    if (what === 'clear') clearPixel(renderer, target);
+    else if (what === 'all') drawAlone(renderer, scene, camera, null, target);
     // (An object may have been taken out of the scene meanwhile.)
-    else if (step.parent) drawAlone(renderer, scene, camera, step, target);
+    else if (what.parent) drawAlone(renderer, scene, camera, what, target);
     readAndClear(renderer);
     counters.pipelineSteps++;
     return next < steps.length;

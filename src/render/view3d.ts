@@ -57,6 +57,9 @@ export class View3D {
   #visible = typeof IntersectionObserver === 'undefined';
   #dirty = true;
   #wheel: (e: WheelEvent) => void;
+  readonly #reach = (): void => {
+    this.#reached = true;
+  };
   #message: HTMLElement;
   readonly #words: ViewWords;
   /** Its own context, or the shared renderer's copy (viewSurface.ts). */
@@ -82,6 +85,8 @@ export class View3D {
   #destroyed = false;
   /** A draw asked for in a frame to come: after a heavy draw of another view, or a context's return. */
   #waiting = 0;
+  /** The reader has reached for the view (a pointer on it, a key): a warm-up in progress stops. */
+  #reached = false;
   /** Unregisters the view from what `whenSettled` waits for (settle.ts). */
   readonly #untrack: () => void;
   draws = 0;
@@ -125,6 +130,8 @@ export class View3D {
       this.zoom(Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.01)) * 0.2));
     };
     this.canvas.addEventListener('wheel', this.#wheel, { passive: false });
+    this.canvas.addEventListener('pointerdown', this.#reach);
+    this.canvas.addEventListener('keydown', this.#reach);
     this.controls.minDistance = 2;
     this.controls.maxDistance = 20;
     this.controls.addEventListener('change', () => this.requestDraw());
@@ -246,7 +253,8 @@ export class View3D {
     if (this.#destroyed) return Promise.resolve();
     const [w, h] = this.#drawingSize(true);
     if (this.canvas.width !== w || this.canvas.height !== h) renderer.setSize(w, h, false);
-    return warmPipelines(renderer, this.scene, this.camera);
+    this.#reached = false;
+    return warmPipelines(renderer, this.scene, this.camera, null, () => this.#reached);
   }
 
   /** The canvas's size in device pixels for an everyday draw, or a fine one (twice as fine). */
@@ -376,6 +384,8 @@ export class View3D {
     this.#resize.disconnect();
     this.#visibility?.disconnect();
     this.canvas.removeEventListener('wheel', this.#wheel);
+    this.canvas.removeEventListener('pointerdown', this.#reach);
+    this.canvas.removeEventListener('keydown', this.#reach);
     this.#surface.dispose();
     this.#corners.dispose();
     this.#drags.dispose();

@@ -176,6 +176,22 @@ describe('pipelines made one object at a time (pipelineWarmup.ts)', () => {
     expect(new Set(tasks).size).toBe(4);
   });
 
+  it('stops at the next step once told to (input came): the draw that answers it makes the rest', async () => {
+    const { scene: s, objects } = scene();
+    const fake = fakeRenderer(objects, 0);
+    // The reader reaches for the view once the first object has been drawn.
+    await warmPipelines(
+      fake.renderer,
+      s,
+      new PerspectiveCamera(),
+      null,
+      () => fake.seen.length > 0,
+    );
+    fake.stop();
+    expect(fake.seen.map((r) => r.visible)).toEqual([['box']]);
+    expect(objects.map((o) => o.visible)).toEqual([true, true, true, false]);
+  });
+
   it('resolves at once for a scene with nothing to draw, and skips an object taken out meanwhile', async () => {
     const empty = fakeRenderer([], 0);
     await warmPipelines(empty.renderer, new Scene(), new PerspectiveCamera());
