@@ -167,6 +167,45 @@ describe('a panel that loads', () => {
     });
 });
 
+/**
+ * Stands in for a reader's input: a user-blocking task ready every millisecond for `ms`, which a
+ * browser runs as soon as the work yields (scheduler.yield puts the work's rest ahead of ordinary
+ * tasks, so a timer alone would wait until the work ends, on a fast machine). Each records in
+ * `window.__ticks` the count `what` of `debug()` by then: formulas typeset in slices, or steps of
+ * pipeline making.
+ */
+const inputTicks = (page: Page, what: 'sliced' | 'pipelineSteps', ms: number) =>
+  page.addInitScript(
+    ([which, forMs]) => {
+      const w = window as unknown as { __ticks: number[] };
+      w.__ticks = [];
+      const until = performance.now() + forMs;
+      const { scheduler } = globalThis as unknown as {
+        scheduler: { postTask(f: () => void, o: { priority: string; delay: number }): unknown };
+      };
+      const post = scheduler.postTask.bind(scheduler);
+      const tick = (): void => {
+        const lab = customElements.get('perspective-lab') as unknown as
+          { debug(): { typeset: { sliced: number }; pipelineSteps: number } } | undefined;
+        const counts = lab?.debug();
+        w.__ticks.push((which === 'sliced' ? counts?.typeset.sliced : counts?.pipelineSteps) ?? 0);
+        if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
+      };
+      tick();
+    },
+    [what, ms] as const,
+  );
+
+/**
+ * Checks what `inputTicks` saw: the count reached at least `least`, and at least `partWay`
+ * different counts between none and the last were seen (input was answered while the work ran).
+ */
+function answeredPartWay(ticks: readonly number[], least: number, partWay: number): void {
+  const last = ticks[ticks.length - 1]!;
+  expect(last).toBeGreaterThanOrEqual(least);
+  expect(new Set(ticks.filter((n) => n > 0 && n < last)).size).toBeGreaterThanOrEqual(partWay);
+}
+
 describe('typesetting', () => {
   it('yields to the browser: a page’s formulas are typeset over several frames', async () => {
     const a = await article(browser, {
@@ -174,27 +213,7 @@ describe('typesetting', () => {
         .map((k) => `<perspective-lab panel="${k}"></perspective-lab>`)
         .join(''),
       settle: false,
-      before: (page) =>
-        page.addInitScript(() => {
-          // Stands in for a reader's input: a user-blocking task ready every millisecond, which a
-          // browser runs as soon as the work yields (scheduler.yield puts the work's rest ahead of
-          // ordinary tasks, so a timer alone would wait until the work ends, on a fast machine).
-          // Each records how many formulas were typeset by then.
-          const w = window as unknown as { __ticks: number[] };
-          w.__ticks = [];
-          const until = performance.now() + 15_000;
-          const { scheduler } = globalThis as unknown as {
-            scheduler: { postTask(f: () => void, o: { priority: string; delay: number }): unknown };
-          };
-          const post = scheduler.postTask.bind(scheduler);
-          const tick = (): void => {
-            const lab = customElements.get('perspective-lab') as unknown as
-              { debug(): { typeset: { sliced: number } } } | undefined;
-            w.__ticks.push(lab?.debug().typeset.sliced ?? 0);
-            if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
-          };
-          tick();
-        }),
+      before: (page) => inputTicks(page, 'sliced', 15_000),
     });
     try {
       await a.page.evaluate(() =>
@@ -207,12 +226,9 @@ describe('typesetting', () => {
       const ticks = await a.page.evaluate(
         () => (window as unknown as { __ticks: number[] }).__ticks,
       );
-      const sliced = ticks[ticks.length - 1]!;
-      // Five panels' first readouts: matrices, products, sums, the viewer's numbers.
-      expect(sliced).toBeGreaterThanOrEqual(15);
-      // Input would have been handled while they were typeset: the count was seen part way.
-      const partWay = new Set(ticks.filter((n) => n > 0 && n < sliced));
-      expect(partWay.size).toBeGreaterThanOrEqual(1);
+      // Five panels' first readouts (matrices, products, sums, the viewer's numbers), with
+      // input handled while they were typeset.
+      answeredPartWay(ticks, 15, 1);
       expect(a.errors).toEqual([]);
     } finally {
       await a.close();
@@ -233,25 +249,7 @@ describe('a 3-D view joining the page', () => {
         .join('')}</div>`,
       viewport: { width: 1500, height: 1000 },
       settle: false,
-      before: (page) =>
-        page.addInitScript(() => {
-          // A reader's input stands in as before: a user-blocking task ready every millisecond,
-          // each noting how many steps of pipeline making had run by then.
-          const w = window as unknown as { __ticks: number[] };
-          w.__ticks = [];
-          const until = performance.now() + 20_000;
-          const { scheduler } = globalThis as unknown as {
-            scheduler: { postTask(f: () => void, o: { priority: string; delay: number }): unknown };
-          };
-          const post = scheduler.postTask.bind(scheduler);
-          const tick = (): void => {
-            const lab = customElements.get('perspective-lab') as unknown as
-              { debug(): { pipelineSteps: number } } | undefined;
-            w.__ticks.push(lab?.debug().pipelineSteps ?? 0);
-            if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
-          };
-          tick();
-        }),
+      before: (page) => inputTicks(page, 'pipelineSteps', 20_000),
     });
     try {
       const { page } = a;
@@ -274,12 +272,9 @@ describe('a 3-D view joining the page', () => {
         ).debug().software,
       }));
       expect(software).toBe(true);
-      const steps = ticks[ticks.length - 1]!;
       // The gimbal alone draws 23 objects; each view's steps are a clear, each object, and all.
-      expect(steps).toBeGreaterThanOrEqual(30);
-      // Input was answered between the steps: counts were seen part way, many of them.
-      const partWay = new Set(ticks.filter((n) => n > 0 && n < steps));
-      expect(partWay.size).toBeGreaterThanOrEqual(5);
+      // Input was answered between them: many counts were seen part way.
+      answeredPartWay(ticks, 30, 5);
       expect(a.errors).toEqual([]);
     } finally {
       await a.close();
