@@ -38,9 +38,40 @@ const pixel = new Uint8Array(4);
 const targetScissor = new Vector4();
 
 /**
+ * Runs `work` with `renderer` aimed at one pixel, the bottom-left, of `target` (its first face,
+ * for a cube) or of the canvas when `target` is null; the renderer's target and the target's
+ * (or the canvas's) scissor are as they were afterwards.
+ */
+function inOnePixel(
+  renderer: WebGLRenderer,
+  target: WebGLRenderTarget | null,
+  work: () => void,
+): void {
+  const before = renderer.getRenderTarget();
+  const scissorTest = target?.scissorTest ?? false;
+  if (target) {
+    targetScissor.copy(target.scissor);
+    target.scissor.set(0, 0, 1, 1);
+    target.scissorTest = true;
+  } else {
+    renderer.setScissorTest(true);
+    renderer.setScissor(0, 0, 1, 1);
+  }
+  renderer.setRenderTarget(target, 0);
+  try {
+    work();
+  } finally {
+    if (target) {
+      target.scissor.copy(targetScissor);
+      target.scissorTest = scissorTest;
+    } else renderer.setScissorTest(false);
+    renderer.setRenderTarget(before);
+  }
+}
+
+/**
  * Draws `object` alone (the other drawables hidden, itself never culled), or the whole scene
- * when `object` is null, into one pixel of `target` (its first face, for a cube), or of the
- * canvas when `target` is null.
+ * when `object` is null, into one pixel of `target` or of the canvas (`inOnePixel`).
  */
 function drawAlone(
   renderer: WebGLRenderer,
@@ -56,46 +87,11 @@ function drawAlone(
     for (const o of all) o.visible = o === object;
     object.frustumCulled = false;
   }
-  const before = renderer.getRenderTarget();
-  const scissorTest = target?.scissorTest ?? false;
-  if (target) {
-    targetScissor.copy(target.scissor);
-    target.scissor.set(0, 0, 1, 1);
-    target.scissorTest = true;
-    renderer.setRenderTarget(target, 0);
-  } else {
-    renderer.setRenderTarget(null);
-    renderer.setScissorTest(true);
-    renderer.setScissor(0, 0, 1, 1);
-  }
   try {
-    renderer.render(scene, camera);
+    inOnePixel(renderer, target, () => renderer.render(scene, camera));
   } finally {
-    if (target) {
-      target.scissor.copy(targetScissor);
-      target.scissorTest = scissorTest;
-      renderer.setRenderTarget(before);
-    }
     if (object) object.frustumCulled = culled;
     all.forEach((o, i) => (o.visible = shown[i]!));
-  }
-}
-
-/** Clears one pixel of `target` (its first face), or of the canvas when `target` is null. */
-function clearPixel(renderer: WebGLRenderer, target: WebGLRenderTarget | null): void {
-  if (!target) return; // readAndClear clears the canvas's
-  const before = renderer.getRenderTarget();
-  const scissorTest = target.scissorTest;
-  targetScissor.copy(target.scissor);
-  target.scissor.set(0, 0, 1, 1);
-  target.scissorTest = true;
-  renderer.setRenderTarget(target, 0);
-  try {
-    renderer.clear();
-  } finally {
-    target.scissor.copy(targetScissor);
-    target.scissorTest = scissorTest;
-    renderer.setRenderTarget(before);
   }
 }
 
@@ -104,22 +100,18 @@ function clearPixel(renderer: WebGLRenderer, target: WebGLRenderTarget | null): 
  * clears that pixel (the canvas shows nothing of the step).
  */
 function readAndClear(renderer: WebGLRenderer): void {
-  const before = renderer.getRenderTarget();
-  renderer.setRenderTarget(null);
   renderer.getClearColor(clearColor);
   const alpha = renderer.getClearAlpha();
-  renderer.setScissorTest(true);
-  renderer.setScissor(0, 0, 1, 1);
-  try {
-    const gl = renderer.getContext();
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    renderer.setClearColor(0x000000, 0);
-    renderer.clear();
-  } finally {
-    renderer.setClearColor(clearColor, alpha);
-    renderer.setScissorTest(false);
-    renderer.setRenderTarget(before);
-  }
+  inOnePixel(renderer, null, () => {
+    try {
+      const gl = renderer.getContext();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      renderer.setClearColor(0x000000, 0);
+      renderer.clear();
+    } finally {
+      renderer.setClearColor(clearColor, alpha);
+    }
+  });
 }
 
 /**
@@ -159,8 +151,10 @@ export function warmPipelines(
   const step = (): boolean => {
     if (stop()) return false; // input came: the draw that answers it makes what is left
     const what = steps[next++]!;
-    if (what === 'clear') clearPixel(renderer, target);
-    else if (what === 'all') drawAlone(renderer, scene, camera, null, target);
+    // (The canvas's pixel is cleared by readAndClear.)
+    if (what === 'clear') {
+      if (target) inOnePixel(renderer, target, () => renderer.clear());
+    } else if (what === 'all') drawAlone(renderer, scene, camera, null, target);
     // (An object may have been taken out of the scene meanwhile.)
     else if (what.parent) drawAlone(renderer, scene, camera, what, target);
     readAndClear(renderer);

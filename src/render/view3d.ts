@@ -85,7 +85,7 @@ export class View3D {
   #destroyed = false;
   /** A draw asked for in a frame to come: after a heavy draw of another view, or a context's return. */
   #waiting = 0;
-  /** The reader has reached for the view (a pointer on it, a key): a warm-up in progress stops. */
+  /** The reader has reached for the view (a pointer on it, a key) since its last warm-up ended: the next or present one stops. */
   #reached = false;
   /** Unregisters the view from what `whenSettled` waits for (settle.ts). */
   readonly #untrack: () => void;
@@ -253,8 +253,12 @@ export class View3D {
     if (this.#destroyed) return Promise.resolve();
     const [w, h] = this.#drawingSize(true);
     if (this.canvas.width !== w || this.canvas.height !== h) renderer.setSize(w, h, false);
-    this.#reached = false;
-    return warmPipelines(renderer, this.scene, this.camera, null, () => this.#reached);
+    const over = (): void => {
+      this.#reached = false;
+    };
+    const warming = warmPipelines(renderer, this.scene, this.camera, null, () => this.#reached);
+    void warming.then(over, over);
+    return warming;
   }
 
   /** The canvas's size in device pixels for an everyday draw, or a fine one (twice as fine). */
@@ -341,8 +345,8 @@ export class View3D {
     }
     if (this.#waitForHeavy(this.draws === 0, frameTime)) return;
     this.beforeDraw?.();
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    const size = { width: this.#width * dpr, height: this.#height * dpr };
+    const [width, height] = this.#drawingSize(false);
+    const size = { width, height };
     if (shared.draw(this.scene, this.camera, this.#surface.copyTarget(), size)) {
       this.#drew();
       if (this.#message.textContent) this.#message.textContent = '';
