@@ -33,6 +33,11 @@ export interface Reading {
   readonly lcp: number;
   /** Elements in each panel's shadow root, after the whole page was read. */
   readonly elements: readonly number[];
+  /**
+   * The most elements one panel's shadow root held on any screen of the read, and of them how
+   * many were formulas' MathML and KaTeX's HTML (the rest: controls, figures, text).
+   */
+  readonly peak: { readonly elements: number; readonly mathml: number; readonly html: number };
   /** The panels that loaded: each one's `whenLoaded` settled. */
   readonly panels: number;
 }
@@ -72,7 +77,11 @@ export function writeReaderPages(dir: string): void {
  * (programmatic scrolls: layout shifts meanwhile count as not caused by input). The page may
  * grow, or shrink if a panel misjudged its size, as it goes: its height is read at every step.
  */
-export async function readToEnd(page: Page, pauseMs: number): Promise<void> {
+export async function readToEnd(
+  page: Page,
+  pauseMs: number,
+  onScreen: () => Promise<void> = async () => {},
+): Promise<void> {
   for (let y = 0; ;) {
     const { bottom, step } = await page.evaluate(() => ({
       bottom: document.documentElement.scrollHeight - innerHeight,
@@ -82,12 +91,13 @@ export async function readToEnd(page: Page, pauseMs: number): Promise<void> {
     y = Math.min(bottom, y + step);
     await page.evaluate((top) => window.scrollTo(0, top), y);
     await page.waitForTimeout(pauseMs);
+    await onScreen();
   }
 }
 
 /**
  * Loads `url` at `width` × `height` and reads it to the end: scrolls a screen at a time, with
- * `pauseMs` on each screen, then waits for every panel to have loaded and for `settleMs` more.
+ * `pauseMs` on each screen (counting each panel's elements there), then waits for every panel to have loaded and for `settleMs` more.
  */
 export async function readPage(
   browser: Browser,
@@ -144,7 +154,20 @@ export async function readPage(
     }
     await page.goto(url, { waitUntil: 'load', timeout: 120_000 });
     await page.waitForTimeout(pauseMs);
-    await readToEnd(page, pauseMs);
+    let peak = { elements: 0, mathml: 0, html: 0 };
+    await readToEnd(page, pauseMs, async () => {
+      const counts = await page.evaluate(() =>
+        [...document.querySelectorAll('perspective-lab')].map((el) => {
+          const root = el.shadowRoot;
+          return {
+            elements: root?.querySelectorAll('*').length ?? 0,
+            mathml: root?.querySelectorAll('.katex-mathml *').length ?? 0,
+            html: root?.querySelectorAll('.katex-html *').length ?? 0,
+          };
+        }),
+      );
+      for (const c of counts) if (c.elements > peak.elements) peak = c;
+    });
     const panels = await page.evaluate(() =>
       Promise.all(
         [...document.querySelectorAll('perspective-lab')].map((el) =>
@@ -172,6 +195,7 @@ export async function readPage(
       longestTask: seen.longest,
       lcp: seen.lcp,
       elements,
+      peak,
       panels,
     };
   } finally {
@@ -273,7 +297,7 @@ export async function readerRows(browser: Browser, base: string): Promise<Metric
       max(demoWide.elements),
       '',
       800,
-      `the most elements in one panel's shadow root on the demo once read (mean ${Math.round(mean(demoWide.elements))} over ${demoWide.elements.length}; the whole lab on index.html: ${max(lab.elements)})`,
+      `the most elements in one panel's shadow root on the demo once read (mean ${Math.round(mean(demoWide.elements))} over ${demoWide.elements.length}; the whole lab on index.html: ${max(lab.elements)}). While it was read, one panel held at most ${demoWide.peak.elements}: ${demoWide.peak.mathml} of its formulas' MathML, ${demoWide.peak.html} of KaTeX's HTML, ${demoWide.peak.elements - demoWide.peak.mathml - demoWide.peak.html} else`,
     ),
   ];
 }
