@@ -404,15 +404,26 @@ describe('fields and labels a teacher reads from afar (issue 26, item 14)', () =
     await whenLoaded(page);
     const psi = page.locator('perspective-lab input[data-field="angle"]');
     expect(await psi.inputValue()).toBe('-110.68297');
-    // The value is wholly inside its box: nothing scrolled out of sight.
-    expect(await psi.evaluate((el: HTMLInputElement) => el.scrollWidth <= el.clientWidth)).toBe(
-      true,
-    );
+    // The value is wholly inside its box: its text, in the field's font, is no wider than the
+    // field's content box. (scrollWidth is no measure: Chromium 150 gives an empty field placed
+    // at a fraction of a pixel a scrollWidth one more than its clientWidth.)
+    const room = (el: HTMLInputElement): number => {
+      const cs = getComputedStyle(el);
+      const context = document.createElement('canvas').getContext('2d')!;
+      context.font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+      const box =
+        el.getBoundingClientRect().width -
+        ['paddingLeft', 'paddingRight', 'borderLeftWidth', 'borderRightWidth']
+          .map((k) => parseFloat(cs[k as 'paddingLeft']))
+          .reduce((a, b) => a + b, 0);
+      return box - context.measureText(el.value).width;
+    };
+    expect(await psi.evaluate(room)).toBeGreaterThanOrEqual(0);
     // Every Euler angle field, at its longest (-105.212319 here), too.
-    for (const f of await page.locator('perspective-lab .field input.angle').all())
-      expect(await f.evaluate((el: HTMLInputElement) => el.scrollWidth <= el.clientWidth)).toBe(
-        true,
-      );
+    for (const f of await page.locator('perspective-lab .field input.angle').all()) {
+      expect(await f.inputValue()).toMatch(/^-?\d+\.\d+$/);
+      expect(await f.evaluate(room)).toBeGreaterThanOrEqual(0);
+    }
     // The sudoku's fields: each ° right after its field, not at the far end of the row.
     await page.evaluate(() => {
       const root = document.querySelector('perspective-lab')!.shadowRoot!;
