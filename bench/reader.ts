@@ -22,6 +22,9 @@ export const SLOW_NETWORK = {
   uploadThroughput: 200 * 1024,
 } as const;
 
+const mean = (xs: readonly number[]): number =>
+  xs.length ? xs.reduce((a, b) => a + b, 0) / xs.length : 0;
+
 /** What one read of a page found. */
 export interface Reading {
   /** Σ layout-shift values not caused by input. */
@@ -38,6 +41,11 @@ export interface Reading {
    * many were formulas' MathML and KaTeX's HTML (the rest: controls, figures, text).
    */
   readonly peak: { readonly elements: number; readonly mathml: number; readonly html: number };
+  /**
+   * The most elements a panel on any screen of the read, as issue 24 counted them: every
+   * panel's shadow root together, over the number of panels.
+   */
+  readonly perPanel: number;
   /** The panels that loaded: each one's `whenLoaded` settled. */
   readonly panels: number;
 }
@@ -97,7 +105,8 @@ export async function readToEnd(
 
 /**
  * Loads `url` at `width` × `height` and reads it to the end: scrolls a screen at a time, with
- * `pauseMs` on each screen (counting each panel's elements there), then waits for every panel to have loaded and for `settleMs` more.
+ * `pauseMs` on each screen (counting each panel's elements there), then waits for every panel
+ * to have loaded and for `settleMs` more.
  */
 export async function readPage(
   browser: Browser,
@@ -155,6 +164,7 @@ export async function readPage(
     await page.goto(url, { waitUntil: 'load', timeout: 120_000 });
     await page.waitForTimeout(pauseMs);
     let peak = { elements: 0, mathml: 0, html: 0 };
+    let perPanel = 0;
     await readToEnd(page, pauseMs, async () => {
       const counts = await page.evaluate(() =>
         [...document.querySelectorAll('perspective-lab')].map((el) => {
@@ -167,6 +177,7 @@ export async function readPage(
         }),
       );
       for (const c of counts) if (c.elements > peak.elements) peak = c;
+      perPanel = Math.max(perPanel, mean(counts.map((c) => c.elements)));
     });
     const panels = await page.evaluate(() =>
       Promise.all(
@@ -196,6 +207,7 @@ export async function readPage(
       lcp: seen.lcp,
       elements,
       peak,
+      perPanel: Math.max(perPanel, mean(elements)),
       panels,
     };
   } finally {
@@ -235,8 +247,6 @@ export async function readerRows(browser: Browser, base: string): Promise<Metric
   });
   const lab = await readPage(browser, `${base}index.html`, { width: 1280, height: 800 });
   const max = (xs: readonly number[]): number => Math.max(0, ...xs);
-  const mean = (xs: readonly number[]): number =>
-    xs.length ? xs.reduce((a, b) => a + b, 0) / xs.length : 0;
   const ms = (x: number): string => `${Math.round(x)} ms`;
   const lcp = (r: Reading): string => `LCP ${(r.lcp / 1000).toFixed(2)} s`;
   return [
@@ -294,10 +304,10 @@ export async function readerRows(browser: Browser, base: string): Promise<Metric
     ),
     row(
       'elements-per-panel',
-      max(demoWide.elements),
+      demoWide.perPanel,
       '',
       800,
-      `the most elements in one panel's shadow root on the demo once read (mean ${Math.round(mean(demoWide.elements))} over ${demoWide.elements.length}; the whole lab on index.html: ${max(lab.elements)}). While it was read, one panel held at most ${demoWide.peak.elements}: ${demoWide.peak.mathml} of its formulas' MathML, ${demoWide.peak.html} of KaTeX's HTML, ${demoWide.peak.elements - demoWide.peak.mathml - demoWide.peak.html} else`,
+      `the demo's elements a panel (every panel's shadow root together, over its ${demoWide.panels} panels, as issue 24 counted), the most on any screen of the read. One panel alone held at most ${demoWide.peak.elements} while it was read (${demoWide.peak.mathml} of its formulas' MathML, ${demoWide.peak.html} of KaTeX's HTML, ${demoWide.peak.elements - demoWide.peak.mathml - demoWide.peak.html} else) and ${max(demoWide.elements)} once the page was read; the whole lab on index.html: ${max(lab.elements)}`,
     ),
   ];
 }

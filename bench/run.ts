@@ -4,7 +4,8 @@
  * school laptop. Builds the app and the baselines, serves them with `vite preview`, measures
  * in headless Chromium (with --disable-frame-rate-limit --disable-gpu-vsync, so frames are not
  * held to the display's rate) and in Node, prints a table and writes bench-results.json.
- * `npm run bench -- --record` (or `--readme`, its old name) also puts the table in docs/performance.md.
+ * `npm run bench -- --record` (or `--readme`, its old name) also puts the table, and what each
+ * row measured in that run, in docs/performance.md.
  *
  * Frame times are the mean interval between animation frames while something changes every
  * frame; the CPU each frame costs (all of Chromium's processes: the page, the GPU process that
@@ -677,8 +678,9 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
       `${JSON.stringify({ date, machine: where, metrics }, null, 2)}\n`,
     );
     const text = `${table(metrics)}\n\n${date}, ${where}.`;
+    const notes = metrics.map((m) => `- ${m.name}: ${m.note}`).join('\n');
     console.log(`\n${text}\n`);
-    for (const m of metrics) console.log(`- ${m.name}: ${m.note}`);
+    console.log(notes);
     if (argv.includes('--record') || argv.includes('--readme')) {
       const readme = readFileSync(RECORD, 'utf8');
       const start = '<!-- bench:start -->';
@@ -688,7 +690,7 @@ export async function main(argv: readonly string[] = process.argv.slice(2)): Pro
       if (a < 0 || b < a) throw new Error(`${RECORD} has no bench markers`);
       writeFileSync(
         RECORD,
-        `${readme.slice(0, a + start.length)}\n\n${text}\n\n${readme.slice(b)}`,
+        `${readme.slice(0, a + start.length)}\n\n${text}\n\nWhat each row measured, in this run:\n\n${notes}\n\n${readme.slice(b)}`,
       );
       run('node_modules/.bin/prettier', ['--write', '--log-level', 'warn', RECORD]);
       console.log(`${RECORD} updated.`);
