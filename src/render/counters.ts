@@ -17,9 +17,11 @@ export const counters = {
   lastDraw: { triangles: 0, calls: 0 },
   /**
    * Readouts typeset in full, and patched in place (numbers, signs), since the page opened; of
-   * the full ones, how many were first typesettings run in slices that yield (settle.ts).
+   * the full ones, how many were first typesettings run in slices that yield (settle.ts); and
+   * how many were a narrower form, for a formula whose width, read after a frame, showed it did
+   * not fit (katexMeasure.ts: these too run in slices).
    */
-  typeset: { full: 0, patched: 0, sliced: 0 },
+  typeset: { full: 0, patched: 0, sliced: 0, narrower: 0 },
   /** Steps of pipeline making run (pipelineWarmup.ts): each a draw into a pixel, read back. */
   pipelineSteps: 0,
 };

@@ -205,7 +205,11 @@ function remember(
 }
 
 // A panel shows itself once none of its formulas waits to be typeset or measured.
-trackPending(() => [...readouts.arrivals.keys(), ...readouts.unmeasured.keys()]);
+trackPending(() => [
+  ...readouts.arrivals.keys(),
+  ...readouts.unmeasured.keys(),
+  ...readouts.widthsRead.keys(),
+]);
 // Readouts waiting for their beat, and what waits for the values to be still, are work due.
 trackDue(() => schedule.waiting || stillTimer !== 0);
 // A formula is parked off the page (its HTML, far from the screen) only when nothing waits to
@@ -213,6 +217,7 @@ trackDue(() => schedule.waiting || stillTimer !== 0);
 configureParking({
   busy: (element) =>
     readouts.unmeasured.has(element) ||
+    readouts.widthsRead.has(element) ||
     readouts.arrivals.has(element) ||
     element.classList.contains('choosing'),
   returned: (element) => chooser.measureAfterFrame(element, false),

@@ -6,11 +6,12 @@
  * fonts arrive (glyphs change width) and when the type size changes with no box's width
  * showing it (presentation mode).
  */
+import { counters } from './counters';
 import { isParked, measureOnReturn, watchParking } from './katexParking';
-import type { Job, TypesetNow } from './katexReadouts';
+import type { Job, TypesetNow, WidthRead } from './katexReadouts';
 import { latest, readouts } from './katexReadouts';
 import { markScroller, overflows } from './mathScroll';
-import { beginWork, workProgressed } from './settle';
+import { SLICE_MS, beginWork, runInSlices, workProgressed } from './settle';
 
 /** What the chooser asks of the typesetter (katex.ts). */
 export interface Typesetter {
@@ -32,6 +33,8 @@ export class FormChooser {
   readonly #resizes: ResizeObserver | null;
   /** The work (settle.ts) that marks measuring arranged for after the next frame. */
   #measuring: (() => void) | null = null;
+  /** Whether the widths read are being acted on, in slices. */
+  #acting = false;
 
   constructor(typesetter: Typesetter) {
     this.#typesetter = typesetter;
@@ -155,7 +158,9 @@ export class FormChooser {
   }
 
   /**
-   * Reads every waiting formula's width first, then acts on what it read: a form that does not
+   * Reads every waiting formula's width first, all in one layout; then, in slices that yield to
+   * the browser (a formula that takes its next form is typeset and measured again, some tens of
+   * milliseconds each on a narrow page where many do), acts on what it read: a form that does not
    * fit gives way to the next one (measured after the next frame in turn); a formula whose value
    * keeps changing tries its widest form again once still.
    */
@@ -171,32 +176,70 @@ export class FormChooser {
         live,
         width: element.clientWidth,
         scroll: element.scrollWidth,
+        typeset: readouts.typeset.get(element),
       }));
     unmeasured.clear();
-    for (const { element, live, width, scroll } of read) {
-      const last = readouts.typeset.get(element);
-      element.classList.remove('choosing');
-      if (!last || width === 0) continue;
-      last.width = width;
-      const over = scroll > width + 1;
-      if (over && last.form < last.forms.length - 1) {
-        this.#typesetter.typesetNow(
-          element,
-          last.forms,
-          last.display,
-          last.form + 1,
-          false,
-          readouts.near.get(element) === false,
-        );
-        if (live) {
-          readouts.narrowed.add(element);
-          this.#typesetter.armStill();
-        }
-      } else markScroller(element, over);
-      // Measured: it may be parked now, if it is far from the screen.
-      watchParking(element, true);
+    for (const { element, ...width } of read) readouts.widthsRead.set(element, width);
+    if (!this.#acting && readouts.widthsRead.size) {
+      this.#acting = true;
+      // One narrower form a slice (the step itself runs on through the cheap acts).
+      void runInSlices(() => this.#actOnSome(), 0);
     }
     done?.();
     workProgressed();
+  }
+
+  /**
+   * Acts on the widths read (`#measureWaiting`), in their order, until one formula has taken a
+   * narrower form (typeset anew and, on show, measured at once: the costly act) or `SLICE_MS`
+   * have passed; false once none is left.
+   */
+  #actOnSome(): boolean {
+    const start = performance.now();
+    for (;;) {
+      const next = readouts.widthsRead.entries().next();
+      if (next.done) {
+        this.#acting = false;
+        workProgressed();
+        return false;
+      }
+      const [element, read] = next.value;
+      readouts.widthsRead.delete(element);
+      const narrowed = this.#act(element, read);
+      if (narrowed || performance.now() - start >= SLICE_MS) {
+        workProgressed();
+        return true;
+      }
+    }
+  }
+
+  /** Acts on one formula's width as read; true if it took a narrower form. */
+  #act(element: HTMLElement, { live, width, scroll, typeset }: WidthRead): boolean {
+    const last = readouts.typeset.get(element);
+    // Typeset again since its width was read: that typesetting arranged its own choosing.
+    if (!last || last !== typeset || !element.isConnected) return false;
+    element.classList.remove('choosing');
+    if (width === 0) return false;
+    last.width = width;
+    const over = scroll > width + 1;
+    const narrower = over && last.form < last.forms.length - 1;
+    if (narrower) {
+      counters.typeset.narrower++;
+      this.#typesetter.typesetNow(
+        element,
+        last.forms,
+        last.display,
+        last.form + 1,
+        false,
+        readouts.near.get(element) === false,
+      );
+      if (live) {
+        readouts.narrowed.add(element);
+        this.#typesetter.armStill();
+      }
+    } else markScroller(element, over);
+    // Measured: it may be parked now, if it is far from the screen.
+    watchParking(element, true);
+    return narrower;
   }
 }

@@ -6,7 +6,8 @@
  * one object; none keeps a list of its own.
  *
  * One readout's life: in `arrivals` until its first typesetting (done in slices) → shown, with
- * a `typeset` record, and in `unmeasured` until its width is read after a frame → on each change
+ * a `typeset` record, and in `unmeasured` until its width is read after a frame, then in
+ * `widthsRead` until what that width calls for (its next form, say) is done → on each change
  * typeset at once, or in `pending` until its beat, or in `hidden` while it is away from the
  * screen; in `narrowed` while a drag keeps it in a narrower form than fits once still; its
  * slots in `staleMathml` until the values are still.
@@ -48,6 +49,16 @@ export type TypesetNow = (
   later?: boolean,
 ) => void;
 
+/** A formula's width as read after a frame (katexMeasure.ts), with what it was read of. */
+export interface WidthRead {
+  /** Its value keeps changing. */
+  readonly live: boolean;
+  readonly width: number;
+  readonly scroll: number;
+  /** The typesetting whose width this is: a newer one arranges its own choosing. */
+  readonly typeset: Typeset | undefined;
+}
+
 export const readouts = {
   /** What each readout shows now. */
   typeset: new WeakMap<Element, Typeset>(),
@@ -66,6 +77,11 @@ export const readouts = {
   narrowed: new Set<HTMLElement>(),
   /** To measure after the next frame, each with whether its value keeps changing. */
   unmeasured: new Map<HTMLElement, boolean>(),
+  /**
+   * Measured after a frame, waiting for what its width calls for (its next form, say), which is
+   * done in slices: its width and overflow as read, and the typesetting they were read of.
+   */
+  widthsRead: new Map<HTMLElement, WidthRead>(),
   /** Chosen among several forms by measuring: chosen again when the fonts change. */
   measured: new Set<HTMLElement>(),
   /** With one form: only whether it must scroll can change. */

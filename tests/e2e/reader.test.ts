@@ -174,7 +174,7 @@ describe('a panel that loads', () => {
  * `window.__ticks` the count `what` of `debug()` by then: formulas typeset in slices, or steps of
  * pipeline making.
  */
-const inputTicks = (page: Page, what: 'sliced' | 'pipelineSteps', ms: number) =>
+const inputTicks = (page: Page, what: 'sliced' | 'narrower' | 'pipelineSteps', ms: number) =>
   page.addInitScript(
     ([which, forMs]) => {
       const w = window as unknown as { __ticks: number[] };
@@ -186,9 +186,12 @@ const inputTicks = (page: Page, what: 'sliced' | 'pipelineSteps', ms: number) =>
       const post = scheduler.postTask.bind(scheduler);
       const tick = (): void => {
         const lab = customElements.get('perspective-lab') as unknown as
-          { debug(): { typeset: { sliced: number }; pipelineSteps: number } } | undefined;
+          | { debug(): { typeset: { sliced: number; narrower: number }; pipelineSteps: number } }
+          | undefined;
         const counts = lab?.debug();
-        w.__ticks.push((which === 'sliced' ? counts?.typeset.sliced : counts?.pipelineSteps) ?? 0);
+        w.__ticks.push(
+          (which === 'pipelineSteps' ? counts?.pipelineSteps : counts?.typeset[which]) ?? 0,
+        );
         if (performance.now() < until) post(tick, { priority: 'user-blocking', delay: 1 });
       };
       tick();
@@ -229,6 +232,62 @@ describe('typesetting', () => {
       // Five panels' first readouts (matrices, products, sums, the viewer's numbers), with
       // input handled while they were typeset.
       answeredPartWay(ticks, 15, 1);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+});
+
+describe('choosing forms by width', () => {
+  it('acts on the widths it read in slices that yield: at 320 px, where most formulas take a narrower form', async () => {
+    const a = await article(browser, {
+      body: ['rotation', 'q8', 'compose', 'picture']
+        .map((k) => `<perspective-lab panel="${k}"></perspective-lab>`)
+        .join(''),
+      viewport: { width: 320, height: 700 },
+      settle: false,
+      before: (page) => inputTicks(page, 'narrower', 15_000),
+    });
+    try {
+      const { page } = a;
+      await page.evaluate(() =>
+        Promise.all(
+          [...document.querySelectorAll('perspective-lab')].map((el) =>
+            (el as unknown as { whenLoaded(): Promise<void> }).whenLoaded(),
+          ),
+        ),
+      );
+      // Scrolled through, so that every part's formulas are typeset and measured.
+      await readToEnd(page);
+      await page.evaluate(() =>
+        Promise.all(
+          [...document.querySelectorAll('perspective-lab')].map((el) =>
+            (el as unknown as { whenSettled(): Promise<void> }).whenSettled(),
+          ),
+        ),
+      );
+      const ticks = await page.evaluate(() => (window as unknown as { __ticks: number[] }).__ticks);
+      // Each slice takes at most one narrower form: the count never jumps by more than the
+      // slices the input ticker missed (in one task, a page's worth would jump at once).
+      const jumps = ticks.slice(1).map((n, k) => n - ticks[k]!);
+      answeredPartWay(ticks, 20, 8);
+      expect(Math.max(...jumps)).toBeLessThanOrEqual(3);
+      // And what the slices chose fits: no formula wider than its box but one that scrolls.
+      const over = await page.evaluate(() =>
+        [...document.querySelectorAll('perspective-lab')].flatMap((el) =>
+          [...el.shadowRoot!.querySelectorAll<HTMLElement>('div.math')]
+            .filter(
+              (m) =>
+                !m.querySelector('[data-parked]') &&
+                m.clientWidth > 0 &&
+                m.scrollWidth > m.clientWidth + 1 &&
+                !m.classList.contains('scrolls'),
+            )
+            .map((m) => m.dataset.readout ?? m.textContent!.slice(0, 40)),
+        ),
+      );
+      expect(over).toEqual([]);
       expect(a.errors).toEqual([]);
     } finally {
       await a.close();
