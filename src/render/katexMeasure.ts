@@ -182,8 +182,9 @@ export class FormChooser {
     for (const { element, ...width } of read) readouts.widthsRead.set(element, width);
     if (!this.#acting && readouts.widthsRead.size) {
       this.#acting = true;
-      // One narrower form a slice (the step itself runs on through the cheap acts).
-      void runInSlices(() => this.#actOnSome(), 0);
+      // One narrower form a slice (the step itself runs on through the cheap acts). Should a
+      // step throw (reported as the page's error), the next widths read start the acting anew.
+      void runInSlices(() => this.#actOnSome(), 0).finally(() => (this.#acting = false));
     }
     done?.();
     workProgressed();
