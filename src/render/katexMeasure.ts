@@ -182,8 +182,9 @@ export class FormChooser {
     for (const { element, ...width } of read) readouts.widthsRead.set(element, width);
     if (!this.#acting && readouts.widthsRead.size) {
       this.#acting = true;
-      // One narrower form a slice (the step itself runs on through the cheap acts). Should a
-      // step throw (reported as the page's error), the next widths read start the acting anew.
+      // One narrower form a slice (the step itself runs on through the cheap acts). The acting
+      // ends with the run, however it ends (a step that throws is reported as the page's
+      // error), so the next widths read start it anew.
       void runInSlices(() => this.#actOnSome(), 0).finally(() => (this.#acting = false));
     }
     done?.();
@@ -200,7 +201,6 @@ export class FormChooser {
     for (;;) {
       const next = readouts.widthsRead.entries().next();
       if (next.done) {
-        this.#acting = false;
         workProgressed();
         return false;
       }
