@@ -7,6 +7,8 @@
  */
 import { h } from './panel';
 import { PLACEHOLDERS } from './placeholderTable';
+import type { FirstPictureEntry } from './firstPicture';
+import { FIRST_PICTURES, firstPictureElement } from './firstPicture';
 
 /** The container widths measured, in px (the part's own width, inside the element's border). */
 export const FIRST_WIDTH = 240;
@@ -62,14 +64,17 @@ export function expectedHeight(
 
 /**
  * The placeholder's content: the panel's title and headings as real headings (muted, in the
- * panel's own type), and a line saying it is loading.
+ * panel's own type), a light picture of its first state (firstPicture.ts) in a box of the
+ * picture's shape, and a line saying it is loading.
  */
 export function placeholderContent(kind: string): HTMLElement {
   const outline = PLACEHOLDERS[kind];
   const box = h('div', { class: 'placeholder' });
   if (outline) {
+    const picture = FIRST_PICTURES[kind];
     box.append(
       h('header', { class: 'panel-head' }, h('h2', {}, outline.title)),
+      ...(picture ? [pictureBox(picture)] : []),
       h('p', { class: 'loading-line' }, 'Loading…'),
       h(
         'ul',
@@ -79,6 +84,41 @@ export function placeholderContent(kind: string): HTMLElement {
     );
   } else box.append('Loading…');
   return box;
+}
+
+/** How near the screen a placeholder fetches its picture (a lab's far parts wait). */
+const PICTURE_MARGIN = '150% 0px';
+
+/**
+ * The box the picture is drawn into: its shape held from the start (styles.css), so that the
+ * lines below it do not move when it arrives; the picture itself fetched once the box nears the
+ * screen. A picture that fails to load leaves the box empty.
+ */
+function pictureBox(picture: FirstPictureEntry): HTMLElement {
+  const frame = h('div', {
+    class: `first-picture-box ${picture.frame}`,
+    'data-shape': picture.wide ? 'wide' : 'standard',
+  });
+  const fetchPicture = (): void => {
+    picture
+      .load()
+      .then((p) => frame.append(firstPictureElement(p)))
+      .catch(() => undefined);
+  };
+  if (typeof IntersectionObserver === 'undefined') {
+    queueMicrotask(fetchPicture);
+    return frame;
+  }
+  const seen = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      seen.disconnect();
+      fetchPicture();
+    },
+    { rootMargin: PICTURE_MARGIN },
+  );
+  seen.observe(frame);
+  return frame;
 }
 
 /** Slots waiting for their first height, set together in a microtask (one layout for all). */

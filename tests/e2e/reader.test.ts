@@ -125,6 +125,115 @@ describe('a panel that loads', () => {
       }
     });
 
+  it('shows a light picture of its first state before three.js and KaTeX arrive, within its held height, moving nothing', async () => {
+    const widths = [320, 720, 1280];
+    const body = widths
+      .flatMap((w) =>
+        KINDS.map(
+          (k) =>
+            `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
+        ),
+      )
+      .join('\n');
+    let release!: () => void;
+    const held = new Promise<void>((r) => (release = r));
+    const heavy: string[] = [];
+    const a = await article(browser, {
+      body,
+      settle: false,
+      viewport: { width: 1320, height: 900 },
+      before: async (page) => {
+        await observeShifts(page);
+        // Nothing of a panel's own code, three.js or KaTeX comes until the pictures are seen.
+        await page.route(/perspective-lab\/(\w+Panel|three|katex)-[\w-]+\.js$/, async (route) => {
+          heavy.push(route.request().url());
+          await held;
+          await route.continue();
+        });
+      },
+    });
+    try {
+      const { page } = a;
+      const seen: {
+        kind: string;
+        width: number;
+        paths: number;
+        labels: number;
+        fits: boolean;
+        inside: boolean;
+      }[] = [];
+      const count = widths.length * KINDS.length;
+      for (let i = 0; i < count; i++) {
+        // Reached as a reader reaches it: a picture is fetched as its placeholder nears the screen.
+        await page.evaluate((n) => {
+          document.querySelectorAll('perspective-lab')[n]!.scrollIntoView({ block: 'start' });
+        }, i);
+        await page.waitForFunction((n) => {
+          const el = document.querySelectorAll('perspective-lab')[n]!;
+          return el.shadowRoot?.querySelector('.part[aria-busy] .placeholder .first-picture path');
+        }, i);
+        seen.push(
+          await page.evaluate(
+            ({ n, kinds }) => {
+              const el = document.querySelectorAll('perspective-lab')[n]!;
+              const part = el.shadowRoot!.querySelector('.part')!;
+              const placeholder = part.querySelector('.placeholder')!;
+              const svg = placeholder.querySelector('svg.first-picture')!;
+              const box = svg.getBoundingClientRect();
+              const holder = placeholder.getBoundingClientRect();
+              return {
+                kind: kinds[n % kinds.length]!,
+                width: Math.round(part.getBoundingClientRect().width),
+                paths: svg.querySelectorAll('path').length,
+                labels: svg.querySelectorAll('text').length,
+                // The placeholder, picture and all, no taller than the height held for the panel.
+                fits: holder.height <= part.getBoundingClientRect().height,
+                inside:
+                  box.width > 100 &&
+                  box.height > 60 &&
+                  box.left >= holder.left - 0.5 &&
+                  box.right <= holder.right + 0.5,
+              };
+            },
+            { n: i, kinds: KINDS },
+          ),
+        );
+      }
+      // The panels had asked for their code, and none of it (nor three.js, nor KaTeX) had come.
+      expect(heavy.filter((u) => /Panel-/.test(u)).length).toBeGreaterThanOrEqual(KINDS.length);
+      for (const s of seen) {
+        expect(s.paths, `${s.kind} at ${s.width} px`).toBeGreaterThanOrEqual(4);
+        expect(s.fits && s.inside, JSON.stringify(s)).toBe(true);
+      }
+      // The views' letters (x, y, z; P, Q, R, S; the gimbal's rings) and the plot's numbers.
+      for (const kind of ['rotation', 'gimbal', 'compose', 'airy'])
+        expect(seen.find((s) => s.kind === kind)!.labels, kind).toBeGreaterThanOrEqual(4);
+      // Each picture came into a box that already had its shape: nothing moved.
+      expect(
+        await page.evaluate(() => (window as unknown as { __shifts: string[] }).__shifts),
+      ).toEqual([]);
+      release();
+      await page.waitForFunction(() =>
+        [...document.querySelectorAll('perspective-lab')].every(
+          (el) =>
+            el.shadowRoot?.querySelector('.panel') && !el.shadowRoot.querySelector('[aria-busy]'),
+        ),
+      );
+      // Once the panel shows, its picture has gone with the rest of the placeholder.
+      expect(
+        await page.evaluate(
+          () =>
+            [...document.querySelectorAll('perspective-lab')].filter((el) =>
+              el.shadowRoot!.querySelector('svg.first-picture'),
+            ).length,
+        ),
+      ).toBe(0);
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  });
+
   for (const viewport of [
     { width: 1280, height: 800 },
     { width: 375, height: 812 },

@@ -4,18 +4,9 @@
  * product; the spherical triangle PQR shows the half angles.
  */
 import type { Vec3 } from '../../core';
-import {
-  composeAxisAngle,
-  cross,
-  dot,
-  quatFromAxisAngle,
-  quatMultiply,
-  quatRotate,
-  quatToAxisAngle,
-} from '../../core';
-import { spherical } from '../../state';
-import type { Triple } from '../../state';
+import { cross, dot } from '../../core';
 import { createComposeScene } from '../../render/composeScene';
+import { composition } from './composition';
 import { renderMath } from '../../render/katex';
 import { texDegrees, texNumber, texTuple } from '../../render/tex';
 import { View3D } from '../../render/view3d';
@@ -25,21 +16,6 @@ import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { degrees, sentence, triple } from '../words';
 import { DEG } from '../../core/units';
-
-/** The construction's numbers for two turns given as (θ, φ, angle) in degrees. */
-export function composition(pTurn: Triple, qTurn: Triple) {
-  const p = spherical(pTurn[0], pTurn[1]);
-  const q = spherical(qTurn[0], qTurn[1]);
-  const alpha = pTurn[2] * DEG;
-  const beta = qTurn[2] * DEG;
-  const composite = composeAxisAngle({ axis: p, angle: alpha }, { axis: q, angle: beta });
-  const viaQuat = quatToAxisAngle(
-    quatMultiply(quatFromAxisAngle(q, beta), quatFromAxisAngle(p, alpha)),
-  );
-  const r = composite.axis;
-  const s = quatRotate(quatFromAxisAngle(p, alpha), r);
-  return { p, q, alpha, beta, r, s, gamma: composite.angle, viaQuat };
-}
 
 export function createComposePanel({ store, container, report }: PanelContext): Panel {
   const view = new View3D({

@@ -1,0 +1,365 @@
+/**
+ * The first pictures of the panels with a 3-D view (rotation and q8, gimbal, compose, scene),
+ * drawn from the core and the default state through each view's first camera
+ * (its `cameraPosition` and field of view in src/panels/…): the shapes as a line drawing with
+ * flat faces, far parts first.
+ */
+import type { Quat, Vec3 } from '../src/core';
+import {
+  cross,
+  dot,
+  figure6Boxes,
+  normalize,
+  quatFromAxisAngle,
+  quatMultiply,
+  quatRotate,
+} from '../src/core';
+import { tOutlinePoints } from '../src/core';
+import { DEFAULT_STATE, derive, reconcile } from '../src/state';
+import { composition } from '../src/panels/compose/composition';
+import type { FirstPicture } from '../src/panels/firstPicture';
+import { INK } from '../src/panels/firstPicture';
+import type { Seen, Vec2 } from './firstPictureSketch';
+import { Sketch, circlePath, pathThrough, pinhole } from './firstPictureSketch';
+
+const W = 400;
+const H = 300;
+/** render/axes.ts AXIS_COLORS, render/tShape.ts T_COLORS. */
+const AXIS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
+const T = { front: '#f08a24', back: '#6a4fc2', side: '#e9e4d8' } as const;
+/** Where the sun is (render/viewCamera.ts), for the shade of a face. */
+const SUN = normalize([3, 5, 4]);
+
+const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const scale = (a: Vec3, k: number): Vec3 => [a[0] * k, a[1] * k, a[2] * k];
+
+type Camera = (p: Vec3) => Seen;
+
+/** A face's fill: its colour, darkened as it turns from the sun (three shades). */
+function shade(hex: string, normal: Vec3): string {
+  const light = Math.max(0, dot(normalize(normal), SUN));
+  const k = [0.72, 0.86, 1][Math.min(2, Math.floor(light * 3))]!;
+  const c = [1, 3, 5].map((i) => Math.round(parseInt(hex.slice(i, i + 2), 16) * k));
+  return `#${c.map((x) => x.toString(16).padStart(2, '0')).join('')}`;
+}
+
+/**
+ * An arrow from the origin along `dir`, `length` long, with its letter just beyond the tip; its
+ * shaft drawn from `from` along it (the part nearer the origin hidden inside a shape).
+ */
+function arrow(
+  sketch: Sketch,
+  cam: Camera,
+  dir: Vec3,
+  length: number,
+  color: string,
+  letter: string,
+  width: number,
+  opacity = 1,
+  from = 0,
+): void {
+  const a = cam(scale(dir, from)).at;
+  const tip = cam(scale(dir, length)).at;
+  const dx = tip[0] - a[0];
+  const dy = tip[1] - a[1];
+  const n = Math.hypot(dx, dy) || 1;
+  const [ux, uy] = [dx / n, dy / n];
+  const head = 4 * width + 6;
+  const base: Vec2 = [tip[0] - ux * head, tip[1] - uy * head];
+  const half = head * 0.38;
+  sketch.path(pathThrough([a, base]), { stroke: color, width, opacity });
+  sketch.path(
+    pathThrough(
+      [tip, [base[0] - uy * half, base[1] + ux * half], [base[0] + uy * half, base[1] - ux * half]],
+      true,
+    ),
+    { fill: color, opacity },
+  );
+  sketch.text(letter, cam(scale(dir, length + 0.2)).at, { fill: color, size: 16, italic: true });
+}
+
+/** The extruded t (render/tShape.ts), turned by `q`, scaled by `size`: sides, then the near lid. */
+function drawT(sketch: Sketch, cam: Camera, eye: Vec3, q: Quat, size = 1, depth = 0.28): void {
+  const outline = tOutlinePoints();
+  const at = (p: readonly [number, number], z: number): Vec3 =>
+    quatRotate(q, [p[0] * size, p[1] * size, z * size]);
+  const half = depth / 2;
+  const faces: { depth: number; points: Vec2[]; fill: string }[] = [];
+  outline.forEach((p, i) => {
+    const next = outline[(i + 1) % outline.length]!;
+    // Counter-clockwise in the t's plane: the outward normal is (dy, −dx).
+    const normal = quatRotate(q, [next[1] - p[1], -(next[0] - p[0]), 0]);
+    const corners = [at(p, half), at(next, half), at(next, -half), at(p, -half)];
+    const middle = scale(corners.reduce(add), 1 / 4);
+    if (dot(normal, sub(eye, middle)) <= 0) return;
+    faces.push({
+      depth: cam(middle).depth,
+      points: corners.map((c) => cam(c).at),
+      fill: shade(T.side, normal),
+    });
+  });
+  faces.sort((a, b) => b.depth - a.depth);
+  for (const f of faces)
+    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
+  const front = quatRotate(q, [0, 0, 1]);
+  const frontFacing = dot(front, sub(eye, at([0, 0], half))) > 0;
+  const lid = outline.map((p) => cam(at(p, frontFacing ? half : -half)).at);
+  const color = frontFacing ? T.front : T.back;
+  sketch.path(pathThrough(lid, true), {
+    fill: shade(color, frontFacing ? front : scale(front, -1)),
+  });
+}
+
+/** A circle of `radius` about `centre` in the plane spanned by `a` and `b` (unit, orthogonal). */
+function circle3(centre: Vec3, a: Vec3, b: Vec3, radius: number, steps = 72): Vec3[] {
+  const out: Vec3[] = [];
+  for (let i = 0; i <= steps; i++) {
+    const t = (2 * Math.PI * i) / steps;
+    out.push(add(centre, add(scale(a, radius * Math.cos(t)), scale(b, radius * Math.sin(t)))));
+  }
+  return out;
+}
+
+/** The rotation panel's view (and the q8 panel's, which shows the same rotation at first). */
+export function rotationPicture(): FirstPicture {
+  const eye: Vec3 = [2.97, 2.2, 4.4];
+  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const sketch = new Sketch(W, H, 'view', 'The t turned by the rotation of Eq 9, in 3-D');
+  const first = reconcile(DEFAULT_STATE);
+  const { quat, axisAngle } = derive(first);
+  const sphere = { stroke: '#7a8fb8', width: 0.7, opacity: 0.45 };
+  const X: Vec3 = [1, 0, 0];
+  const Y: Vec3 = [0, 1, 0];
+  const Z: Vec3 = [0, 0, 1];
+  const rings = [circle3([0, 0, 0], X, Z, 1)];
+  for (const turn of [0, Math.PI / 3, (2 * Math.PI) / 3])
+    rings.push(circle3([0, 0, 0], [Math.cos(turn), 0, -Math.sin(turn)], Y, 1));
+  for (const y of [-Math.SQRT1_2, Math.SQRT1_2]) rings.push(circle3([0, y, 0], X, Z, Math.SQRT1_2));
+  sketch.path(rings.map((r) => pathThrough(r.map((p) => cam(p).at))).join(''), sphere);
+  arrow(sketch, cam, X, 1.7, AXIS.x, 'x', 1.6);
+  arrow(sketch, cam, Y, 1.7, AXIS.y, 'y', 1.6);
+  arrow(sketch, cam, Z, 1.7, AXIS.z, 'z', 1.6);
+  // The t's own axes start inside it: each is drawn from where it leaves the t (u past the
+  // stem, v past its top, w past the lid that faces the eye; w under the t if it points away).
+  const body: [Vec3, string, string, number][] = [
+    [X, AXIS.x, 'u', 0.16],
+    [Y, AXIS.y, 'v', 1],
+    [Z, AXIS.z, 'w', 0.14],
+  ];
+  const away = dot(quatRotate(quat, Z), eye) < 0;
+  if (away) arrow(sketch, cam, quatRotate(quat, Z), 1.25, AXIS.z, 'w', 2.6, 0.85);
+  drawT(sketch, cam, eye, quat);
+  for (const [dir, color, letter, from] of body)
+    if (!(away && letter === 'w'))
+      arrow(sketch, cam, quatRotate(quat, dir), 1.25, color, letter, 2.6, 0.85, from);
+  if (axisAngle.angle !== 0 || first.mode === 'axis') {
+    const o = cam([0, 0, 0]).at;
+    const handle = cam(normalize(axisAngle.axis)).at;
+    sketch.path(pathThrough([o, handle]), { stroke: '#1e8449', width: 2.2, opacity: 0.8 });
+    sketch.path(circlePath(handle, 5.5), { fill: '#1e8449' });
+  }
+  return sketch.done();
+}
+
+/** The gimbal panel's view (render/gimbalScene.ts): the rings, outer to inner, and the t. */
+export function gimbalPicture(): FirstPicture {
+  const eye: Vec3 = [4.4, 3.15, 5.9];
+  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const sketch = new Sketch(W, H, 'view', 'A gimbal: three nested rings with the t inside');
+  const { order, frame, angles } = DEFAULT_STATE;
+  const unit: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
+  const color: Record<string, string> = { X: AXIS.x, Y: AXIS.y, Z: AXIS.z };
+  const sequence = frame === 'intrinsic' ? [0, 1, 2] : [2, 1, 0];
+  const letters = sequence.map((i) => order[i]!);
+  const proper = order[0] === order[2];
+  const other = (a: string, b: string): string => ['X', 'Y', 'Z'].find((l) => l !== a && l !== b)!;
+  const normals = proper
+    ? [0, 1, 2].map(() => unit[other(letters[0]!, letters[1]!)]!)
+    : [unit[letters[2]!]!, unit[letters[0]!]!, unit[letters[1]!]!];
+  const radii = [1.95, 1.62, 1.3];
+  for (const [k, dir] of (['x', 'y', 'z'] as const).entries())
+    arrow(sketch, cam, Object.values(unit)[k]!, 2.5, AXIS[dir], dir, 0.9, 0.7);
+  let q: Quat = [1, 0, 0, 0];
+  const backs: string[] = [];
+  const fronts: { d: string; color: string }[] = [];
+  const tags: { at: Vec2; text: string; color: string }[] = [];
+  letters.forEach((letter, k) => {
+    const turn = angles[sequence[k]!]! * (Math.PI / 180);
+    q = quatMultiply(q, quatFromAxisAngle(unit[letter]!, turn));
+    const n = normals[k]!;
+    const a = unit[letter]!;
+    const b = cross(n, a);
+    const ring = circle3([0, 0, 0], quatRotate(q, a), quatRotate(q, b), radii[k]!, 96);
+    // The half of the ring nearer the eye is drawn over the t, the other half under it.
+    const near = (p: Vec3): boolean => dot(p, normalize(eye)) > 0;
+    const halves: Vec3[][] = [[]];
+    let side = near(ring[0]!);
+    for (const p of ring) {
+      if (near(p) !== side) {
+        halves[halves.length - 1]!.push(p);
+        halves.push([p]);
+        side = !side;
+      } else halves[halves.length - 1]!.push(p);
+    }
+    let nearNow = near(ring[0]!);
+    for (const h of halves) {
+      const d = pathThrough(h.map((p) => cam(p).at));
+      if (nearNow) fronts.push({ d, color: color[letter]! });
+      else backs.push(d, color[letter]!);
+      nearNow = !nearNow;
+    }
+    tags.push({
+      at: cam(quatRotate(q, scale(b, radii[k]! + 0.22))).at,
+      text: String(sequence[k]! + 1),
+      color: color[letter]!,
+    });
+  });
+  for (let i = 0; i < backs.length; i += 2)
+    sketch.path(backs[i]!, { stroke: shade(backs[i + 1]!, [0, -1, 0]), width: 5 });
+  drawT(sketch, cam, eye, q, 0.62);
+  for (const f of fronts) sketch.path(f.d, { stroke: f.color, width: 5 });
+  for (const t of tags) {
+    sketch.path(circlePath(t.at, 10), { fill: '#ffffff', stroke: t.color, width: 2.4 });
+    sketch.text(t.text, t.at, { fill: '#444444', size: 14 });
+  }
+  return sketch.done();
+}
+
+/** The compose panel's view (render/composeScene.ts): the sphere, P, Q, R, S and the arcs. */
+export function composePicture(): FirstPicture {
+  const eye: Vec3 = [2.75, 2.35, 4.1];
+  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const sketch = new Sketch(
+    W,
+    H,
+    'view',
+    'The unit sphere with the poles P, Q, R, S and the triangle PQR',
+  );
+  const { p, q, r, s } = composition(DEFAULT_STATE.p, DEFAULT_STATE.q);
+  const unit: Vec3[] = [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+  ];
+  // The sphere's outline: the circle where the lines from the eye touch it.
+  const D = Math.hypot(...eye);
+  const towards = normalize(eye);
+  const a = normalize(cross(towards, [0, 1, 0]));
+  const b = cross(a, towards);
+  const rim = circle3(scale(towards, 1 / D), a, b, Math.sqrt(1 - 1 / (D * D)), 96);
+  sketch.path(
+    pathThrough(
+      rim.map((x) => cam(x).at),
+      true,
+    ),
+    { fill: '#dfe6f2', stroke: '#b9c3d4', width: 1 },
+  );
+  for (const [k, dir] of (['x', 'y', 'z'] as const).entries()) {
+    const u = unit[k]!;
+    sketch.path(pathThrough([cam([0, 0, 0]).at, cam(u).at]), {
+      stroke: AXIS[dir],
+      width: 1.2,
+      opacity: 0.45,
+    });
+    arrow(sketch, cam, u, 1.45, AXIS[dir], dir, 1.4);
+  }
+  const arc = (from: Vec3, to: Vec3): Vec2[] => {
+    const out: Vec2[] = [];
+    const angle = Math.acos(Math.max(-1, Math.min(1, dot(from, to))));
+    for (let i = 0; i <= 32; i++) {
+      const t = i / 32;
+      const k0 = Math.sin((1 - t) * angle) / Math.sin(angle);
+      const k1 = Math.sin(t * angle) / Math.sin(angle);
+      out.push(cam(scale(add(scale(from, k0), scale(to, k1)), 1.006)).at);
+    }
+    return out;
+  };
+  const edges: [Vec3, Vec3, string][] = [
+    [p, q, '#333333'],
+    [p, r, '#c0392b'],
+    [q, r, '#1f6fb2'],
+    [p, s, '#c0392b'],
+    [q, s, '#1f6fb2'],
+  ];
+  for (const [from, to, c] of edges)
+    sketch.path(pathThrough(arc(from, to)), { stroke: c, width: 2.2 });
+  const marks: [Vec3, string, string][] = [
+    [p, '#c0392b', 'P'],
+    [q, '#1f6fb2', 'Q'],
+    [r, '#1e8449', 'R'],
+    [s, '#7d3c98', 'S'],
+  ];
+  for (const [v, c, letter] of marks) {
+    sketch.path(circlePath(cam(v).at, 4.5), { fill: c });
+    sketch.text(letter, cam(scale(v, 1.16)).at, { fill: c, size: 16, italic: true });
+  }
+  return sketch.done();
+}
+
+/** The scene panel's view (panels/scene): the boxes of Fig 6, the eye, its pane and strings. */
+export function scenePicture(): FirstPicture {
+  const eye: Vec3 = [11, 9, 6];
+  const cam = pinhole(eye, [0, -0.5, -5], 45, W, H);
+  const sketch = new Sketch(
+    W,
+    H,
+    'view',
+    'The scene from outside: the eye, the picture plane and the boxes of Fig 6',
+  );
+  // The article's (x, y, z), z ahead of the eye, is three.js's (x, y, −z).
+  const three = (v: Vec3): Vec3 => [v[0], v[1], -v[2]];
+  const faces: { depth: number; points: Vec2[]; fill: string }[] = [];
+  for (const box of figure6Boxes()) {
+    const c = box.corners.map(three);
+    const middle = scale(c.reduce(add), 1 / 8);
+    const quads = [
+      [0, 1, 2, 3],
+      [4, 5, 6, 7],
+      ...[0, 1, 2, 3].map((i) => [i, (i + 1) % 4, ((i + 1) % 4) + 4, i + 4]),
+    ];
+    for (const quad of quads) {
+      const pts = quad.map((i) => c[i]!);
+      const centre = scale(pts.reduce(add), 1 / 4);
+      let normal = cross(sub(pts[1]!, pts[0]!), sub(pts[2]!, pts[1]!));
+      if (dot(normal, sub(centre, middle)) < 0) normal = scale(normal, -1);
+      if (dot(normal, sub(eye, centre)) <= 0) continue;
+      faces.push({
+        depth: cam(centre).depth,
+        points: pts.map((x) => cam(x).at),
+        fill: shade(box.color, normal),
+      });
+    }
+  }
+  faces.sort((x, y) => y.depth - x.depth);
+  for (const f of faces)
+    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
+  const { d } = DEFAULT_STATE;
+  const pane = [
+    [-1, 0.79],
+    [1, 0.79],
+    [1, -0.79],
+    [-1, -0.79],
+  ].map(([x, y]) => cam(three([x! * d, y! * d, d])).at);
+  sketch.path(pathThrough(pane, true), {
+    fill: '#cfe0ee',
+    stroke: '#333333',
+    width: 0.8,
+    opacity: 0.7,
+  });
+  const blue = figure6Boxes().find((x) => x.name === 'blue')!;
+  const o = cam([0, 0, 0]).at;
+  sketch.path(
+    blue.corners
+      .slice(0, 4)
+      .map((k) => pathThrough([o, cam(three(k)).at]))
+      .join(''),
+    {
+      stroke: '#d1432f',
+      width: 0.7,
+      opacity: 0.8,
+    },
+  );
+  sketch.path(circlePath(o, 4.5), { fill: INK });
+  return sketch.done();
+}
