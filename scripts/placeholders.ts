@@ -76,7 +76,16 @@ async function measure(
       await new Promise((r) => setTimeout(r, 600));
       await frames(2);
       const root = els[0]!.shadowRoot!;
-      const text = (e: Element): string => (e.textContent ?? '').replace(/\s+/g, ' ').trim();
+      // A heading's words, a formula in it by its MathML alone (not KaTeX's HTML of the same
+      // glyphs, nor its TeX), without the invisible function-application signs.
+      const text = (e: Element): string => {
+        const copy = e.cloneNode(true) as Element;
+        copy.querySelectorAll('.katex-html, annotation').forEach((x) => x.remove());
+        return (copy.textContent ?? '')
+          .replace(/[\u2061\u200b]/g, '')
+          .replace(/\s+/g, ' ')
+          .trim();
+      };
       const parts = els.map((el) => el.shadowRoot!.querySelector('.part')!.getBoundingClientRect());
       const off = parts.findIndex((r, k) => Math.abs(r.width - ws[k]!) > 0.5);
       if (off >= 0)

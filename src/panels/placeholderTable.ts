@@ -278,7 +278,7 @@ export const PLACEHOLDERS: Readonly<Record<string, PanelOutline>> = {
     title: 'Airy’s balance of errors (§4)',
     headings: [
       'The scale at the centre (note 8)',
-      'Table 2, live: the misrepresentation ∫0θmax⁡Qsin⁡θ dθ\\int_0^{\\theta_{\\max}} Q\\sin\\theta\\,d\\theta∫0θmax​​Qsinθdθ (Eq 24 without its 2π)',
+      'Table 2, live: the misrepresentation ∫0θmaxQsinθ dθ (Eq 24 without its 2π)',
       'A map whose edge is free (note 7)',
       'Distortion on the picture: Tissot indicatrices, linear (left) and Airy (right)',
     ],
