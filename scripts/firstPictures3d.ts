@@ -2,7 +2,7 @@
  * The first pictures of the panels with a 3-D view (rotation and q8, gimbal, compose, scene),
  * drawn from the core and the default state through each view's first camera
  * (its `cameraPosition` and field of view in src/panels/…): the shapes as a line drawing with
- * flat faces, far parts first.
+ * flat faces, far parts first (firstPictureShapes.ts).
  */
 import type { Quat, Vec3 } from '../src/core';
 import {
@@ -14,112 +14,13 @@ import {
   quatMultiply,
   quatRotate,
 } from '../src/core';
-import { tOutlinePoints } from '../src/core';
 import { DEFAULT_STATE, derive, reconcile } from '../src/state';
 import { composition } from '../src/panels/compose/composition';
 import type { FirstPicture } from '../src/panels/firstPicture';
 import { INK } from '../src/panels/firstPicture';
-import type { Seen, Vec2 } from './firstPictureSketch';
+import type { Vec2 } from './firstPictureSketch';
 import { Sketch, circlePath, pathThrough, pinhole } from './firstPictureSketch';
-
-const W = 400;
-const H = 300;
-/** render/axes.ts AXIS_COLORS, render/tShape.ts T_COLORS. */
-const AXIS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
-const T = { front: '#f08a24', back: '#6a4fc2', side: '#e9e4d8' } as const;
-/** Where the sun is (render/viewCamera.ts), for the shade of a face. */
-const SUN = normalize([3, 5, 4]);
-
-const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const scale = (a: Vec3, k: number): Vec3 => [a[0] * k, a[1] * k, a[2] * k];
-
-type Camera = (p: Vec3) => Seen;
-
-/** A face's fill: its colour, darkened as it turns from the sun (three shades). */
-function shade(hex: string, normal: Vec3): string {
-  const light = Math.max(0, dot(normalize(normal), SUN));
-  const k = [0.72, 0.86, 1][Math.min(2, Math.floor(light * 3))]!;
-  const c = [1, 3, 5].map((i) => Math.round(parseInt(hex.slice(i, i + 2), 16) * k));
-  return `#${c.map((x) => x.toString(16).padStart(2, '0')).join('')}`;
-}
-
-/**
- * An arrow from the origin along `dir`, `length` long, with its letter just beyond the tip; its
- * shaft drawn from `from` along it (the part nearer the origin hidden inside a shape).
- */
-function arrow(
-  sketch: Sketch,
-  cam: Camera,
-  dir: Vec3,
-  length: number,
-  color: string,
-  letter: string,
-  width: number,
-  opacity = 1,
-  from = 0,
-): void {
-  const a = cam(scale(dir, from)).at;
-  const tip = cam(scale(dir, length)).at;
-  const dx = tip[0] - a[0];
-  const dy = tip[1] - a[1];
-  const n = Math.hypot(dx, dy) || 1;
-  const [ux, uy] = [dx / n, dy / n];
-  const head = 4 * width + 6;
-  const base: Vec2 = [tip[0] - ux * head, tip[1] - uy * head];
-  const half = head * 0.38;
-  sketch.path(pathThrough([a, base]), { stroke: color, width, opacity });
-  sketch.path(
-    pathThrough(
-      [tip, [base[0] - uy * half, base[1] + ux * half], [base[0] + uy * half, base[1] - ux * half]],
-      true,
-    ),
-    { fill: color, opacity },
-  );
-  sketch.text(letter, cam(scale(dir, length + 0.2)).at, { fill: color, size: 16, italic: true });
-}
-
-/** The extruded t (render/tShape.ts), turned by `q`, scaled by `size`: sides, then the near lid. */
-function drawT(sketch: Sketch, cam: Camera, eye: Vec3, q: Quat, size = 1, depth = 0.28): void {
-  const outline = tOutlinePoints();
-  const at = (p: readonly [number, number], z: number): Vec3 =>
-    quatRotate(q, [p[0] * size, p[1] * size, z * size]);
-  const half = depth / 2;
-  const faces: { depth: number; points: Vec2[]; fill: string }[] = [];
-  outline.forEach((p, i) => {
-    const next = outline[(i + 1) % outline.length]!;
-    // Counter-clockwise in the t's plane: the outward normal is (dy, −dx).
-    const normal = quatRotate(q, [next[1] - p[1], -(next[0] - p[0]), 0]);
-    const corners = [at(p, half), at(next, half), at(next, -half), at(p, -half)];
-    const middle = scale(corners.reduce(add), 1 / 4);
-    if (dot(normal, sub(eye, middle)) <= 0) return;
-    faces.push({
-      depth: cam(middle).depth,
-      points: corners.map((c) => cam(c).at),
-      fill: shade(T.side, normal),
-    });
-  });
-  faces.sort((a, b) => b.depth - a.depth);
-  for (const f of faces)
-    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
-  const front = quatRotate(q, [0, 0, 1]);
-  const frontFacing = dot(front, sub(eye, at([0, 0], half))) > 0;
-  const lid = outline.map((p) => cam(at(p, frontFacing ? half : -half)).at);
-  const color = frontFacing ? T.front : T.back;
-  sketch.path(pathThrough(lid, true), {
-    fill: shade(color, frontFacing ? front : scale(front, -1)),
-  });
-}
-
-/** A circle of `radius` about `centre` in the plane spanned by `a` and `b` (unit, orthogonal). */
-function circle3(centre: Vec3, a: Vec3, b: Vec3, radius: number, steps = 72): Vec3[] {
-  const out: Vec3[] = [];
-  for (let i = 0; i <= steps; i++) {
-    const t = (2 * Math.PI * i) / steps;
-    out.push(add(centre, add(scale(a, radius * Math.cos(t)), scale(b, radius * Math.sin(t)))));
-  }
-  return out;
-}
+import { AXIS, H, W, add, arrow, circle3, drawT, scale, shade, sub } from './firstPictureShapes';
 
 /** The rotation panel's view (and the q8 panel's, which shows the same rotation at first). */
 export function rotationPicture(): FirstPicture {
