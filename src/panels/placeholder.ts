@@ -86,6 +86,12 @@ export function placeholderContent(kind: string): HTMLElement {
   return box;
 }
 
+/** Runs `task` when the browser is idle (within a second at the latest), or soon where it cannot say. */
+function whenIdle(task: () => void): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(task, { timeout: 1000 });
+  else setTimeout(task, 0);
+}
+
 /** How near the screen a placeholder fetches its picture (a lab's far parts wait). */
 const PICTURE_MARGIN = '150% 0px';
 
@@ -99,12 +105,19 @@ function pictureBox(picture: FirstPictureEntry): HTMLElement {
     class: `first-picture-box ${picture.frame}`,
     'data-shape': picture.wide ? 'wide' : 'standard',
   });
-  const fetchPicture = (): void => {
-    picture
-      .load()
-      .then((p) => frame.append(firstPictureElement(p)))
-      .catch(() => undefined);
-  };
+  // Fetched, and drawn, when the page has a moment: never in the middle of a panel's mounting
+  // or typesetting (on a slow network that moment comes long before the panel's code).
+  const fetchPicture = (): void =>
+    whenIdle(() => {
+      picture
+        .load()
+        .then((p) =>
+          whenIdle(() => {
+            if (frame.isConnected) frame.append(firstPictureElement(p));
+          }),
+        )
+        .catch(() => undefined);
+    });
   if (typeof IntersectionObserver === 'undefined') {
     queueMicrotask(fetchPicture);
     return frame;
