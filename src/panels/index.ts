@@ -7,7 +7,7 @@ import type { PanelName } from '../state';
 import { PANEL_NAMES } from '../state';
 import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
-import { placeholderContent, reserveHeight } from './placeholder';
+import { forgetPlaceholder, placeholderContent, reserveHeight } from './placeholder';
 import { trackDue, whenSettledWithin } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
@@ -119,6 +119,7 @@ function part(
         panel.update();
         return whenSettledWithin(slot, REVEAL_AFTER_MS).then(() => {
           if (destroyed) return;
+          if (cover) forgetPlaceholder(cover);
           cover?.remove();
           slot.classList.remove('settling');
           slot.removeAttribute('aria-busy');
@@ -128,6 +129,7 @@ function part(
         });
       })
       .catch((e: unknown) => {
+        forgetPlaceholder(slot);
         reserved.release();
         slot.classList.remove('settling');
         slot.removeAttribute('aria-busy');
@@ -162,6 +164,7 @@ function part(
       loading = false;
       untrack();
       reserved.release();
+      forgetPlaceholder(slot);
       panel?.destroy();
       slot.remove();
     },

@@ -95,6 +95,39 @@ function whenIdle(task: () => void): void {
 /** How near the screen a placeholder fetches its picture (a lab's far parts wait). */
 const PICTURE_MARGIN = '150% 0px';
 
+/** The boxes waiting to near the screen, and how each fetches its picture then. */
+const waiting = new WeakMap<Element, () => void>();
+let watcher: IntersectionObserver | null = null;
+
+function watch(frame: Element, fetchPicture: () => void): void {
+  if (typeof IntersectionObserver === 'undefined') return queueMicrotask(fetchPicture);
+  watcher ??= new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        const fetch = waiting.get(e.target);
+        if (!e.isIntersecting || !fetch) continue;
+        watcher?.unobserve(e.target);
+        waiting.delete(e.target);
+        fetch();
+      }
+    },
+    { rootMargin: PICTURE_MARGIN },
+  );
+  waiting.set(frame, fetchPicture);
+  watcher.observe(frame);
+}
+
+/**
+ * Stops watching the picture boxes in `placeholder` (it is leaving the page, its panel shown or
+ * destroyed): a box never reached is not held on to.
+ */
+export function forgetPlaceholder(placeholder: Element): void {
+  for (const frame of placeholder.querySelectorAll('.first-picture-box')) {
+    waiting.delete(frame);
+    watcher?.unobserve(frame);
+  }
+}
+
 /**
  * The box the picture is drawn into: its shape held from the start (styles.css), so that the
  * lines below it do not move when it arrives; the picture itself fetched once the box nears the
@@ -107,7 +140,7 @@ function pictureBox(picture: FirstPictureEntry): HTMLElement {
   });
   // Fetched, and drawn, when the page has a moment: never in the middle of a panel's mounting
   // or typesetting (on a slow network that moment comes long before the panel's code).
-  const fetchPicture = (): void =>
+  watch(frame, () =>
     whenIdle(() => {
       picture
         .load()
@@ -117,20 +150,8 @@ function pictureBox(picture: FirstPictureEntry): HTMLElement {
           }),
         )
         .catch(() => undefined);
-    });
-  if (typeof IntersectionObserver === 'undefined') {
-    queueMicrotask(fetchPicture);
-    return frame;
-  }
-  const seen = new IntersectionObserver(
-    (entries) => {
-      if (!entries.some((e) => e.isIntersecting)) return;
-      seen.disconnect();
-      fetchPicture();
-    },
-    { rootMargin: PICTURE_MARGIN },
+    }),
   );
-  seen.observe(frame);
   return frame;
 }
 
