@@ -64,6 +64,36 @@ export function arrow(
   sketch.text(letter, cam(scale(dir, length + 0.2)).at, { fill: color, size: 16, italic: true });
 }
 
+/** A flat face as the eye sees it: how far its middle lies, its corners, its shaded fill. */
+export interface Face {
+  readonly depth: number;
+  readonly points: readonly Vec2[];
+  readonly fill: string;
+}
+
+/** The face with these corners and outward `normal`, in `color`; null when it faces away. */
+export function facingFace(
+  cam: Camera,
+  eye: Vec3,
+  corners: readonly Vec3[],
+  normal: Vec3,
+  color: string,
+): Face | null {
+  const middle = scale(corners.reduce(add), 1 / corners.length);
+  if (dot(normal, sub(eye, middle)) <= 0) return null;
+  return {
+    depth: cam(middle).depth,
+    points: corners.map((c) => cam(c).at),
+    fill: shade(color, normal),
+  };
+}
+
+/** Faces far to near (a painter's order), each stroked in its fill to close the seams. */
+export function drawFaces(sketch: Sketch, faces: readonly Face[]): void {
+  for (const f of [...faces].sort((a, b) => b.depth - a.depth))
+    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
+}
+
 /** The extruded t (render/tShape.ts), turned by `q`, scaled by `size`: sides, then the near lid. */
 export function drawT(
   sketch: Sketch,
@@ -77,23 +107,16 @@ export function drawT(
   const at = (p: readonly [number, number], z: number): Vec3 =>
     quatRotate(q, [p[0] * size, p[1] * size, z * size]);
   const half = depth / 2;
-  const faces: { depth: number; points: Vec2[]; fill: string }[] = [];
+  const faces: Face[] = [];
   outline.forEach((p, i) => {
     const next = outline[(i + 1) % outline.length]!;
     // Counter-clockwise in the t's plane: the outward normal is (dy, −dx).
     const normal = quatRotate(q, [next[1] - p[1], -(next[0] - p[0]), 0]);
     const corners = [at(p, half), at(next, half), at(next, -half), at(p, -half)];
-    const middle = scale(corners.reduce(add), 1 / 4);
-    if (dot(normal, sub(eye, middle)) <= 0) return;
-    faces.push({
-      depth: cam(middle).depth,
-      points: corners.map((c) => cam(c).at),
-      fill: shade(T.side, normal),
-    });
+    const face = facingFace(cam, eye, corners, normal, T.side);
+    if (face) faces.push(face);
   });
-  faces.sort((a, b) => b.depth - a.depth);
-  for (const f of faces)
-    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
+  drawFaces(sketch, faces);
   const front = quatRotate(q, [0, 0, 1]);
   const frontFacing = dot(front, sub(eye, at([0, 0], half))) > 0;
   const lid = outline.map((p) => cam(at(p, frontFacing ? half : -half)).at);

@@ -20,7 +20,21 @@ import type { FirstPicture } from '../src/panels/firstPicture';
 import { INK } from '../src/panels/firstPicture';
 import type { Vec2 } from './firstPictureSketch';
 import { Sketch, circlePath, pathThrough, pinhole } from './firstPictureSketch';
-import { AXIS, H, W, add, arrow, circle3, drawT, scale, shade, sub } from './firstPictureShapes';
+import type { Face } from './firstPictureShapes';
+import {
+  AXIS,
+  H,
+  W,
+  add,
+  arrow,
+  circle3,
+  drawFaces,
+  drawT,
+  facingFace,
+  scale,
+  shade,
+  sub,
+} from './firstPictureShapes';
 
 /** The rotation panel's view (and the q8 panel's, which shows the same rotation at first). */
 export function rotationPicture(): FirstPicture {
@@ -210,7 +224,7 @@ export function scenePicture(): FirstPicture {
   );
   // The article's (x, y, z), z ahead of the eye, is three.js's (x, y, −z).
   const three = (v: Vec3): Vec3 => [v[0], v[1], -v[2]];
-  const faces: { depth: number; points: Vec2[]; fill: string }[] = [];
+  const faces: Face[] = [];
   for (const box of figure6Boxes()) {
     const c = box.corners.map(three);
     const middle = scale(c.reduce(add), 1 / 8);
@@ -224,17 +238,11 @@ export function scenePicture(): FirstPicture {
       const centre = scale(pts.reduce(add), 1 / 4);
       let normal = cross(sub(pts[1]!, pts[0]!), sub(pts[2]!, pts[1]!));
       if (dot(normal, sub(centre, middle)) < 0) normal = scale(normal, -1);
-      if (dot(normal, sub(eye, centre)) <= 0) continue;
-      faces.push({
-        depth: cam(centre).depth,
-        points: pts.map((x) => cam(x).at),
-        fill: shade(box.color, normal),
-      });
+      const face = facingFace(cam, eye, pts, normal, box.color);
+      if (face) faces.push(face);
     }
   }
-  faces.sort((x, y) => y.depth - x.depth);
-  for (const f of faces)
-    sketch.path(pathThrough(f.points, true), { fill: f.fill, stroke: f.fill, width: 0.5 });
+  drawFaces(sketch, faces);
   const { d } = DEFAULT_STATE;
   const pane = [
     [-1, 0.79],

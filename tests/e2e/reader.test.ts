@@ -14,6 +14,17 @@ useBrowser((b) => (browser = b));
 
 const KINDS = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy'];
 
+/** A page of every kind of panel in a box of each of these widths, widths outermost. */
+const everyKindAt = (widths: readonly number[]): string =>
+  widths
+    .flatMap((w) =>
+      KINDS.map(
+        (k) =>
+          `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
+      ),
+    )
+    .join('\n');
+
 /** Sums the page's layout shifts not caused by input, from before its first script. */
 async function observeShifts(page: Page): Promise<void> {
   await page.addInitScript(() => {
@@ -50,14 +61,7 @@ describe('a panel that loads', () => {
   for (const touch of [false, true])
     it(`holds, before its code arrives, the height it then has: every kind at three widths${touch ? ', on a touch screen (44 px controls)' : ''}`, async () => {
       const widths = [358, 720, 1100];
-      const body = widths
-        .flatMap((w) =>
-          KINDS.map(
-            (k) =>
-              `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
-          ),
-        )
-        .join('\n');
+      const body = everyKindAt(widths);
       let release!: () => void;
       const held = new Promise<void>((r) => (release = r));
       const a = await article(browser, {
@@ -127,14 +131,7 @@ describe('a panel that loads', () => {
 
   it('shows a light picture of its first state before three.js and KaTeX arrive, within its held height, moving nothing', async () => {
     const widths = [320, 720, 1280];
-    const body = widths
-      .flatMap((w) =>
-        KINDS.map(
-          (k) =>
-            `<div style="width:${w}px;margin:0 0 20px"><perspective-lab panel="${k}"></perspective-lab></div>`,
-        ),
-      )
-      .join('\n');
+    const body = everyKindAt(widths);
     let release!: () => void;
     const held = new Promise<void>((r) => (release = r));
     const heavy: string[] = [];
