@@ -447,6 +447,18 @@ describe('links and the tour card', () => {
     const height = async () => (await card.boundingBox())!.height;
     const folded = await height();
     expect(folded).toBeLessThan(844 * 0.1);
+    // Folded on a phone, the list of steps has the bar's look and the room the title leaves.
+    const list = await page.evaluate(() => {
+      const select = document.querySelector('#tour select')!;
+      const next = document.querySelector('#tour [data-tour="next"]')!;
+      return {
+        look: getComputedStyle(select).backgroundColor,
+        buttons: getComputedStyle(next).backgroundColor,
+        width: select.getBoundingClientRect().width,
+      };
+    });
+    expect(list.look).toBe(list.buttons);
+    expect(list.width).toBeGreaterThan(140);
     await card.locator('[data-tour="next"]').click();
     expect(await card.getAttribute('data-step')).toBe('W1');
     const unfolded = await height();
