@@ -12,6 +12,7 @@ import { ownFrame } from '../src/panels/camera/frame';
 import { platePoints } from '../src/panels/camera/ownPicture';
 import type { FirstPicture } from '../src/panels/firstPicture';
 import { INK } from '../src/panels/firstPicture';
+import type { PictureFrame } from '../src/panels/picture/svg';
 import { H, W, pictureFrame, scenePaths } from '../src/panels/picture/svg';
 import type { Vec2 } from './firstPictureSketch';
 import { Sketch, pathThrough } from './firstPictureSketch';
@@ -28,7 +29,7 @@ const tenths = (d: string): string =>
 /** The boxes of Fig 6 as the picture panel draws them first, and its horizon. */
 function boxesDrawing(
   sketch: Sketch,
-  frame: Parameters<typeof scenePaths>[0],
+  frame: PictureFrame,
   pane?: { width: number; height: number },
 ): void {
   const paths = scenePaths(frame, pane);

@@ -6,12 +6,14 @@ import type { Quat, Vec3 } from '../src/core';
 import { dot, normalize, quatRotate, tOutlinePoints } from '../src/core';
 import type { Seen, Vec2, Sketch } from './firstPictureSketch';
 import { pathThrough } from './firstPictureSketch';
+import { AXIS_COLORS } from '../src/render/axes';
+import { T_COLORS } from '../src/render/tShape';
 
 export const W = 400;
 export const H = 300;
-/** render/axes.ts AXIS_COLORS, render/tShape.ts T_COLORS. */
-export const AXIS = { x: '#d1432f', y: '#d9a400', z: '#2f6fd6' } as const;
-const T = { front: '#f08a24', back: '#6a4fc2', side: '#e9e4d8' } as const;
+/** The views' own colours: the axes' and the t's faces'. */
+export const AXIS = AXIS_COLORS;
+const T = T_COLORS;
 /** Where the sun is (render/viewCamera.ts), for the shade of a face. */
 const SUN = normalize([3, 5, 4]);
 

@@ -7,6 +7,7 @@
 import type { Vec3 } from '../src/core';
 import { cross, dot, normalize } from '../src/core';
 import type { FirstPicture, FirstPictureStyle } from '../src/panels/firstPicture';
+import type { ViewCamera } from '../src/panels/viewCameras';
 
 export type Vec2 = readonly [number, number];
 
@@ -17,15 +18,14 @@ export interface Seen {
 }
 
 /**
- * The camera of a 3-D view (render/view3d.ts): at `position`, looking at `target`, `fov` degrees
- * from the bottom of the view to its top, drawing into a `width` × `height` box. Returns a
- * function from a point of three.js's space to what the view shows of it; a point behind the
- * camera (depth ≤ 0) is returned at depth ≤ 0 and must not be drawn.
+ * The camera of a 3-D view (render/view3d.ts, src/panels/viewCameras.ts): at its position,
+ * looking at its target, its field of view from the bottom of the view to its top, drawing into
+ * a `width` × `height` box. Returns a function from a point of three.js's space to what the view
+ * shows of it; a point behind the camera (depth ≤ 0) is returned at depth ≤ 0 and must not be
+ * drawn.
  */
 export function pinhole(
-  position: Vec3,
-  target: Vec3,
-  fov: number,
+  { position, target, fov }: ViewCamera,
   width: number,
   height: number,
 ): (p: Vec3) => Seen {

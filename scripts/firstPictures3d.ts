@@ -1,7 +1,7 @@
 /**
  * The first pictures of the panels with a 3-D view (rotation and q8, gimbal, compose, scene),
  * drawn from the core and the default state through each view's first camera
- * (its `cameraPosition` and field of view in src/panels/…): the shapes as a line drawing with
+ * (src/panels/viewCameras.ts): the shapes as a line drawing with
  * flat faces, far parts first (firstPictureShapes.ts).
  */
 import type { Quat, Vec3 } from '../src/core';
@@ -16,6 +16,8 @@ import {
 } from '../src/core';
 import { DEFAULT_STATE, derive, reconcile } from '../src/state';
 import { composition } from '../src/panels/compose/composition';
+import { RING_RADII, ringPlanes } from '../src/render/gimbalScene';
+import { VIEW_CAMERAS } from '../src/panels/viewCameras';
 import type { FirstPicture } from '../src/panels/firstPicture';
 import { INK } from '../src/panels/firstPicture';
 import type { Vec2 } from './firstPictureSketch';
@@ -38,8 +40,8 @@ import {
 
 /** The rotation panel's view (and the q8 panel's, which shows the same rotation at first). */
 export function rotationPicture(): FirstPicture {
-  const eye: Vec3 = [2.97, 2.2, 4.4];
-  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const eye = VIEW_CAMERAS.rotation.position;
+  const cam = pinhole(VIEW_CAMERAS.rotation, W, H);
   const sketch = new Sketch(W, H, 'view', 'The t turned by the rotation of Eq 9, in 3-D');
   const first = reconcile(DEFAULT_STATE);
   const { quat, axisAngle } = derive(first);
@@ -79,20 +81,17 @@ export function rotationPicture(): FirstPicture {
 
 /** The gimbal panel's view (render/gimbalScene.ts): the rings, outer to inner, and the t. */
 export function gimbalPicture(): FirstPicture {
-  const eye: Vec3 = [4.4, 3.15, 5.9];
-  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const eye = VIEW_CAMERAS.gimbal.position;
+  const cam = pinhole(VIEW_CAMERAS.gimbal, W, H);
   const sketch = new Sketch(W, H, 'view', 'A gimbal: three nested rings with the t inside');
   const { order, frame, angles } = DEFAULT_STATE;
   const unit: Record<string, Vec3> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
   const color: Record<string, string> = { X: AXIS.x, Y: AXIS.y, Z: AXIS.z };
-  const sequence = frame === 'intrinsic' ? [0, 1, 2] : [2, 1, 0];
-  const letters = sequence.map((i) => order[i]!);
-  const proper = order[0] === order[2];
-  const other = (a: string, b: string): string => ['X', 'Y', 'Z'].find((l) => l !== a && l !== b)!;
-  const normals = proper
-    ? [0, 1, 2].map(() => unit[other(letters[0]!, letters[1]!)]!)
-    : [unit[letters[2]!]!, unit[letters[0]!]!, unit[letters[1]!]!];
-  const radii = [1.95, 1.62, 1.3];
+  const planes = ringPlanes(order, frame);
+  const { sequence } = planes;
+  const letters = planes.pivots;
+  const normals = planes.normals.map((l) => unit[l]!);
+  const radii = RING_RADII;
   for (const [k, dir] of (['x', 'y', 'z'] as const).entries())
     arrow(sketch, cam, Object.values(unit)[k]!, 2.5, AXIS[dir], dir, 0.9, 0.7);
   let q: Quat = [1, 0, 0, 0];
@@ -143,8 +142,8 @@ export function gimbalPicture(): FirstPicture {
 
 /** The compose panel's view (render/composeScene.ts): the sphere, P, Q, R, S and the arcs. */
 export function composePicture(): FirstPicture {
-  const eye: Vec3 = [2.75, 2.35, 4.1];
-  const cam = pinhole(eye, [0, 0, 0], 40, W, H);
+  const eye = VIEW_CAMERAS.compose.position;
+  const cam = pinhole(VIEW_CAMERAS.compose, W, H);
   const sketch = new Sketch(
     W,
     H,
@@ -214,8 +213,8 @@ export function composePicture(): FirstPicture {
 
 /** The scene panel's view (panels/scene): the boxes of Fig 6, the eye, its pane and strings. */
 export function scenePicture(): FirstPicture {
-  const eye: Vec3 = [11, 9, 6];
-  const cam = pinhole(eye, [0, -0.5, -5], 45, W, H);
+  const eye = VIEW_CAMERAS.scene.position;
+  const cam = pinhole(VIEW_CAMERAS.scene, W, H);
   const sketch = new Sketch(
     W,
     H,

@@ -24,7 +24,8 @@ const UNIT: Record<string, Vector3> = {
   Z: new Vector3(0, 0, 1),
 };
 const COLOR: Record<string, string> = { X: AXIS_COLORS.x, Y: AXIS_COLORS.y, Z: AXIS_COLORS.z };
-const RADII = [1.95, 1.62, 1.3];
+/** The rings' radii, outer to inner. */
+export const RING_RADII = [1.95, 1.62, 1.3] as const;
 
 export interface GimbalRing {
   /** Which rotation of the sequence (0, 1, 2) this ring applies. */
@@ -49,16 +50,32 @@ export function ringOrder(frame: EulerFrame): [number, number, number] {
   return frame === 'intrinsic' ? [0, 1, 2] : [2, 1, 0];
 }
 
+/**
+ * The rings, outer to inner: the rotation each applies (`sequence`), the axis it turns about
+ * (`pivots`) and the normal of the plane it lies in at rest (`normals`), as axis letters. Each
+ * ring's plane holds its own pivot axis and the next ring's pivot (see module comment). Pure:
+ * the build's first picture of the gimbal (scripts/firstPictures3d.ts) draws from it too.
+ */
+export function ringPlanes(
+  order: EulerOrder,
+  frame: EulerFrame,
+): { sequence: [number, number, number]; pivots: string[]; normals: string[] } {
+  const sequence = ringOrder(frame);
+  const pivots = sequence.map((i) => order[i]!);
+  const other = (a: string, b: string) => ['X', 'Y', 'Z'].find((l) => l !== a && l !== b)!;
+  const normals =
+    order[0] === order[2]
+      ? [0, 1, 2].map(() => other(pivots[0]!, pivots[1]!))
+      : [pivots[2]!, pivots[0]!, pivots[1]!];
+  return { sequence, pivots, normals };
+}
+
 export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerFrame): GimbalScene {
   const disposer = new Disposer();
-  const sequence = ringOrder(frame);
-  const letters = sequence.map((i) => order[i]!);
-  const proper = order[0] === order[2];
-  const other = (a: string, b: string) => ['X', 'Y', 'Z'].find((l) => l !== a && l !== b)!;
-  // Each ring's plane holds its own pivot axis and the next ring's pivot (see module comment).
-  const normals = proper
-    ? [0, 1, 2].map(() => UNIT[other(letters[0]!, letters[1]!)]!)
-    : [UNIT[letters[2]!]!, UNIT[letters[0]!]!, UNIT[letters[1]!]!];
+  const planes = ringPlanes(order, frame);
+  const { sequence } = planes;
+  const letters = planes.pivots;
+  const normals = planes.normals.map((l) => UNIT[l]!);
 
   const stand = new Group();
   const pinGeo = disposer.add(new CylinderGeometry(0.035, 0.035, 0.34, 12));
@@ -68,7 +85,7 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
   for (const s of [1, -1]) {
     const pin = new Mesh(pinGeo, standMat);
     pin.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), UNIT[letters[0]!]!);
-    pin.position.copy(UNIT[letters[0]!]!).multiplyScalar(s * (RADII[0]! + 0.18));
+    pin.position.copy(UNIT[letters[0]!]!).multiplyScalar(s * (RING_RADII[0]! + 0.18));
     stand.add(pin);
   }
   view.scene.add(stand);
@@ -82,7 +99,7 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
     worldAxes.add(
       arrow(
         UNIT[letter]!.clone(),
-        RADII[0]! + 0.5,
+        RING_RADII[0]! + 0.5,
         colour,
         letter.toLowerCase(),
         disposer,
@@ -104,11 +121,14 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
     const material = disposer.add(
       new MeshStandardMaterial({ color: COLOR[letters[k]!]!, roughness: 0.45, metalness: 0.15 }),
     );
-    const torus = disposer.add(new TorusGeometry(RADII[k]!, 0.055, 14, 96));
+    const torus = disposer.add(new TorusGeometry(RING_RADII[k]!, 0.055, 14, 96));
     const shown = new Mesh(torus, material);
     shown.quaternion.setFromUnitVectors(new Vector3(0, 0, 1), normals[k]!);
     group.add(shown);
-    const mesh = new Mesh(disposer.add(new TorusGeometry(RADII[k]!, 0.17, 8, 64)), hitMaterial);
+    const mesh = new Mesh(
+      disposer.add(new TorusGeometry(RING_RADII[k]!, 0.17, 8, 64)),
+      hitMaterial,
+    );
     mesh.name = `ring-${rotation}`;
     mesh.quaternion.copy(shown.quaternion);
     group.add(mesh);
@@ -118,13 +138,15 @@ export function createGimbalScene(view: View3D, order: EulerOrder, frame: EulerF
       for (const s of [1, -1]) {
         const pin = new Mesh(pinGeo, material);
         pin.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), nextAxis);
-        pin.position.copy(nextAxis).multiplyScalar(s * (RADII[k + 1]! + 0.17));
+        pin.position.copy(nextAxis).multiplyScalar(s * (RING_RADII[k + 1]! + 0.17));
         group.add(pin);
       }
     }
     const tag = label(`${rotation + 1}`, COLOR[letters[k]!]!, disposer, 0.46, true);
     tag.position.copy(
-      new Vector3().crossVectors(normals[k]!, UNIT[letters[k]!]!).multiplyScalar(RADII[k]! + 0.22),
+      new Vector3()
+        .crossVectors(normals[k]!, UNIT[letters[k]!]!)
+        .multiplyScalar(RING_RADII[k]! + 0.22),
     );
     group.add(tag);
     rings.push({ rotation, mesh, group, material });

@@ -6,6 +6,7 @@ import { DEFAULT_STATE, derive, reconcile } from '../../src/state';
 import { FIRST_PICTURES } from '../../src/panels/firstPicture';
 import type { FirstPicture } from '../../src/panels/firstPicture';
 import { PLACEHOLDERS } from '../../src/panels/placeholderTable';
+import { VIEW_CAMERAS } from '../../src/panels/viewCameras';
 import { firstPictures, moduleText } from '../../scripts/drawFirstPictures';
 
 const drawn = firstPictures();
@@ -57,10 +58,11 @@ describe('the first pictures (npm run first-pictures)', () => {
   });
 
   it('draw the t where three.js’s own camera puts it: the rotation view’s first state (Eq 9, W6)', () => {
-    // The rotation view's camera (panels/rotation/rotationView.ts) as three.js makes it.
-    const camera = new PerspectiveCamera(40, 4 / 3, 0.05, 100);
-    camera.position.set(2.97, 2.2, 4.4);
-    camera.lookAt(0, 0, 0);
+    // The rotation view's camera (panels/viewCameras.ts) as three.js makes it.
+    const { position, target, fov } = VIEW_CAMERAS.rotation;
+    const camera = new PerspectiveCamera(fov, 4 / 3, 0.05, 100);
+    camera.position.set(...position);
+    camera.lookAt(...target);
     camera.updateMatrixWorld();
     const [w, x, y, z] = derive(reconcile(DEFAULT_STATE)).quat;
     const q = new Quaternion(x, y, z, w);

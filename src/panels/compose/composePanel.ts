@@ -16,12 +16,14 @@ import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
 import { degrees, sentence, triple } from '../words';
 import { DEG } from '../../core/units';
+import { VIEW_CAMERAS } from '../viewCameras';
 
 export function createComposePanel({ store, container, report }: PanelContext): Panel {
   const view = new View3D({
     label: 'The unit sphere with the poles P, Q, R, S and the triangle PQR',
     keys: 'Drag P or Q to move it over the sphere. Arrow keys move the pole P over the sphere: up and down change its polar angle, left and right its azimuth, by 5 degrees. Alt + arrow keys move Q the same way. Shift + arrow keys orbit the view.',
-    cameraPosition: [2.75, 2.35, 4.1],
+    cameraPosition: VIEW_CAMERAS.compose.position,
+    fov: VIEW_CAMERAS.compose.fov,
   });
   /** The pole moved last, from the keyboard: said first in the summary. */
   let lastPole: 'p' | 'q' | null = null;

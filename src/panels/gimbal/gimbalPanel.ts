@@ -22,6 +22,7 @@ import { degrees, sentence, spoken } from '../words';
 import { eulerLabel } from '../rotation/rotationPanel';
 import { createInterpolationRace } from './interpolationRace';
 import { DEG } from '../../core/units';
+import { VIEW_CAMERAS } from '../viewCameras';
 
 const rad = (a: readonly number[]): Vec3 => [a[0]! * DEG, a[1]! * DEG, a[2]! * DEG];
 const reducedMotion = (): boolean =>
@@ -32,8 +33,8 @@ export function createGimbalPanel({ store, container, report }: PanelContext): P
   const view = new View3D({
     label: 'A gimbal: three nested rings with the t inside',
     keys: 'Keys 1, 2 and 3 turn ring 1, 2 or 3 by 5 degrees; with Shift, back by 5 degrees. Arrow keys orbit the view.',
-    // Far enough back that the world y axis and its label, the highest things, stay in the view.
-    cameraPosition: [4.4, 3.15, 5.9],
+    cameraPosition: VIEW_CAMERAS.gimbal.position,
+    fov: VIEW_CAMERAS.gimbal.fov,
   });
   /** The ring moved last (by a key or a drag), said first in the summary. */
   let lastRing: number | null = null;

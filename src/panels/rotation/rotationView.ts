@@ -14,6 +14,7 @@ import { grabRadius } from '../../render/fingers';
 import { nearestHandle, pickNear, pointerNdc, spherePoint } from '../../render/viewDrags';
 import { attempt } from '../controls';
 import { h } from '../panel';
+import { VIEW_CAMERAS } from '../viewCameras';
 
 const KEY_STEP = (5 * Math.PI) / 180;
 
@@ -35,9 +36,8 @@ export function createRotationView(
 ): RotationView {
   const view = new View3D({
     label: 'The t in 3-D, turned by the rotation',
-    // A little further back than the default, so that the label of the world's y axis, the
-    // highest thing in the picture, stays inside the view.
-    cameraPosition: [2.97, 2.2, 4.4],
+    cameraPosition: VIEW_CAMERAS.rotation.position,
+    fov: VIEW_CAMERAS.rotation.fov,
     keys: 'Arrow keys turn the t about the screen’s axes; Alt + arrow keys move the rotation axis over the sphere; Shift + arrow keys orbit the view; + and − zoom.',
   });
   const scene = createRotationScene(view);

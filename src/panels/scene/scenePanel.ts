@@ -25,16 +25,17 @@ import { renderMath } from '../../render/katex';
 import { texNumber, textNumber } from '../../render/tex';
 import { pictureExtent } from '../picture/svg';
 import { DEG } from '../../core/units';
+import { VIEW_CAMERAS } from '../viewCameras';
 
 export function createScenePanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
   const view = new View3D({
     label: 'The scene from outside: the eye, the picture plane and the world',
     keys: 'Move the eye: W and S forward and back, A and D left and right, R and F up and down (Shift: 1 metre, else a quarter). Aim: arrow keys turn the view 5 degrees. The pane: [ and ] move the picture plane nearer or farther.',
-    cameraPosition: [11, 9, 6],
-    fov: 45,
+    cameraPosition: VIEW_CAMERAS.scene.position,
+    fov: VIEW_CAMERAS.scene.fov,
   });
-  view.controls.target.set(0, -0.5, -5);
+  view.controls.target.set(...VIEW_CAMERAS.scene.target);
   view.controls.maxDistance = 80;
   view.controls.update();
   const rig = createViewerRig();
