@@ -147,3 +147,16 @@ export {
 } from './viewerRecovery';
 export type { ConicCoefficients } from './circleEstimate';
 export { conicThroughPoints, distanceFromCircleImage } from './circleEstimate';
+export {
+  conicKindOf,
+  conicMatrix,
+  crossRatio,
+  homogeneous,
+  incidence,
+  join,
+  meet,
+  polar,
+} from './projective';
+export type { BrianchonResult, DesarguesResult, PascalResult } from './projectiveTheorems';
+export { brianchonPoint, desargues, pascalLine } from './projectiveTheorems';
+export { fromRiemannSphere, toRiemannSphere } from './riemannSphere';
