@@ -32,6 +32,8 @@ import type { LabState, ProjectionName, Triple } from './keys';
 import { rotationOf } from './rotation';
 import type { CameraDerived } from './camera';
 import { cameraOf } from './camera';
+import type { ProjectiveDerived } from './projective';
+import { projectiveOf } from './projective';
 
 export { DEG } from '../core/units';
 import { DEG } from '../core/units';
@@ -63,6 +65,11 @@ export interface Derived {
    * θmax, and of Airy's form balanced at β = θmax (computed on first read).
    */
   readonly comparison: readonly ComparisonRow[];
+  /**
+   * The projective panel (§1, Fig 4): the board's figure square-on and in the viewer's picture,
+   * with what the core finds in each (computed on first read).
+   */
+  readonly projective: ProjectiveDerived;
 }
 
 /** One map of the picture sphere on Airy's measure: null where its r(θ) diverges inside the cap. */
@@ -179,6 +186,7 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
   let q8: Q8Derived | undefined;
   let stereo: ReturnType<typeof eyesOf> | undefined;
   let comparison: readonly ComparisonRow[] | undefined;
+  let projective: ProjectiveDerived | undefined;
   const out = {
     matrix: freezeMatrix(matrix),
     quat: Object.freeze([...q]) as unknown as Quat,
@@ -216,6 +224,10 @@ export function derive(state: LabState, cameraHalfWidth?: number | null): Derive
   Object.defineProperty(out, 'comparison', {
     enumerable: true,
     get: () => (comparison ??= comparisonOf(state)),
+  });
+  Object.defineProperty(out, 'projective', {
+    enumerable: true,
+    get: () => (projective ??= projectiveOf(state)),
   });
   Object.defineProperty(out, 'camera', {
     enumerable: true,

@@ -29,6 +29,8 @@ export const INPUTS = {
   group: (s) => [s.element, s.times],
   /** The two rotations composed (§3.2.2). */
   compose: (s) => [s.p, s.q],
+  /** The projective panel's board and its figure (§1, Fig 4). */
+  figure: (s) => [s.figure, s.hexagon, s.triangles, s.board],
 } satisfies Record<string, Inputs>;
 
 export type InputName = keyof typeof INPUTS;

@@ -9,8 +9,19 @@ import { EULER_ORDERS, PICTURE_PROJECTIONS, Q8_ELEMENTS, q8Parse } from '../core
 import type { CameraLine, CameraLineInput, LensSetting } from './cameraKeys';
 import { cameraLines, formatLines, lensSetting } from './cameraKeys';
 import { choice, fail, nonZero, numbers, one, rangeMessage } from './parseValue';
+import type { Board, ProjectiveFigure, Triangles } from './projectiveKeys';
+import {
+  DEFAULT_BOARD,
+  DEFAULT_TRIANGLES,
+  FIG4_HEXAGON,
+  boardKey,
+  figureKey,
+  hexagonKey,
+  trianglesKey,
+} from './projectiveKeys';
 
 export type { CameraLine, CameraLineInput, LensSetting, SceneAxis } from './cameraKeys';
+export type { Board, ProjectiveFigure, Triangles } from './projectiveKeys';
 export { MAX_K1, MAX_LINES, MAX_POINTS, cameraLine } from './cameraKeys';
 export { rangeMessage, show } from './parseValue';
 
@@ -68,6 +79,14 @@ export interface LabState {
   readonly lens: LensSetting;
   /** The camera panel (an addition): five points on the image of a circle lying flat, or none. */
   readonly circle: readonly number[];
+  /** The projective panel (§1, Fig 4): what its board shows. */
+  readonly figure: ProjectiveFigure;
+  /** The projective panel: the six angles (degrees) of Pascal's hexagon or Brianchon's touching points, in order. */
+  readonly hexagon: readonly number[];
+  /** The projective panel: Desargues's A, B, C, A′, B′, C′ in board coordinates. */
+  readonly triangles: Triangles;
+  /** The projective panel: the board's centre in the world, its yaw and its tilt from lying flat (degrees). */
+  readonly board: Board;
 }
 
 export type StateKey = keyof LabState;
@@ -112,6 +131,10 @@ const DEFAULTS: LabState = {
   principal: 'centre',
   lens: 'none',
   circle: [],
+  figure: 'pascal',
+  hexagon: FIG4_HEXAGON,
+  triangles: DEFAULT_TRIANGLES,
+  board: DEFAULT_BOARD,
 };
 export const DEFAULT_STATE: LabState = Object.freeze(DEFAULTS);
 
@@ -212,6 +235,10 @@ export const PARSERS: { readonly [K in StateKey]: (value: unknown) => LabState[K
       fail('circle', 'expected up to five points u,v (an even count of up to 10 numbers)', v);
     return numbers('circle', v, n);
   },
+  figure: figureKey,
+  hexagon: hexagonKey,
+  triangles: trianglesKey,
+  board: boardKey,
 };
 
 /** True if `key` is one of the state keys. */

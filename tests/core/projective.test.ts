@@ -54,7 +54,7 @@ function randomConic(rnd: () => number, kind: Conic['kind']): Conic {
         ? { P: 1 / a ** 2, Q: -1 / b ** 2, S: 0, R: 0, T: -1 }
         : { P: a, Q: 0, S: 0, R: -1, T: 0 }; // y = a x²
   // x = c(u−cx) + s(v−cy), y = −s(u−cx) + c(v−cy)
-  const coef = [0, 0, 0, 0, 0, 0];
+  const coef: [number, number, number, number, number, number] = [0, 0, 0, 0, 0, 0];
   const xu = c,
     xv = s,
     yu = -s,
