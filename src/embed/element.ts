@@ -54,7 +54,7 @@ const ElementBase: typeof HTMLElement =
  * @tag perspective-lab
  * @summary A live figure of "Perspective Drawing of Simple Shapes with Notes on Calculating Rotations".
  *
- * @attr {lab|rotation|gimbal|compose|q8|scene|picture|camera|airy} panel - Which panel to show (default `lab`, every panel, linked).
+ * @attr {lab|rotation|gimbal|compose|q8|scene|picture|camera|airy|projective} panel - Which panel to show (default `lab`, every panel, linked).
  * @attr {string} group - Elements with the same group on a page share one state.
  * @attr {string} aspect - Width-to-height ratio of the panel's 3-D views, such as `16/9` or `1.5`.
  * @attr {auto|light|dark} theme - The colour scheme; `auto` (the default) follows `prefers-color-scheme`.
@@ -90,6 +90,10 @@ const ElementBase: typeof HTMLElement =
  * @attr {string} principal - The camera panel's principal point when fewer than three directions have lines: `centre` or `u,v`.
  * @attr {string} lens - The camera panel's lens: `none`, `fit` (k₁ from lines of three or more points) or a number k₁ (radial distortion ρ(1 + k₁ρ²), in picture units).
  * @attr {string} circle - The camera panel's five points on the image of a circle lying flat, `u1,v1,…,u5,v5` (an addition).
+ * @attr {pascal|brianchon|desargues|riemann} figure - What the projective panel's board shows (§1, Fig 4).
+ * @attr {string} hexagon - The projective panel's six angles round the board's circle (degrees), in the hexagon's order: Pascal's points or Brianchon's touching points.
+ * @attr {string} triangles - The projective panel's Desargues triangles A, B, C, A′, B′, C′ in board coordinates, `x1,y1,…,x6,y6`.
+ * @attr {string} board - The projective panel's board: its centre `x,y,z` in the world, its yaw and its tilt from lying flat (degrees).
  *
  * @fires {CustomEvent<LabState>} statechange - Once with the initial state when the element joins the page, then after every change from any source; `detail` is the state. Bubbles and is composed.
  *

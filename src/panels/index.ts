@@ -11,7 +11,10 @@ import { forgetPlaceholder, placeholderContent, reserveHeight } from './placehol
 import { trackDue, whenSettledWithin } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
-export { default as panelCss } from './styles.css?inline';
+import styles from './styles.css?inline';
+import projectiveStyles from './projective/projective.css?inline';
+/** Every panel's rules, adopted by each element's shadow root. */
+export const panelCss = `${styles}\n${projectiveStyles}`;
 
 /** A panel that may still be loading: `loaded` settles once every part of it has mounted. */
 export interface LoadingPanel extends Panel {
@@ -59,6 +62,7 @@ const LOADERS: Readonly<Record<Exclude<PanelName, 'lab'>, Loader>> = {
   picture: () => import('./picture/picturePanel').then((m) => m.createPicturePanel),
   airy: () => import('./airy/airyPanel').then((m) => m.createAiryPanel),
   camera: () => import('./camera/cameraPanel').then((m) => m.createCameraPanel),
+  projective: () => import('./projective/projectivePanel').then((m) => m.createProjectivePanel),
 };
 
 /** The lab's parts: every panel, in PANEL_NAMES' order (§3, §2 and §2 turned round, §4). */

@@ -38,11 +38,12 @@ export type Board = readonly [number, number, number, number, number];
 export const HEXAGON_GAP = 0.1;
 
 /**
- * Fig 4's Pascal figure: A, B, C on the upper arc, D, E, F on the lower, joined as its caption
- * says (A to E and F, B to D and F, C to D and E). As a hexagon that is A E C D B F, whose
- * opposite sides AE·DB, EC·BF and CD·FA meet in Fig 4's three points.
+ * Fig 4's Pascal figure: A, B, C on the upper arc (left to right), D, E, F on the lower, joined
+ * as its caption says (A to E and F, B to D and F, C to D and E). As a hexagon that is A E C D B F,
+ * whose opposite sides AE·DB, EC·BF and CD·FA meet in Fig 4's three points, on a line across
+ * the circle between the two arcs.
  */
-export const FIG4_HEXAGON: readonly number[] = [35, 265, 145, 215, 95, 320];
+export const FIG4_HEXAGON: readonly number[] = [150, 265, 35, 210, 85, 320];
 
 /** Desargues's triangles in perspective from the board's centre (A′ = 1.7A, B′ = 1.6B, C′ = 1.8C). */
 export const DEFAULT_TRIANGLES: Triangles = [

@@ -15,6 +15,7 @@ export const PANEL_NAMES = [
   'picture',
   'camera',
   'airy',
+  'projective',
 ] as const;
 export type PanelName = (typeof PANEL_NAMES)[number];
 

@@ -1,0 +1,15 @@
+import { chromium } from 'playwright-core';
+const [,, url, out, width = '1280', height = '900', dark = ''] = process.argv;
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'] });
+const page = await browser.newPage({ viewport: { width: Number(width), height: Number(height) }, colorScheme: dark ? 'dark' : 'light' });
+const errors = [];
+page.on('pageerror', (e) => errors.push(String(e)));
+page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') errors.push(m.type() + ': ' + m.text()); });
+await page.goto(url);
+await page.waitForFunction(() => { const el = document.querySelector('perspective-lab'); return el && el.whenLoaded; });
+await page.evaluate(() => document.querySelector('perspective-lab').whenLoaded());
+await page.waitForTimeout(500);
+if (process.env.EVAL) console.log(await page.evaluate(process.env.EVAL));
+await page.screenshot({ path: out, fullPage: true });
+console.log(errors.join('\n') || 'no errors');
+await browser.close();
