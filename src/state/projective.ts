@@ -69,13 +69,17 @@ export function onBoard(f: BoardFrame, p: Vec2): Vec3 {
   ];
 }
 
-/** The figure's points in board coordinates: the hexagon's six on the circle, or Desargues's six. */
+/**
+ * The figure's points in board coordinates: the hexagon's six on the circle, Desargues's six, or
+ * for the grid (`riemann`) P = (1, 0), its centre O and Q = (0, 1).
+ */
 export function figurePoints(state: LabState): Vec2[] {
   if (state.figure === 'desargues') {
     const t = state.triangles;
     return [0, 1, 2, 3, 4, 5].map((i): Vec2 => [t[2 * i]!, t[2 * i + 1]!]);
   }
-  if (state.figure === 'riemann') return [];
+  // The grid's centre O with P = (1, 0) and Q = (0, 1): what the picture does to its right angle.
+  if (state.figure === 'riemann') return [[1, 0], [0, 0], [0, 1]];
   return state.hexagon.map((a): Vec2 => [Math.cos(a * DEG), Math.sin(a * DEG)]);
 }
 

@@ -70,9 +70,19 @@ const inLab = (page: Page, selector: string) => page.locator('perspective-lab').
 describe('axe-core finds no WCAG 2.1 A/AA violations', () => {
   const pages = [
     'index.html',
-    ...['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy'].map(
-      (p) => `index.html?panel=${p}`,
-    ),
+    ...[
+      'rotation',
+      'gimbal',
+      'compose',
+      'q8',
+      'scene',
+      'picture',
+      'camera',
+      'airy',
+      'projective',
+    ].map((p) => `index.html?panel=${p}`),
+    'index.html?panel=projective&figure=riemann',
+    'index.html?panel=projective&figure=desargues&eye=0,0,2.5&pitch=-35',
     'index.html?panel=camera&yaw=25&pitch=-15&lines=x:0,0,1,0.1;x:0,1,1,0.9;z:0,0,-1,0.1',
     'embed-demo.html',
   ];

@@ -31,6 +31,10 @@ const PANELS: readonly (readonly [string, string])[] = [
     'lines="x:0.25,-0.25,0.414672312,-0.2222222222;x:0.2545693136,-0.1863576716,0.1027532655,-0.2055065309;z:0.414672312,-0.2222222222,0.2545693136,-0.1863576716;z:0.1027532655,-0.2055065309,0.25,-0.25"',
   ],
   ['camera', 'yaw="25" pitch="-15" d="1.3"'],
+  ['projective', ''],
+  ['projective', 'figure="brianchon" eye="0,0,2.5" pitch="-35"'],
+  ['projective', 'figure="desargues"'],
+  ['projective', 'figure="riemann"'],
 ];
 
 const elements = (attrs = ''): string =>

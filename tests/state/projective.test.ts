@@ -18,11 +18,12 @@ describe('derived.projective', () => {
     expect(p.figure).toBe('pascal');
     expect(p.problem).toBeNull();
     expect(p.world.points).toHaveLength(6);
-    // The board lies flat 1 below the eye, 2.5 ahead: its first point (35°) in the world.
+    // The board lies flat 1 below the eye, 2.5 ahead: its first point (150°) in the world.
+    expect(s.state.hexagon[0]).toBe(150);
     const a = p.world.points3[0]!;
-    expect(a[0]).toBeCloseTo(Math.cos((35 * Math.PI) / 180), 12);
+    expect(a[0]).toBeCloseTo(Math.cos((150 * Math.PI) / 180), 12);
     expect(a[1]).toBe(-1);
-    expect(a[2]).toBeCloseTo(2.5 + Math.sin((35 * Math.PI) / 180), 12);
+    expect(a[2]).toBeCloseTo(2.5 + Math.sin((150 * Math.PI) / 180), 12);
     // Eq 1 with d = 1.
     expect(p.picture.points[0]![0]).toBeCloseTo(a[0] / a[2], 12);
     expect(p.picture.points[0]![1]).toBeCloseTo(-1 / a[2], 12);

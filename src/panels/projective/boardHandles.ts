@@ -6,6 +6,7 @@
  */
 import type { Vec2 } from '../../core';
 import type { LabState, LabStore } from '../../state';
+import { fingerGestures } from '../../render/fingers';
 import { attempt } from '../controls';
 import { setAttr, svgEl } from '../panel';
 import type { DrawingFrame } from './drawingFrame';
@@ -34,6 +35,7 @@ export function createBoardHandles(
   report: (m: string | null) => void,
 ): BoardHandles {
   const element = svgEl('g', { class: 'handles' });
+  const stops: (() => void)[] = [];
   let frame: DrawingFrame | null = null;
   const set = (input: Parameters<LabStore['setState']>[0]): void => {
     attempt(() => store.setState(input), report);
@@ -55,8 +57,8 @@ export function createBoardHandles(
         const n = Math.hypot(...d);
         const k = ((b[0] - a[0]) * d[0] + (b[1] - a[1]) * d[1]) / (n * n);
         if (!(Math.abs(k) > 0.05)) return;
-        t[2 * i] = round(a[0] + k * d[0], 6);
-        t[2 * i + 1] = round(a[1] + k * d[1], 6);
+        t[2 * i] = a[0] + k * d[0];
+        t[2 * i + 1] = a[1] + k * d[1];
       }
       set({ triangles: t as unknown as LabState['triangles'] });
       return;
@@ -113,22 +115,29 @@ export function createBoardHandles(
     g.addEventListener('keydown', (e) => {
       if (step(i, e)) e.preventDefault();
     });
-    let dragging = false;
-    g.addEventListener('pointerdown', (e) => {
-      dragging = true;
-      g.setPointerCapture?.(e.pointerId);
-      e.preventDefault();
-      g.focus({ preventScroll: true });
-    });
-    g.addEventListener('pointermove', (e) => {
-      const s = svg();
-      if (dragging && s && frame) moveTo(i, boardAt(s, frame, e));
-    });
-    const end = (): void => {
-      dragging = false;
-    };
-    g.addEventListener('pointerup', end);
-    g.addEventListener('pointercancel', end);
+    // Under the finger contract (render/fingers.ts): a steep swipe scrolls the page, a sideways
+    // drag or a held finger moves the point, and a drag the page takes back is undone.
+    let before: Pick<LabState, 'hexagon' | 'triangles'> | null = null;
+    stops.push(
+      fingerGestures(g, {
+        begin(e) {
+          before = { hexagon: store.state.hexagon, triangles: store.state.triangles };
+          if (e.pointerType !== 'touch') g.focus({ preventScroll: true });
+          return true;
+        },
+        move(e) {
+          const s = svg();
+          if (s && frame) moveTo(i, boardAt(s, frame, e));
+        },
+        end() {
+          before = null;
+        },
+        cancel() {
+          if (before) set(before);
+          before = null;
+        },
+      }),
+    );
     element.append(g);
     return g;
   });
@@ -178,6 +187,7 @@ export function createBoardHandles(
       });
     },
     destroy() {
+      stops.forEach((stop) => stop());
       element.remove();
     },
   };

@@ -43,7 +43,9 @@ export function pointNames(figure: ProjectiveFigure): readonly string[] {
     ? ['A', 'B', 'C', 'A′', 'B′', 'C′']
     : figure === 'brianchon'
       ? ['T₁', 'T₂', 'T₃', 'T₄', 'T₅', 'T₆']
-      : ['A', 'B', 'C', 'D', 'E', 'F'];
+      : figure === 'riemann'
+        ? ['P', 'O', 'Q']
+        : ['A', 'B', 'C', 'D', 'E', 'F'];
 }
 
 function homogeneous(p: Vec2): Vec3 {

@@ -7,6 +7,7 @@
  */
 import type { Vec3 } from '../../core';
 import type { RiemannDerived } from '../../state/projective';
+import { fingerGestures } from '../../render/fingers';
 import { h, svgEl } from '../panel';
 
 const SIZE = 260;
@@ -25,7 +26,6 @@ type Mark = { readonly p: Vec3; readonly label: string; readonly cls: string };
 function sphere(
   title: string,
   description: string,
-  changed: () => void,
 ): {
   element: HTMLElement;
   draw(curves: readonly Curve[], marks: readonly Mark[]): void;
@@ -97,28 +97,30 @@ function sphere(
     else return;
     e.preventDefault();
     render();
-    changed();
   };
-  let dragging: { x: number; y: number; az: number; el: number } | null = null;
-  const onDown = (e: PointerEvent): void => {
-    if (e.pointerType === 'touch') return; // a finger scrolls the page; the keys and a mouse turn it
-    dragging = { x: e.clientX, y: e.clientY, az, el };
-    svg.setPointerCapture?.(e.pointerId);
-  };
-  const onMove = (e: PointerEvent): void => {
-    if (!dragging) return;
-    az = dragging.az + (e.clientX - dragging.x) * 0.5;
-    el = Math.max(-89, Math.min(89, dragging.el + (e.clientY - dragging.y) * 0.5));
-    render();
-  };
-  const onUp = (): void => {
-    dragging = null;
-  };
+  // A mouse drag or a sideways (or held) finger turns it; a steep swipe scrolls the page.
+  let from: { x: number; y: number; az: number; el: number } | null = null;
+  const stop = fingerGestures(svg, {
+    begin(e) {
+      from = { x: e.clientX, y: e.clientY, az, el };
+      return true;
+    },
+    move(e) {
+      if (!from) return;
+      az = from.az + (e.clientX - from.x) * 0.5;
+      el = Math.max(-89, Math.min(89, from.el + (e.clientY - from.y) * 0.5));
+      render();
+    },
+    end() {
+      from = null;
+    },
+    cancel() {
+      if (from) [az, el] = [from.az, from.el];
+      from = null;
+      render();
+    },
+  });
   svg.addEventListener('keydown', onKey);
-  svg.addEventListener('pointerdown', onDown);
-  svg.addEventListener('pointermove', onMove);
-  svg.addEventListener('pointerup', onUp);
-  svg.addEventListener('pointercancel', onUp);
   const element = h(
     'figure',
     { class: 'sphere' },
@@ -133,6 +135,7 @@ function sphere(
     },
     destroy() {
       svg.removeEventListener('keydown', onKey);
+      stop();
     },
   };
 }
@@ -142,12 +145,10 @@ export function createSphereViews(): SphereView {
   const riemann = sphere(
     'The Riemann sphere.',
     'The board’s plane wrapped round the sphere from its south pole: every line of the grid becomes a circle through the north pole N, whatever its direction — one point at infinity for the whole plane.',
-    () => {},
   );
   const directions = sphere(
     'The sphere of directions round the eye.',
     'Each line of the grid, seen from the eye, sweeps a great circle. The lines of one family meet only at their own pair of opposite points: their vanishing point, one for each direction — a whole line of points at infinity, the horizon.',
-    () => {},
   );
   const element = h('div', { class: 'spheres' }, riemann.element, directions.element);
   return {
