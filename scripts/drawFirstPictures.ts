@@ -17,6 +17,7 @@ import { H, W, pictureFrame, scenePaths } from '../src/panels/picture/svg';
 import type { Vec2 } from './firstPictureSketch';
 import { Sketch, pathThrough } from './firstPictureSketch';
 import { composePicture, gimbalPicture, rotationPicture, scenePicture } from './firstPictures3d';
+import { projectivePicture } from './firstPictureProjective';
 
 /** The panels' greens and purples (styles.css --green, --purple in the light theme). */
 const GREEN = '#1e8449';
@@ -163,6 +164,7 @@ export function firstPictures(): Record<string, FirstPicture> {
     picture: picturePicture(),
     camera: cameraPicture(),
     airy: airyPicture(),
+    projective: projectivePicture(),
   };
 }
 

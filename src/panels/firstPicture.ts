@@ -65,6 +65,10 @@ export const FIRST_PICTURES: Readonly<Record<string, FirstPictureEntry>> = {
     wide: true,
     load: () => import('./firstPictures/airy').then((m) => m.default),
   },
+  projective: {
+    frame: 'sheet',
+    load: () => import('./firstPictures/projective').then((m) => m.default),
+  },
 };
 
 function attrs(style: FirstPictureStyle | undefined, label: boolean): Record<string, string> {
