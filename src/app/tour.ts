@@ -1,6 +1,7 @@
 /**
  * The guided tour: the article's worked examples W1–W15 in order, with the family of maps of the
- * picture sphere after W14 (issue 29). Each step loads a preset,
+ * picture sphere after W14 (issue 29), then §1's projective geometry: Pascal, the conics, the
+ * Riemann sphere (issue 40). Each step loads a preset,
  * says in two or three sentences what to look at, and points at it.
  */
 import type { StateInput } from '../state';
@@ -143,6 +144,29 @@ export const TOUR: readonly TourStep[] = [
     text: 'The rays from the eye to a flat ellipse form an elliptical cone: tan α = a/√(z0² − b²) across, and A1.2 and A1.3 give its axis and semi-angle from the rays to the nearest and farthest points — change a, b, y0, z0 below. A wheel at the centre of the picture has the major axis of its ellipse exactly at right angles to the axle.',
     state: { preset: 'fig12' },
     target: '.picture-panel [data-section="appendix1"]',
+  },
+  {
+    id: 'pascal',
+    title: 'What a change of view keeps: Pascal’s line (§1, Fig 4)',
+    text: 'Predict first: the eye moves, and every length and angle of the hexagon changes in the picture — will its three points X, Y, Z still be on one line? Move the yaw or pitch beside the picture and watch the table under it: a length, an angle and a ratio change; three on a line, the cross-ratio and “a conic” stay. That is Klein’s definition of a geometry.',
+    state: { figure: 'pascal', yaw: 12, pitch: -8, eye: [0.3, 0.4, 0] },
+    target: '.projective-panel .projective-main',
+    slide: ['.projective-panel .kept-table'],
+  },
+  {
+    id: 'conics',
+    title: 'Ellipse, parabola, hyperbola: one object (§1, note 13)',
+    text: 'Predict first: standing over the board and looking down, is the circle still drawn as an ellipse? Here the eye’s plane cuts it: the picture is a hyperbola, and Pascal’s line still holds on it. Lower the pitch slowly and find where it turns into a parabola, then an ellipse.',
+    state: { figure: 'pascal', eye: [0, 0, 2.5], pitch: -35 },
+    target: '.projective-panel [data-readout="conic-kind"]',
+    slide: ['.projective-panel .projective-picture'],
+  },
+  {
+    id: 'riemann',
+    title: 'One point at infinity, or a line of them (§1, note 14)',
+    text: 'Predict first: where do two parallel lines of the board meet? On the Riemann sphere every line, whatever its direction, runs to the one north pole N. In the picture, and on the sphere of directions, each family of parallels meets at its own vanishing point — a whole line of them, the horizon. Turn the spheres with the arrow keys.',
+    state: { figure: 'riemann', yaw: 10, pitch: -10 },
+    target: '.projective-panel .spheres',
   },
 ];
 

@@ -11,10 +11,7 @@ import { forgetPlaceholder, placeholderContent, reserveHeight } from './placehol
 import { trackDue, whenSettledWithin } from '../render/settle';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
-import styles from './styles.css?inline';
-import projectiveStyles from './projective/projective.css?inline';
-/** Every panel's rules, adopted by each element's shadow root. */
-export const panelCss = `${styles}\n${projectiveStyles}`;
+export { default as panelCss } from './styles.css?inline';
 
 /** A panel that may still be loading: `loaded` settles once every part of it has mounted. */
 export interface LoadingPanel extends Panel {

@@ -6,6 +6,7 @@ import type { Browser, Page } from 'playwright-core';
 import { openPage, readoutTex, shot, useBrowser, whenLoaded } from './browser';
 import type { LabState } from '../../src/state';
 import { TOUR } from '../../src/app/tour';
+import { PANEL_NAMES } from '../../src/state';
 import { labState, settled } from './helpers';
 import { findOverflow, offSlide } from './overflow';
 
@@ -24,7 +25,7 @@ const shownParts = (page: Page): Promise<(string | null)[]> =>
   );
 
 describe('the guided tour', () => {
-  it('steps through W1–W15 with the keyboard, loading each preset and pointing at it', async () => {
+  it('steps through W1–W15 and §1’s steps with the keyboard, loading each preset and pointing at it', async () => {
     const { page, context, errors } = await openPage(browser, 'index.html');
     await page.waitForFunction(
       () => !!document.querySelector('perspective-lab')?.shadowRoot?.querySelector('.airy-panel'),
@@ -93,15 +94,22 @@ describe('the guided tour', () => {
             '\\tan\\alpha = \\frac{a}{\\sqrt{z_0^2 - b^2}} = \\frac{0.8000}{\\sqrt{4.0000^2 - 0.8000^2}} = 0.2041',
           );
       }
+      if (step === 'W15')
+        // Focus left the field typed into: the tour's keys are the tour's again.
+        await page.evaluate(() =>
+          (
+            document.querySelector('perspective-lab')!.shadowRoot!
+              .activeElement as HTMLElement | null
+          )?.blur(),
+        );
+      if (step === 'conics')
+        // §1's projective steps: the eye's plane cuts the board's circle (note 13).
+        await expect
+          .poll(() => page.locator('perspective-lab [data-readout="conic-kind"]').textContent())
+          .toMatch(/is a hyperbola/);
     }
     expect(seen).toEqual(TOUR.map((step) => step.id));
-    expect(new URL(page.url()).hash).toBe('#tour=W15');
-    // Focus left the field typed into at W15: the tour's keys are the tour's again.
-    await page.evaluate(() =>
-      (
-        document.querySelector('perspective-lab')!.shadowRoot!.activeElement as HTMLElement | null
-      )?.blur(),
-    );
+    expect(new URL(page.url()).hash).toBe(`#tour=${TOUR.at(-1)!.id}`);
     await page.keyboard.press('ArrowLeft');
     expect(await page.locator('#tour').getAttribute('data-step')).toBe(TOUR.at(-2)!.id);
     expect(errors).toEqual([]);
@@ -214,7 +222,8 @@ describe('presentation mode', () => {
           await page.screenshot({ path: shot(`slide-${step}-${width}x${height}`) });
       }
       await page.keyboard.press('Escape');
-      expect((await shownParts(page)).length).toBe(8);
+      // Every part of the lab again: each panel once.
+      expect((await shownParts(page)).length).toBe(PANEL_NAMES.length - 1);
       // The index goes straight to a step.
       await page.locator('#tour [data-tour="index"]').selectOption({ index: 12 });
       expect(await page.locator('#tour').getAttribute('data-step')).toBe('W12');

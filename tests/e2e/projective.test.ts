@@ -5,6 +5,7 @@
  * the eye's plane crosses it; its points move by mouse, keyboard and finger; bad keys are
  * refused with the state kept.
  */
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
@@ -227,6 +228,19 @@ describe('the projective panel', () => {
     const problem = inPanel(page, '[data-readout="projective-problem"]');
     expect(await problem.isVisible()).toBe(true);
     expect(await problem.textContent()).toMatch(/edge-on/);
+    // The worksheet: the table as CSV, the board as a standalone SVG.
+    const [csv] = await Promise.all([
+      page.waitForEvent('download'),
+      inPanel(page, '[data-download="kept-csv"]').click(),
+    ]);
+    const text = readFileSync((await csv.path())!, 'utf8');
+    expect(text).toContain('on the board,in the picture');
+    expect(text).toContain('the length AB');
+    const [svg] = await Promise.all([
+      page.waitForEvent('download'),
+      inPanel(page, '[data-download="board-svg"]').click(),
+    ]);
+    expect(readFileSync((await svg.path())!, 'utf8')).toMatch(/^<\?xml[\s\S]*<circle/);
     expect(JSON.stringify(await projective(page))).not.toMatch(/NaN|null,null,null,null,null,null/);
     expect(errors).toEqual([]);
     await close();

@@ -7,6 +7,7 @@ import type { Vec2 } from '../../core';
 import type { ProjectiveDerived } from '../../state/projective';
 import { h, setAttr, setText } from '../panel';
 import { pointNames } from './figureDrawing';
+import type { TableText } from '../worksheet';
 
 /** Two values count as one below this (the rows that stay). */
 export const KEPT_TOLERANCE = 1e-9;
@@ -152,6 +153,8 @@ function verdict(row: Row): string {
 export interface KeptTable {
   readonly element: HTMLElement;
   update(p: ProjectiveDerived): void;
+  /** The table as shown, for a worksheet. */
+  text(): TableText;
 }
 
 export function createKeptTable(): KeptTable {
@@ -177,6 +180,11 @@ export function createKeptTable(): KeptTable {
   let shape = '';
   let cells: HTMLElement[][] = [];
   return {
+    text: () => ({
+      caption: 'What the change of view changed, and what it kept (§1, Fig 4)',
+      head: ['', 'on the board', 'in the picture', ''],
+      rows: cells.map((row) => row.map((c) => c.textContent ?? '')),
+    }),
     element: h('div', { class: 'table-scroll' }, table),
     update(p) {
       const rs = rows(p);

@@ -9,6 +9,9 @@ import type { LabState } from '../../state';
 import type { ProjectiveFigure } from '../../state/projectiveKeys';
 import { FIG4_HEXAGON } from '../../state/projectiveKeys';
 import { attempt, numberField, segmented } from '../controls';
+import { downloadButtons } from '../downloads';
+import { adoptOwnStyles } from '../ownStyles';
+import projectiveCss from './projective.css?inline';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary, setText, svgEl } from '../panel';
 import { createBoardHandles } from './boardHandles';
@@ -190,6 +193,46 @@ export function createProjectivePanel({ store, container, report }: PanelContext
     '§1 says an ellipse always appears as an ellipse in perspective. Only while it lies wholly in front of the eye’s plane (the plane through the eye parallel to the picture): a circle that touches that plane is drawn as a parabola, one that crosses it as a hyperbola — the part behind the eye (dashed) is the other branch, which the eye does not see. Every conic’s picture is a conic, which is §1’s “essentially the same object” (note 13).',
   );
 
+  /** The worksheet: the table as CSV or LaTeX, the two drawings as SVG (loaded when asked for). */
+  const worksheet = (): HTMLElement =>
+    downloadButtons(
+      'The figure for a worksheet',
+      [
+        [
+          'Table as CSV',
+          'kept-csv',
+          async () => {
+            const w = await import('../worksheet');
+            w.download('what-a-view-keeps.csv', w.tableToCsv(kept.text()), 'text/csv');
+          },
+        ],
+        [
+          'as LaTeX',
+          'kept-latex',
+          async () => {
+            const w = await import('../worksheet');
+            w.download('what-a-view-keeps.tex', w.tableToLatex(kept.text()), 'application/x-tex');
+          },
+        ],
+        [
+          'Board as SVG',
+          'board-svg',
+          async () => {
+            const w = await import('../worksheet');
+            w.download('board.svg', w.standaloneSvg(boardSvg), 'image/svg+xml');
+          },
+        ],
+        [
+          'Picture as SVG',
+          'projective-picture-svg',
+          async () => {
+            const w = await import('../worksheet');
+            w.download('picture.svg', w.standaloneSvg(pictureSvg), 'image/svg+xml');
+          },
+        ],
+      ],
+      report,
+    );
   const summary = liveSummary(() => root);
   const root = h(
     'div',
@@ -242,7 +285,10 @@ export function createProjectivePanel({ store, container, report }: PanelContext
       kind,
       note13,
     ),
+    worksheet(),
   );
+  // Its rules come with its code: a page without this panel never loads them.
+  const dropStyles = adoptOwnStyles(container, projectiveCss);
   container.append(root);
 
   const fields = [...viewerFields, ...boardFields];
@@ -279,6 +325,7 @@ export function createProjectivePanel({ store, container, report }: PanelContext
       summary.destroy();
       handles.destroy();
       spheres.destroy();
+      dropStyles();
       root.remove();
     },
   };
