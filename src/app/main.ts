@@ -6,13 +6,15 @@
 import { definePerspectiveLab } from '../embed/element';
 import type { PerspectiveLabElement } from '../embed/element';
 import type { LabState } from '../state';
-import { PANEL_NAMES, queryFromState, readQuery } from '../state';
+import { PANEL_NAMES, originOf, queryFromState, readQuery } from '../state';
 import { setUpClassroom } from './classroom';
 import { followLinkTargets } from './linkTarget';
 
 definePerspectiveLab();
 
-const { panel, input, unknown } = readQuery(location.search);
+const { panel, input, unknown, repeated, parent } = readQuery(location.search);
+/** Where the framed lab posts its state and height: the embed's `parent`, else any page. */
+const parentOrigin = parent === null ? '*' : (originOf(parent) ?? '*');
 const panelName = (PANEL_NAMES as readonly string[]).includes(panel) ? panel : 'lab';
 const el = document.createElement('perspective-lab') as PerspectiveLabElement;
 el.setAttribute('panel', panelName);
@@ -25,6 +27,12 @@ if (panel !== panelName)
   notes.push(`panel: expected one of ${PANEL_NAMES.join(', ')}, got "${panel.slice(0, 32)}"`);
 if (unknown.length)
   notes.push(`ignored unknown keys in the link: ${unknown.map((k) => k.slice(0, 24)).join(', ')}`);
+if (repeated.length)
+  notes.push(`keys given more than once in the link; the last is used: ${repeated.join(', ')}`);
+if (parent !== null && !originOf(parent))
+  notes.push(
+    `parent: expected an origin such as https://example.org, got "${parent.slice(0, 40)}"`,
+  );
 const note = document.getElementById('link-note');
 if (note && (notes.length || problems.length))
   note.textContent = [...notes, ...problems].join(' · ');
@@ -44,7 +52,7 @@ if (panelName !== 'lab') {
 function writeUrl(state: LabState): void {
   const query = queryFromState(state, panelName);
   history.replaceState(null, '', `${location.pathname}${query ? `?${query}` : ''}${location.hash}`);
-  if (inFrame) window.parent.postMessage({ type: 'perspective-lab:state', state }, '*');
+  if (inFrame) window.parent.postMessage({ type: 'perspective-lab:state', state }, parentOrigin);
 }
 
 /**
@@ -89,7 +97,7 @@ if (inFrame) {
     );
     if (height !== last) {
       last = height;
-      window.parent.postMessage({ type: 'perspective-lab:height', height }, '*');
+      window.parent.postMessage({ type: 'perspective-lab:height', height }, parentOrigin);
     }
   };
   // Once the panel's code has loaded: a height while it loads would be the placeholder's.

@@ -61,7 +61,8 @@ export function airyRadiusDerivative(theta: Radians, balanceRadius: Radians = 0)
 /**
  * The smallest θ ≥ 0 with airyRadius(θ, β) = r, for r ≥ 0 (else RangeError). r(θ) increases
  * on all of [0, π) unless β exceeds about 166.5°, where the map folds over; the smallest
- * root is found either way (a scan for the first crossing, then bisection to the last bit).
+ * root is found either way (a scan for the first crossing, then bisection to the last bit); an
+ * r within 16 ulps of the fold's top (the largest value r takes there, as doubles) is the top's.
  * For an r beyond what any double θ < π reaches, the largest double below π is returned.
  */
 export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
@@ -76,7 +77,10 @@ export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
   // sign change of r − r(θ) could step over a root within a hair of the maximum. So the
   // maximum is found first (where r′ = 0), and the root bracketed from it.
   const peak = firstMaximum(c, top);
-  if (peak !== null && f(peak) >= 0) return bisect(f, 0, peak);
+  // Within rounding of the fold's top counts as reaching it: near its maximum r(θ) is flat to
+  // about √ε in θ, and the largest double r takes there may lie a few ulps above r(peak).
+  if (peak !== null && f(peak) >= -FOLD_TOP_ULPS * Number.EPSILON * r)
+    return f(peak) >= 0 ? bisect(f, 0, peak) : peak;
   const from = peak ?? 0;
   // r increases from `from` on (or the map shows no such r): the first sign change is the root.
   const steps = 256;
@@ -93,6 +97,9 @@ export function airyInverse(r: number, balanceRadius: Radians = 0): Radians {
   if (f(hi) < 0) return top;
   return bisect(f, lo, hi);
 }
+
+/** How close (in units of r's last place) to the fold's top an r counts as reaching it. */
+const FOLD_TOP_ULPS = 16;
 
 /** The root of f in [lo, hi] (f(lo) < 0 ≤ f(hi)) by bisection to the last bit. */
 function bisect(f: (t: number) => number, lo: number, hi: number): number {

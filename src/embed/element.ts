@@ -172,6 +172,7 @@ export class PerspectiveLabElement extends ElementBase {
   #panel: LoadingPanel | null = null;
   #unsubscribe: (() => void) | null = null;
   #body: HTMLElement | null = null;
+  #shell: HTMLElement | null = null;
   readonly #statusLine = new StatusLine();
 
   /** The current state: a frozen plain object of the state keys. */
@@ -224,6 +225,10 @@ export class PerspectiveLabElement extends ElementBase {
 
   /** Applies what it can of text values (attributes, URLs); returns the refusals. Never throws. */
   applyText(input: Readonly<Record<string, string>>): string[] {
+    if (input === null || typeof input !== 'object')
+      return [
+        `applyText expects an object of state keys and their text, got ${input === null ? 'null' : typeof input}`,
+      ];
     const errors = this.#ensureStore().applyLenient(input);
     this.#statusLine.keys(Object.keys(input), errors);
     return errors;
@@ -254,10 +259,13 @@ export class PerspectiveLabElement extends ElementBase {
         this.#statusLine.attach(status);
         this.#body = h('div', { class: 'body' });
         // The shell resets every inherited property at the shadow boundary (styles.css).
-        root.append(h('div', { class: 'shell' }, status, this.#body));
+        this.#shell = h('div', { class: 'shell' }, status, this.#body);
+        root.append(this.#shell);
       }
       this.#applyAspect();
       this.#applyTheme();
+      // Moved, not removed: still mounted, nothing to do (see disconnectedCallback).
+      if (this.#panel && this.#store) return;
       this.#connectStore();
       this.#mount();
     } catch (e) {
@@ -266,11 +274,20 @@ export class PerspectiveLabElement extends ElementBase {
     }
   }
 
+  /**
+   * Leaving the page. An element that a framework, an editor or a script only moves (removed
+   * and put back within one task: `appendChild` to another parent, a keyed list reordered) is
+   * back before the microtask runs, and keeps its store, its group, its panel and what it drew;
+   * one that stays away is taken down then.
+   */
   disconnectedCallback(): void {
-    this.#unmount();
-    this.#disconnectStore();
-    this.#releasePage?.();
-    this.#releasePage = null;
+    queueMicrotask(() => {
+      if (this.isConnected) return;
+      this.#unmount();
+      this.#disconnectStore();
+      this.#releasePage?.();
+      this.#releasePage = null;
+    });
   }
 
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
@@ -333,10 +350,14 @@ export class PerspectiveLabElement extends ElementBase {
    */
   #applyTheme(): void {
     const text = this.getAttribute('theme');
-    const ok = text === null || (THEMES as readonly string[]).includes(text.trim().toLowerCase());
+    const theme = text?.trim().toLowerCase() ?? 'auto';
+    const ok = (THEMES as readonly string[]).includes(theme);
+    // The theme as read (` dark ` is dark): styles.css follows the shell's data-theme.
+    if (ok && theme !== 'auto') this.#shell?.setAttribute('data-theme', theme);
+    else this.#shell?.removeAttribute('data-theme');
     this.#statusLine.attribute(
       'theme',
-      ok ? null : `theme: expected one of ${THEMES.join(', ')}, got "${text.slice(0, 32)}"`,
+      ok ? null : `theme: expected one of ${THEMES.join(', ')}, got "${(text ?? '').slice(0, 32)}"`,
     );
   }
 

@@ -13,13 +13,19 @@ export function fail(key: string, what: string, got: unknown): never {
 }
 
 /** A safe, short rendering of a bad value for a message (shown as text, never as markup). */
-export function show(value: unknown): string {
+export function show(value: unknown, depth = 0): string {
   if (typeof value === 'string') {
     const s = value.length > 32 ? `${value.slice(0, 32)}…` : value;
     return `"${s}"`;
   }
+  // Nested arrays shown two deep at most: an array that holds itself is shown, not recursed into.
   if (Array.isArray(value))
-    return `[${value.slice(0, 5).map(show).join(', ')}${value.length > 5 ? ', …' : ''}]`;
+    return depth >= 2
+      ? '[…]'
+      : `[${value
+          .slice(0, 5)
+          .map((x) => show(x, depth + 1))
+          .join(', ')}${value.length > 5 ? ', …' : ''}]`;
   if (typeof value === 'number') return String(withoutNegativeZero(value));
   if (value === null || value === undefined) return String(value);
   return typeof value;

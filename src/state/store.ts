@@ -40,12 +40,13 @@ export function parseInput(input: StateInput): Partial<LabState> {
   }
   // Choosing an element of Q8 turns the t by it, as the q8 panel's buttons do (from an
   // attribute, a link or setState alike), unless the same change says how to turn it.
-  if ('element' in input && input.element !== undefined && !lastRepresentation) {
+  // Own keys only: a host page's `Object.prototype.element` is not a change (nor `mode` below).
+  if (Object.hasOwn(input, 'element') && input.element !== undefined && !lastRepresentation) {
     out.quat = [...q8Quat(out.element as Q8Element)];
     lastRepresentation = 'quat';
   }
   // Keys of one representation without `mode` make that representation the mode.
-  if (!('mode' in input) && lastRepresentation) out.mode = lastRepresentation;
+  if (!Object.hasOwn(input, 'mode') && lastRepresentation) out.mode = lastRepresentation;
   return out as Partial<LabState>;
 }
 
@@ -70,6 +71,9 @@ export class LabStore {
   #state: LabState;
   #derived: Derived | undefined;
   readonly #listeners = new Set<Listener>();
+  /** Changes made while listeners are being told of an earlier one, told after it, in order. */
+  readonly #queue: LabState[] = [];
+  #notifying = false;
 
   constructor(initial: StateInput = {}) {
     this.#state = freezeState(reconcile({ ...DEFAULT_STATE, ...parseInput(initial) }));
@@ -98,8 +102,26 @@ export class LabStore {
     if (!changed) return false;
     this.#state = next;
     this.#derived = undefined;
-    for (const listener of [...this.#listeners]) listener(next);
+    this.#notify(next);
     return true;
+  }
+
+  /**
+   * Tells every listener of a change. A listener that changes the state again (a host's
+   * `statechange` handler calling `setState`) has its change told after this one has reached
+   * every listener, so that each sees the changes in the order they were made.
+   */
+  #notify(state: LabState): void {
+    this.#queue.push(state);
+    if (this.#notifying) return;
+    this.#notifying = true;
+    try {
+      for (let s = this.#queue.shift(); s; s = this.#queue.shift())
+        for (const listener of [...this.#listeners]) listener(s);
+    } finally {
+      this.#notifying = false;
+      this.#queue.length = 0;
+    }
   }
 
   /**

@@ -43,20 +43,44 @@ export function queryFromState(state: LabState, panel: string): string {
   return params.toString().replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%3B/g, ';');
 }
 
-/** Splits a query string into the panel name and the raw text of the state keys and preset. */
+/**
+ * Splits a query string into the panel name, the raw text of the state keys and preset, the
+ * keys that are none of these, and those given more than once (the last of each is used, and
+ * `repeated` says which, as `key=value`). `parent` (URL only) names the origin of the page that
+ * frames index.html, the only one it posts its state and height to (default: any, `*`).
+ */
 export function readQuery(search: string): {
   panel: string;
   input: Record<string, string>;
   unknown: string[];
+  repeated: string[];
+  parent: string | null;
 } {
   const params = new URLSearchParams(search);
   const input: Record<string, string> = {};
   const unknown: string[] = [];
+  const seen = new Map<string, number>();
   let panel = 'lab';
+  let parent: string | null = null;
   for (const [key, value] of params) {
+    seen.set(key, (seen.get(key) ?? 0) + 1);
     if (key === 'panel') panel = value;
+    else if (key === 'parent') parent = value;
     else if (key === 'preset' || isStateKey(key)) input[key] = value;
     else unknown.push(key);
   }
-  return { panel, input, unknown };
+  const repeated = [...seen]
+    .filter(([key, n]) => n > 1 && key !== 'panel' && (key === 'preset' || isStateKey(key)))
+    .map(([key]) => `${key}=${input[key]!.slice(0, 32)}`);
+  return { panel, input, unknown: [...new Set(unknown)], repeated, parent };
+}
+
+/** An origin as `postMessage` takes it (`https://host[:port]`), or null if `text` is none. */
+export function originOf(text: string): string | null {
+  try {
+    const origin = new URL(text).origin;
+    return origin !== 'null' && origin === text.replace(/\/$/, '') ? origin : null;
+  } catch {
+    return null;
+  }
 }

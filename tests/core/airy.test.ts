@@ -122,6 +122,29 @@ describe('airyInverse', () => {
     expect(airyRadius(t, beta)).toBeCloseTo(target, 9);
     expect(t).toBeLessThan(samples[peak - 1]!);
   });
+
+  it('the fold’s edge: r at the largest double value the fold reaches gives the near root (β = 179°)', () => {
+    const beta = 179 * DEG;
+    // The fold's top, found here by golden-section search on r itself, then the largest value
+    // r takes on 20,001 doubles about it.
+    let [a, b] = [2, 3.1];
+    const g = (Math.sqrt(5) - 1) / 2;
+    for (let i = 0; i < 200; i++) {
+      const x1 = b - g * (b - a);
+      const x2 = a + g * (b - a);
+      if (airyRadius(x1, beta) > airyRadius(x2, beta)) b = x2;
+      else a = x1;
+    }
+    const top = (a + b) / 2;
+    expect(airyRadius(top + 0.05, beta)).toBeLessThan(airyRadius(top, beta)); // it folds
+    let rmax = -Infinity;
+    for (let k = -10000; k <= 10000; k++) rmax = Math.max(rmax, airyRadius(top + k * 1e-10, beta));
+    const t = airyInverse(rmax, beta);
+    expect(t).toBeLessThan(top + 1e-5);
+    expect(Math.abs(airyRadius(t, beta) - rmax)).toBeLessThan(1e-12 * rmax);
+    // Just past the top, the far root (the map rises again beyond the fold).
+    expect(airyInverse(rmax * (1 + 1e-9), beta)).toBeGreaterThan(top + 0.05);
+  });
 });
 
 describe('projectAiry', () => {
