@@ -9,6 +9,7 @@ import type { Panel, PanelContext, PanelFactory } from './panel';
 import { h, whileVisible } from './panel';
 import { forgetPlaceholder, placeholderContent, reserveHeight } from './placeholder';
 import { trackDue, whenSettledWithin } from '../render/settle';
+import { PANEL_REMOVED_EVENT } from '../render/katexReadouts';
 
 export type { Panel, PanelContext, PanelFactory } from './panel';
 export { default as panelCss } from './styles.css?inline';
@@ -168,6 +169,8 @@ function part(
       forgetPlaceholder(slot);
       panel?.destroy();
       slot.remove();
+      // What the typesetting still holds of it is let go (render/katexReadouts.ts).
+      window.dispatchEvent(new Event(PANEL_REMOVED_EVENT));
     },
   };
 }

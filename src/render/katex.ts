@@ -7,9 +7,15 @@
 import katex from 'katex';
 import { counters } from './counters';
 import { findSlots, patchSlots, render } from './katexSlots';
-import { configureParking, unparkAll, watchParking } from './katexParking';
+import { configureParking, forgetDetachedParked, unparkAll, watchParking } from './katexParking';
 import type { Typeset } from './katexReadouts';
-import { formShown, markWaiting, readouts } from './katexReadouts';
+import {
+  PANEL_REMOVED_EVENT,
+  forgetDetached,
+  formShown,
+  markWaiting,
+  readouts,
+} from './katexReadouts';
 import { FormChooser } from './katexMeasure';
 import { mathmlLater, writeMathml } from './katexMathml';
 import { MATH_INTERVAL_MS, TypesetSchedule } from './katexSchedule';
@@ -299,6 +305,11 @@ export function renderMathStrict(tex: string): string {
 
 // KaTeX's fonts arriving change glyphs' widths: every formula measured chooses its form again.
 onPageEvent('fonts', 'loadingdone', () => chooser.refitMeasured());
+// A panel left the page: its formulas are let go.
+onPageEvent('window', PANEL_REMOVED_EVENT, () => {
+  forgetDetached();
+  forgetDetachedParked();
+});
 // A change of type size that no box's width shows (presentation mode): choose forms again.
 onPageEvent('window', 'perspective-lab:refit', () => requestAnimationFrame(refitMath));
 // A printed page shows every readout with its latest value.

@@ -95,17 +95,35 @@ const far =
         { rootMargin: MARGIN },
       );
 
+/** Every formula whose HTML or stand is observed: an observer holds its targets alive. */
+const observed = new Set<HTMLElement>();
+
 function watch(element: HTMLElement, target: HTMLElement | null): void {
   const before = watched.get(element);
   if (before === target) return;
   if (before) far?.unobserve(before);
   if (!target) {
     watched.delete(element);
+    observed.delete(element);
     return;
   }
   watched.set(element, target);
   ownerOf.set(target, element);
+  observed.add(element);
   far?.observe(target);
+}
+
+/**
+ * Lets go of every formula off the page (its panel was removed): no longer parked, no longer
+ * observed, so that nothing here keeps its nodes alive.
+ */
+export function forgetDetachedParked(): void {
+  for (const element of [...observed]) {
+    if (element.isConnected) continue;
+    all.delete(element);
+    parked.delete(element);
+    watch(element, null);
+  }
 }
 
 function park(element: HTMLElement, html: HTMLElement, height: number, width: number): void {

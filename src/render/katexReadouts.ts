@@ -109,3 +109,27 @@ export const formShown = (element: Element): number => readouts.typeset.get(elem
 export function markWaiting(element: HTMLElement): void {
   if (element.dataset.pending === undefined) element.dataset.pending = '';
 }
+
+/**
+ * The window event a panel's part fires when it leaves the page (panels/index.ts): whatever
+ * bookkeeping still holds its formulas lets them go, so that a removed panel's nodes can be
+ * collected (issue 42: 8 rotation panels added and removed three times had kept 87,602 nodes).
+ */
+export const PANEL_REMOVED_EVENT = 'perspective-lab:panel-removed';
+
+/**
+ * Forgets every readout that is off the page in the registry's lists (not `arrivals`: a panel
+ * under construction typesets before its root is attached, and its first typesetting is due).
+ */
+export function forgetDetached(): void {
+  for (const list of [
+    readouts.pending,
+    readouts.hidden,
+    readouts.narrowed,
+    readouts.unmeasured,
+    readouts.widthsRead,
+    readouts.measured,
+    readouts.singles,
+  ])
+    for (const element of [...list.keys()]) if (!element.isConnected) list.delete(element);
+}

@@ -54,7 +54,10 @@ export function Turn() {
 }
 `;
 
-/** The React app: the element's state shown beside it through React's own state. */
+/**
+ * The React app: the element's state shown beside it through React's own state, and a keyed
+ * list of two more elements that a button reverses (React moves their DOM nodes).
+ */
 const REACT_APP = `import type {} from 'perspective-lab/react';
 import 'perspective-lab';
 import { useState } from 'react';
@@ -62,6 +65,7 @@ import { createRoot } from 'react-dom/client';
 
 function App() {
   const [angle, setAngle] = useState('');
+  const [order, setOrder] = useState(['a', 'b']);
   return (
     <main>
       <perspective-lab
@@ -70,6 +74,14 @@ function App() {
         onstatechange={(e) => setAngle(e.detail.angles[0].toFixed(1))}
       />
       <output id="seen">{angle}</output>
+      <button id="reverse" onClick={() => setOrder([...order].reverse())}>reverse</button>
+      <ul id="list">
+        {order.map((k) => (
+          <li key={k}>
+            <perspective-lab id={'item-' + k} panel="q8" group={'list-' + k} />
+          </li>
+        ))}
+      </ul>
     </main>
   );
 }

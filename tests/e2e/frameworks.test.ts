@@ -117,6 +117,40 @@ async function showsState(page: Page): Promise<void> {
   await page.waitForFunction(() => document.querySelector('#seen')?.textContent === '10.0');
 }
 
+/**
+ * React reorders a keyed list by moving its DOM nodes: each moved element keeps its state and
+ * its panel (issue 41).
+ */
+async function keepsStateWhenReordered(page: Page): Promise<void> {
+  const before = await page.evaluate(() => {
+    const a = document.getElementById('item-a') as unknown as {
+      setState(x: unknown): void;
+      shadowRoot: ShadowRoot;
+    };
+    a.setState({ element: 'k' });
+    (window as unknown as { panelA: unknown }).panelA = a.shadowRoot.querySelector('.panel');
+    return [...document.querySelectorAll('#list perspective-lab')].map((el) => el.id);
+  });
+  expect(before).toEqual(['item-a', 'item-b']);
+  await page.click('#reverse');
+  await page.waitForFunction(
+    () => document.querySelector('#list perspective-lab')?.id === 'item-b',
+  );
+  const after = await page.evaluate(async () => {
+    await new Promise((r) => setTimeout(r, 50));
+    const a = document.getElementById('item-a') as unknown as {
+      state: { element: string };
+      shadowRoot: ShadowRoot;
+    };
+    return {
+      element: a.state.element,
+      samePanel:
+        a.shadowRoot.querySelector('.panel') === (window as unknown as { panelA: unknown }).panelA,
+    };
+  });
+  expect(after).toEqual({ element: 'k', samePanel: true });
+}
+
 const tsc = resolve('node_modules/.bin/tsc');
 const bin = (name: ProjectName, tool: string): string => join(at(name), 'node_modules/.bin', tool);
 
@@ -293,6 +327,7 @@ describe('apps built with Vite, opened in Chromium (issue 27)', () => {
       const site = await openSite(join(at(name), 'dist'), `${name}-app`);
       await drawn(site.page, '[data-readout="matrix"] .katex');
       await showsState(site.page);
+      if (name === 'react') await keepsStateWhenReordered(site.page);
       await site.done();
     });
 });

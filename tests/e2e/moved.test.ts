@@ -4,6 +4,7 @@
  * back in one task. Its store, its group, its panel and what it drew stay; one removed for good
  * is taken down after the task.
  */
+import { deflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
@@ -168,6 +169,169 @@ describe('what a hostile-input pass found (issue 42)', () => {
         () => (document.getElementById('lab') as unknown as { state: { yaw: number } }).state.yaw,
       ),
     ).toBe(20);
+    expect(errors).toEqual([]);
+    await close();
+  });
+});
+
+/** A valid grey PNG of w × h, all black, deflated (small to send however large it is). */
+function blackPng(w: number, h: number): Buffer {
+  const crcTable = Array.from({ length: 256 }, (_, n) => {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    return c >>> 0;
+  });
+  const crc = (b: Buffer): number => {
+    let c = 0xffffffff;
+    for (const x of b) c = crcTable[(c ^ x) & 255]! ^ (c >>> 8);
+    return (c ^ 0xffffffff) >>> 0;
+  };
+  const chunk = (type: string, data: Buffer): Buffer => {
+    const len = Buffer.alloc(4);
+    len.writeUInt32BE(data.length);
+    const body = Buffer.concat([Buffer.from(type, 'latin1'), data]);
+    const sum = Buffer.alloc(4);
+    sum.writeUInt32BE(crc(body));
+    return Buffer.concat([len, body, sum]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(w, 0);
+  ihdr.writeUInt32BE(h, 4);
+  ihdr.set([8, 0, 0, 0, 0], 8);
+  const raw = Buffer.alloc((w + 1) * h); // filter 0, black rows
+  return Buffer.concat([
+    Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
+    chunk('IHDR', ihdr),
+    chunk('IDAT', deflateSync(raw, { level: 1 })),
+    chunk('IEND', Buffer.alloc(0)),
+  ]);
+}
+
+describe('the photo (issue 42)', () => {
+  it('the latest photo chosen wins, however slowly an earlier one decodes', async () => {
+    const { page, errors, close } = await article(browser, {
+      body: '<perspective-lab panel="camera"></perspective-lab>',
+    });
+    const input = page.locator('perspective-lab [data-camera-file]');
+    await input.setInputFiles({
+      name: 'huge.png',
+      mimeType: 'image/png',
+      buffer: blackPng(9000, 9000),
+    });
+    await input.setInputFiles({
+      name: 'small.png',
+      mimeType: 'image/png',
+      buffer: blackPng(40, 30),
+    });
+    await settled(page); // both decodes are work due: this waits for the slow one too
+    const shown = page.locator('perspective-lab image[data-photo]');
+    expect(await shown.count()).toBe(1);
+    expect(await shown.getAttribute('data-photo')).toBe('small.png');
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it('says what is wrong with a file that is no photograph: too large, HEIC, SVG, a long name cut', async () => {
+    const { page, errors, close } = await article(browser, {
+      body: '<perspective-lab panel="camera"></perspective-lab>',
+    });
+    const input = page.locator('perspective-lab [data-camera-file]');
+    const status = page.locator('perspective-lab .status');
+    // Only the header of a 30000 × 30000 PNG: refused before anything is decoded.
+    const header = blackPng(30000, 30000).subarray(0, 33);
+    await input.setInputFiles({ name: 'wall.png', mimeType: 'image/png', buffer: header });
+    await expect
+      .poll(() => status.textContent())
+      .toMatch(/wall\.png is too large \(30000 × 30000 pixels, 900 MP; the limit is 150 MP\)/);
+    await input.setInputFiles({
+      name: 'IMG_0001.HEIC',
+      mimeType: 'image/heic',
+      buffer: Buffer.from('ftypheic not really'),
+    });
+    await expect
+      .poll(() => status.textContent())
+      .toMatch(
+        /IMG_0001\.HEIC is a HEIC photo, which is not supported by this browser: export it as JPEG/,
+      );
+    await input.setInputFiles({
+      name: 'plan.svg',
+      mimeType: 'image/svg+xml',
+      buffer: Buffer.from('<svg xmlns="http://www.w3.org/2000/svg"/>'),
+    });
+    await expect
+      .poll(() => status.textContent())
+      .toMatch(/plan\.svg is a drawing \(SVG\), not a photograph/);
+    const long = `${'x'.repeat(20000)}.txt`;
+    await input.setInputFiles({ name: long, mimeType: 'text/plain', buffer: Buffer.from('hello') });
+    await expect.poll(() => status.textContent()).toMatch(/is not an image/);
+    expect((await status.textContent())!.length).toBeLessThan(200);
+    expect(errors).toEqual([]);
+    await close();
+  });
+});
+
+describe('removed panels (issue 42)', () => {
+  it('mount and unmount rounds of every kind leak nothing: DOM nodes, listeners and heap come back', async () => {
+    // One panel stays throughout (what `settled` asks), the rounds come and go above it.
+    const { page, errors, close } = await article(browser, {
+      body: '<main id="host"></main><perspective-lab panel="q8"></perspective-lab>',
+    });
+    const cdp = await page.context().newCDPSession(page);
+    const counters = async (): Promise<{ nodes: number; listeners: number; heap: number }> => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      await cdp.send('HeapProfiler.collectGarbage');
+      const c = (await cdp.send('Memory.getDOMCounters')) as {
+        nodes: number;
+        jsEventListeners: number;
+      };
+      const heap = await page.evaluate(
+        () =>
+          (performance as unknown as { memory: { usedJSHeapSize: number } }).memory.usedJSHeapSize,
+      );
+      return { nodes: c.nodes, listeners: c.jsEventListeners, heap };
+    };
+    const round = (): Promise<void> =>
+      page.evaluate(async () => {
+        const host = document.getElementById('host')!;
+        const kinds = [
+          'rotation',
+          'gimbal',
+          'compose',
+          'q8',
+          'scene',
+          'picture',
+          'camera',
+          'airy',
+          'projective',
+        ];
+        const els = [...kinds, ...Array(7).fill('rotation')].map((kind) => {
+          const el = document.createElement('perspective-lab');
+          el.setAttribute('panel', kind);
+          host.append(el);
+          return el as HTMLElement & { whenLoaded(): Promise<void> };
+        });
+        await Promise.all(els.map((el) => el.whenLoaded()));
+        for (const el of els) el.scrollIntoView();
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        for (const el of els) el.remove();
+        await new Promise((r) => setTimeout(r, 100));
+      });
+    await round();
+    await settled(page);
+    const first = await counters();
+    for (let i = 0; i < 3; i++) await round();
+    await settled(page);
+    const last = await counters();
+    expect(last.nodes, `nodes ${first.nodes} → ${last.nodes}`).toBeLessThanOrEqual(
+      first.nodes * 1.05,
+    );
+    expect(last.listeners, `listeners ${first.listeners} → ${last.listeners}`).toBeLessThanOrEqual(
+      first.listeners * 1.05,
+    );
+    // The JS heap still creeps by about 2 KB a panel mounted, in every kind alike, with no node
+    // or listener behind it (issue 42's notes): held to 15 % here, where the leak the issue found
+    // (formulas kept by the typesetting's lists) had grown it 3.7 times.
+    expect(last.heap, `heap ${first.heap} → ${last.heap}`).toBeLessThanOrEqual(first.heap * 1.15);
     expect(errors).toEqual([]);
     await close();
   });

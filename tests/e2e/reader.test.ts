@@ -12,7 +12,17 @@ import { SLOW_NETWORK, readToEnd as readScreens } from '../../bench/reader';
 let browser: Browser;
 useBrowser((b) => (browser = b));
 
-const KINDS = ['rotation', 'gimbal', 'compose', 'q8', 'scene', 'picture', 'camera', 'airy'];
+const KINDS = [
+  'rotation',
+  'gimbal',
+  'compose',
+  'q8',
+  'scene',
+  'picture',
+  'camera',
+  'airy',
+  'projective',
+];
 
 /** A page of every kind of panel in a box of each of these widths, widths outermost. */
 const everyKindAt = (widths: readonly number[]): string =>

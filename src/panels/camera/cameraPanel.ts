@@ -9,6 +9,7 @@
 import { fovFrom35mm } from '../../core';
 import type { CameraDerived, LabState, SceneAxis } from '../../state';
 import { SCENE_AXES, ownHalfWidth } from '../../state';
+import { trackDue } from '../../render/settle';
 import { textNumber } from '../../render/tex';
 import { attempt, numberField, segmented } from '../controls';
 import type { Panel, PanelContext } from '../panel';
@@ -24,7 +25,7 @@ import { createLineEditor } from './lineEditor';
 import { createLensSection } from './lensSection';
 import { drawOwnPicture, lineToAdd, platePicks, shaken, traceBox } from './ownPicture';
 import type { Photo } from './photo';
-import { PhotoError, closePhoto, openPhoto } from './photo';
+import { PhotoError, closePhoto, openPhoto, shownName } from './photo';
 
 export function createCameraPanel({ store, container, report }: PanelContext): Panel {
   const st = (): LabState => store.state;
@@ -80,10 +81,17 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     h('label', { for: overlayBox.id }, 'Draw the group’s scene over the photo'),
   );
 
+  // The latest photo chosen wins: one chosen before it that decodes later is dropped. A photo
+  // being decoded is work due (settle.ts).
+  let choosing = 0;
+  let decoding = 0;
+  const untrackDecoding = trackDue(() => decoding > 0);
   const showPhoto = async (file: File): Promise<void> => {
+    const ticket = ++choosing;
+    decoding++;
     try {
       const next = await openPhoto(file);
-      if (destroyed) return closePhoto(next);
+      if (destroyed || ticket !== choosing) return closePhoto(next);
       closePhoto(photo);
       photo = next;
       store.setCameraHalfWidth(1);
@@ -91,7 +99,9 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
       draw(true);
     } catch (e) {
       if (!(e instanceof PhotoError)) throw e;
-      report(e.message);
+      if (ticket === choosing) report(e.message);
+    } finally {
+      decoding--;
     }
   };
   fileInput.addEventListener('change', () => {
@@ -312,7 +322,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
             'data-photo': photo.name,
           }),
         );
-        photoNote.textContent = `${photo.name}: ${photo.width} × ${photo.height} pixels as shown${photo.orientation !== 1 ? ` (turned upright by its EXIF orientation, ${photo.orientation})` : ''}. The centre is (0, 0), v points up and half the width is 1 unit, so d comes out in half-widths and the horizontal field of view is 2·atan(1/d). The photo stays in this browser: it is not in the link and is sent nowhere.`;
+        photoNote.textContent = `${shownName(photo.name)}: ${photo.width} × ${photo.height} pixels as shown${photo.orientation !== 1 ? ` (turned upright by its EXIF orientation, ${photo.orientation})` : ''}${photo.warnings.length ? `; ${photo.warnings.join('; ')}` : ''}. The centre is (0, 0), v points up and half the width is 1 unit, so d comes out in half-widths and the horizontal field of view is 2·atan(1/d). The photo stays in this browser: it is not in the link and is sent nowhere.`;
       } else {
         drawOwnPicture(editor.pictureLayer, st(), f);
         photoNote.textContent = `The group’s own picture: coordinates of Eq 1 (the line of sight at (0, 0), v up, units of the picture plane at d = ${textNumber(st().d, 4)}).${st().scene === 'boxes' ? ' The dashed ring is a round plate lying on the floor, for the circle.' : ''}`;
@@ -361,6 +371,7 @@ export function createCameraPanel({ store, container, report }: PanelContext): P
     },
     destroy() {
       destroyed = true;
+      untrackDecoding();
       summary.destroy();
       closePhoto(photo);
       store.setCameraHalfWidth(null);

@@ -13,7 +13,13 @@ export interface Photo {
   readonly orientation: number;
   /** Its EXIF FocalLengthIn35mmFilm, mm, or null: the focal length its camera claims. */
   readonly focal35: number | null;
+  /** What its EXIF block said that is not plausible, and was not used. */
+  readonly warnings: readonly string[];
 }
+
+import { EXIF_READ_BYTES, exifFromBytes } from './exif';
+export type { PhotoExif } from './exif';
+export { readExif } from './exif';
 
 /** A file that cannot be opened as a photograph: its message is for the learner. */
 export class PhotoError extends Error {
@@ -23,20 +29,75 @@ export class PhotoError extends Error {
 /** The largest side kept: enough for placing lines, small enough for a phone's memory. */
 const MAX_SIDE = 2400;
 
+/** The most pixels a photo may have (150 MP: a 12,000 × 12,000 scan; today's phones take 50–200). */
+export const MAX_PIXELS = 150e6;
+
+/** A file's name as a message shows it: at most 60 characters. */
+export function shownName(name: string): string {
+  const n = name || 'That file';
+  return n.length > 60 ? `${n.slice(0, 40)}…${n.slice(-12)}` : n;
+}
+
+/** Width and height from a PNG's or a JPEG's header, or null (another format, or none found). */
+export function headerSize(bytes: ArrayBuffer): { width: number; height: number } | null {
+  const v = new DataView(bytes);
+  if (v.byteLength >= 24 && v.getUint32(0) === 0x89504e47 && v.getUint32(12) === 0x49484452)
+    return { width: v.getUint32(16), height: v.getUint32(20) };
+  if (v.byteLength < 4 || v.getUint16(0) !== 0xffd8) return null;
+  let at = 2;
+  while (at + 9 <= v.byteLength) {
+    if (v.getUint8(at) !== 0xff) return null;
+    const marker = v.getUint8(at + 1);
+    const length = v.getUint16(at + 2);
+    // A start of frame (baseline, progressive, …; not DHT, JPG or DAC).
+    if (marker >= 0xc0 && marker <= 0xcf && ![0xc4, 0xc8, 0xcc].includes(marker))
+      return { width: v.getUint16(at + 7), height: v.getUint16(at + 5) };
+    if (length < 2) return null;
+    at += 2 + length;
+  }
+  return null;
+}
+
+function kindWords(file: File): 'svg' | 'heic' | null {
+  const name = file.name.toLowerCase();
+  if (file.type === 'image/svg+xml' || name.endsWith('.svg')) return 'svg';
+  if (/^image\/hei[cf]/.test(file.type) || /\.hei[cf]$/.test(name)) return 'heic';
+  return null;
+}
+
 /**
  * Decodes an image file. Throws a PhotoError with a message for the learner when the file is not
- * an image that the browser can open.
+ * an image that the browser can open: not an image, a drawing (SVG), a HEIC the browser cannot
+ * decode, or more than MAX_PIXELS.
  */
 export async function openPhoto(file: File): Promise<Photo> {
+  const name = shownName(file.name);
+  const kind = kindWords(file);
+  if (kind === 'svg') throw new PhotoError(`${name} is a drawing (SVG), not a photograph`);
   if (file.type && !file.type.startsWith('image/'))
-    throw new PhotoError(`${file.name} is not an image (${file.type})`);
+    throw new PhotoError(`${name} is not an image (${file.type.slice(0, 40)})`);
+  const head = await file.slice(0, EXIF_READ_BYTES).arrayBuffer();
+  const size = headerSize(head);
+  const tooLarge = (w: number, h: number): PhotoError =>
+    new PhotoError(
+      `${name} is too large (${w} × ${h} pixels, ${((w * h) / 1e6).toFixed(0)} MP; the limit is ${MAX_PIXELS / 1e6} MP): scale it down first`,
+    );
+  if (size && size.width * size.height > MAX_PIXELS) throw tooLarge(size.width, size.height);
   let upright: ImageBitmap;
   try {
     upright = await createImageBitmap(file, { imageOrientation: 'from-image' });
   } catch {
-    throw new PhotoError(`${file.name || 'That file'} is not an image this browser can open`);
+    throw new PhotoError(
+      kind === 'heic'
+        ? `${name} is a HEIC photo, which is not supported by this browser: export it as JPEG`
+        : `${name} is not an image this browser can open`,
+    );
   }
-  const { orientation, focal35 } = await readExif(file);
+  if (upright.width * upright.height > MAX_PIXELS) {
+    upright.close();
+    throw tooLarge(upright.width, upright.height);
+  }
+  const { orientation, focal35, warnings } = exifFromBytes(head);
   const scale = Math.min(1, MAX_SIDE / Math.max(upright.width, upright.height));
   const w = Math.max(1, Math.round(upright.width * scale));
   const h = Math.max(1, Math.round(upright.height * scale));
@@ -48,51 +109,15 @@ export async function openPhoto(file: File): Promise<Photo> {
   const blob = await new Promise<Blob | null>((resolve) =>
     canvas.toBlob(resolve, 'image/jpeg', 0.92),
   );
-  if (!blob) throw new PhotoError(`${file.name} could not be drawn`);
+  if (!blob) throw new PhotoError(`${name} could not be drawn`);
   return {
     url: URL.createObjectURL(blob),
     width: w,
     height: h,
-    name: file.name,
+    name: file.name.slice(0, 200),
     orientation,
     focal35,
-  };
-}
-
-/** What a photo's EXIF block says that the panel uses. */
-export interface PhotoExif {
-  /** The orientation tag (0x0112), 1–8; 1 when absent. */
-  readonly orientation: number;
-  /** FocalLengthIn35mmFilm (0xA405) in mm, or null when absent. */
-  readonly focal35: number | null;
-}
-
-/**
- * The EXIF orientation and 35 mm equivalent focal length of a JPEG or TIFF, read by exifr (its
- * smallest build, loaded only when a photo is opened). A file without EXIF, or of a format
- * exifr's build does not read (PNG, WebP), says nothing: orientation 1, no focal length.
- */
-export async function readExif(file: Blob): Promise<PhotoExif> {
-  const exifr = await import('exifr/dist/mini.esm.mjs');
-  let tags: Record<string, unknown> | undefined;
-  try {
-    tags = (await exifr.parse(file, {
-      ifd0: { pick: [0x0112] },
-      exif: { pick: [0xa405] },
-      translateKeys: false,
-      translateValues: false,
-      reviveValues: false,
-    })) as Record<string, unknown> | undefined;
-  } catch (e) {
-    // exifr refuses what is not a JPEG or TIFF ("Unknown file format"): such a file has no EXIF.
-    if (e instanceof Error) return { orientation: 1, focal35: null };
-    throw e;
-  }
-  const o = Number(tags?.[0x0112]);
-  const f = Number(tags?.[0xa405]);
-  return {
-    orientation: Number.isInteger(o) && o >= 1 && o <= 8 ? o : 1,
-    focal35: f > 0 && Number.isFinite(f) ? f : null,
+    warnings,
   };
 }
 
