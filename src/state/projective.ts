@@ -79,7 +79,12 @@ export function figurePoints(state: LabState): Vec2[] {
     return [0, 1, 2, 3, 4, 5].map((i): Vec2 => [t[2 * i]!, t[2 * i + 1]!]);
   }
   // The grid's centre O with P = (1, 0) and Q = (0, 1): what the picture does to its right angle.
-  if (state.figure === 'riemann') return [[1, 0], [0, 0], [0, 1]];
+  if (state.figure === 'riemann')
+    return [
+      [1, 0],
+      [0, 0],
+      [0, 1],
+    ];
   return state.hexagon.map((a): Vec2 => [Math.cos(a * DEG), Math.sin(a * DEG)]);
 }
 

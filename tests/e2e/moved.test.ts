@@ -336,3 +336,30 @@ describe('removed panels (issue 42)', () => {
     await close();
   });
 });
+
+describe('a host that enforces Trusted Types (issue 42)', () => {
+  it('every kind draws, the airy panel’s Tissot indicatrices included, with no violation', async () => {
+    const kinds = [
+      'rotation',
+      'gimbal',
+      'compose',
+      'q8',
+      'scene',
+      'picture',
+      'camera',
+      'airy',
+      'projective',
+    ];
+    const { page, errors, close } = await article(browser, {
+      head: `<meta http-equiv="Content-Security-Policy" content="require-trusted-types-for 'script'">`,
+      body: kinds.map((k) => `<perspective-lab panel="${k}"></perspective-lab>`).join(''),
+    });
+    const tissots = await page
+      .locator('perspective-lab[panel="airy"]')
+      .locator('[data-readout^="tissot"] polygon')
+      .count();
+    expect(tissots).toBeGreaterThan(20);
+    expect(errors).toEqual([]);
+    await close();
+  });
+});

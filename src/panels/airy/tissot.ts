@@ -7,6 +7,7 @@ import type { Vec3 } from '../../core';
 import { airyRadius, projectAiry, projectLinear } from '../../core';
 import type { LabState } from '../../state';
 import { textNumber } from '../../render/tex';
+import { h, svgEl } from '../panel';
 import { DEG } from '../../core/units';
 
 /** Draws Tissot indicatrices through one projection: small circles of angular radius 4°. */
@@ -21,7 +22,7 @@ export function drawTissot(target: HTMLElement, kind: 'linear' | 'airy', s: LabS
     kind === 'linear' ? Math.tan(limit) : airyRadius(Math.min(limit, Math.PI - 1e-3), beta);
   const size = 240;
   const k = (size / 2 - 8) / Math.max(rMax, 1e-6);
-  const parts: string[] = [];
+  const parts: SVGElement[] = [];
   const dir = (theta: number, phi: number): Vec3 => [
     Math.sin(theta) * Math.cos(phi),
     Math.sin(theta) * Math.sin(phi),
@@ -49,12 +50,26 @@ export function drawTissot(target: HTMLElement, kind: 'linear' | 'airy', s: LabS
         if (!p) break;
         pts.push(`${(size / 2 + p[0] * k).toFixed(1)},${(size / 2 - p[1] * k).toFixed(1)}`);
       }
-      if (pts.length > 2) parts.push(`<polygon points="${pts.join(' ')}" />`);
+      if (pts.length > 2) parts.push(svgEl('polygon', { points: pts.join(' ') }));
     }
   }
-  const rim =
-    kind === 'linear'
-      ? ''
-      : `<circle cx="${size / 2}" cy="${size / 2}" r="${(rMax * k).toFixed(1)}" class="rim" />`;
-  target.innerHTML = `<svg viewBox="0 0 ${size} ${size}" role="img" aria-label="Tissot indicatrices, ${kind === 'linear' ? 'linear perspective' : "Airy's projection"}">${rim}<g class="ellipses">${parts.join('')}</g></svg><p class="hint">${kind === 'linear' ? `linear, out to ${textNumber(limit / DEG, 0)}°` : `Airy, out to ${textNumber(limit / DEG, 0)}°`}</p>`;
+  // Built as nodes, not markup: a host that enforces Trusted Types refuses innerHTML.
+  const svg = svgEl('svg', {
+    viewBox: `0 0 ${size} ${size}`,
+    role: 'img',
+    'aria-label': `Tissot indicatrices, ${kind === 'linear' ? 'linear perspective' : 'Airy’s projection'}`,
+  });
+  if (kind !== 'linear')
+    svg.append(
+      svgEl('circle', { cx: size / 2, cy: size / 2, r: (rMax * k).toFixed(1), class: 'rim' }),
+    );
+  const ellipses = svgEl('g', { class: 'ellipses' });
+  ellipses.append(...parts);
+  svg.append(ellipses);
+  const hint = h(
+    'p',
+    { class: 'hint' },
+    `${kind === 'linear' ? 'linear' : 'Airy'}, out to ${textNumber(limit / DEG, 0)}°`,
+  );
+  target.replaceChildren(svg, hint);
 }
