@@ -208,8 +208,37 @@ export class LabStore {
     this.#derived = undefined;
   }
 
+  #boards = 0;
+  readonly #boardListeners = new Set<() => void>();
+
+  /**
+   * Whether a projective panel of the group shows its board, so that the scene panel stands it
+   * in its 3-D world too (§1). Transient, like `hover`: `showBoard` returns the function that
+   * takes the panel's claim back.
+   */
+  get boardShown(): boolean {
+    return this.#boards > 0;
+  }
+
+  showBoard(): () => void {
+    this.#boards++;
+    if (this.#boards === 1) for (const fn of [...this.#boardListeners]) fn();
+    let shown = true;
+    return () => {
+      if (!shown) return;
+      shown = false;
+      this.#boards--;
+      if (this.#boards === 0) for (const fn of [...this.#boardListeners]) fn();
+    };
+  }
+
+  onBoard(fn: () => void): () => void {
+    this.#boardListeners.add(fn);
+    return () => this.#boardListeners.delete(fn);
+  }
+
   /** How many listeners are attached (for leak tests). */
   get listenerCount(): number {
-    return this.#listeners.size + this.#hoverListeners.size;
+    return this.#listeners.size + this.#hoverListeners.size + this.#boardListeners.size;
   }
 }

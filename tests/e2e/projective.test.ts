@@ -10,7 +10,7 @@ import { describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { shot, useBrowser } from './browser';
-import { labState, settled } from './helpers';
+import { differs, labState, pixels, settled, waitForDraw } from './helpers';
 import { onPhone, onScreen, swipe } from './touch';
 
 let browser: Browser;
@@ -246,23 +246,58 @@ describe('the projective panel', () => {
     await close();
   });
 
-  it('the Riemann sphere and the sphere of directions: drawn, and turned by the arrow keys', async () => {
+  it('the Riemann sphere and the sphere of directions: 3-D views, turned by the arrow keys', async () => {
     const { page, errors, close } = await article(browser, {
       body: '<perspective-lab panel="projective" figure="riemann"></perspective-lab>',
       viewport: { width: 390, height: 844 },
     });
-    const sphere = inPanel(page, '.sphere-svg').first();
-    expect(await sphere.isVisible()).toBe(true);
-    const before = await sphere.innerHTML();
-    expect((before.match(/<path/g) ?? []).length).toBeGreaterThan(10);
-    await sphere.focus();
-    await page.keyboard.press('ArrowLeft');
-    expect(await sphere.innerHTML()).not.toBe(before);
-    expect(await sphere.getAttribute('aria-label')).toMatch(/north pole N/);
+    const views = inPanel(page, '.spheres .view3d');
+    expect(await views.count()).toBe(2);
+    const canvas = inPanel(page, '.spheres .view3d canvas:not(.copy)').first();
+    await canvas.scrollIntoViewIfNeeded();
+    await waitForDraw(page);
+    expect(await canvas.getAttribute('aria-label')).toMatch(/north pole N/);
+    expect(await canvas.getAttribute('role')).toBe('application');
+    const before = await pixels(views.first());
+    await canvas.focus();
+    for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowLeft');
+    await waitForDraw(page);
+    expect(differs(before, await pixels(views.first()))).toBe(true);
     expect(await inPanel(page, '.spheres figcaption').nth(1).textContent()).toMatch(
       /vanishing point/,
     );
     await inPanel(page, '.panel').screenshot({ path: shot('projective-riemann-390') });
+    expect(errors).toEqual([]);
+    await close();
+  });
+
+  it('stands its board in the group’s scene panel, where moving the eye redraws this panel’s picture', async () => {
+    const { page, errors, close } = await article(browser, {
+      body: '<perspective-lab panel="scene" group="g"></perspective-lab><perspective-lab panel="projective" group="g"></perspective-lab>',
+    });
+    const scene = page
+      .locator('perspective-lab[panel="scene"]')
+      .locator('.view3d canvas:not(.copy)');
+    await scene.scrollIntoViewIfNeeded();
+    await waitForDraw(page);
+    expect(await scene.getAttribute('data-board')).toBe('shown');
+    const before = (await projective(page)).picture.points[0]!;
+    await scene.focus();
+    await page.keyboard.press('w'); // the eye a quarter metre forward, from the scene's keys
+    await page.keyboard.press('r'); // and up
+    await settled(page);
+    const after = (await projective(page)).picture.points[0]!;
+    expect(Math.hypot(after[0]! - before[0]!, after[1]! - before[1]!)).toBeGreaterThan(0.01);
+    expect((await labState(page)).eye).toEqual([0, 0.25, 0.25]);
+    await page
+      .locator('perspective-lab[panel="scene"]')
+      .screenshot({ path: shot('projective-board-in-scene') });
+    // Without the projective panel, the scene shows no board.
+    await page.evaluate(() =>
+      document.querySelector('perspective-lab[panel="projective"]')!.remove(),
+    );
+    await waitForDraw(page);
+    await expect.poll(() => scene.getAttribute('data-board')).toBe('');
     expect(errors).toEqual([]);
     await close();
   });

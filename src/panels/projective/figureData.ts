@@ -152,8 +152,8 @@ export function pictureData(state: LabState, p: ProjectiveDerived): FigureData {
   if (figure === 'riemann' && p.riemann) {
     const { u, v } = p.riemann.vanishing;
     marks.push(
-      { p: [state.d * u[0], state.d * u[1], u[2]], label: 'V (lines along v)' },
-      { p: [state.d * v[0], state.d * v[1], v[2]], label: 'U (lines along u)' },
+      { p: [state.d * u[0], state.d * u[1], u[2]], label: 'V' },
+      { p: [state.d * v[0], state.d * v[1], v[2]], label: 'U' },
     );
   }
   return {

@@ -23,7 +23,8 @@ import { boardFrame } from '../../state/projective';
 import { boardData, boardHalfWidth, pictureData, pictureHalfWidth } from './figureData';
 import { drawFigure } from './figureDrawing';
 import { createKeptTable } from './keptTable';
-import { createSphereViews } from './riemannDrawing';
+import { createSphereViews } from './riemannViews';
+import { followUnit } from '../svgUnit';
 import { projectiveWords } from './projectiveWords';
 
 /** The board drawing's and the picture's SVG sizes. */
@@ -45,7 +46,7 @@ const LEADS: Record<ProjectiveFigure, string> = {
   desargues:
     'Two triangles in perspective from a point O (AA′, BB′, CC′ through O) are in perspective from a line: their corresponding sides meet in X, Y, Z on one line. Slide A′, B′ or C′ along its ray and the line holds; move A, B or C off its ray and the point and the line break together.',
   riemann:
-    'The board’s plane with its grid, and the two ways §1 adds points at infinity. On the Riemann sphere every line ends at one point N; in the picture each family of parallels meets at its own vanishing point, and those points make a line, the horizon (note 14).',
+    'The board’s plane with its grid, and the two ways §1 adds points at infinity. On the Riemann sphere every line ends at one point N; in the picture each family of parallels meets at its own vanishing point (V for the lines along v, U for those along u), and those points make a line, the board’s horizon (note 14).',
 };
 
 /** The board's vanishing line in the picture: where its parallels meet, n·(u, v, d) = 0 for its normal n. */
@@ -290,6 +291,10 @@ export function createProjectivePanel({ store, container, report }: PanelContext
   // Its rules come with its code: a page without this panel never loads them.
   const dropStyles = adoptOwnStyles(container, projectiveCss);
   container.append(root);
+  // Labels sized in screen pixels however narrow the column (svgUnit.ts).
+  const stopUnits = [followUnit(boardSvg), followUnit(pictureSvg)];
+  // The board stands in the group's scene panel too, while this panel is here.
+  const hideBoard = store.showBoard();
 
   const fields = [...viewerFields, ...boardFields];
   const mine = changeGate(store, ['viewer', 'figure']);
@@ -325,6 +330,8 @@ export function createProjectivePanel({ store, container, report }: PanelContext
       summary.destroy();
       handles.destroy();
       spheres.destroy();
+      stopUnits.forEach((stop) => stop());
+      hideBoard();
       dropStyles();
       root.remove();
     },

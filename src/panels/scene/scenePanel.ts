@@ -17,6 +17,7 @@ import { createSphereSection } from './sphereSection';
 import { View3D } from '../../render/view3d';
 import { nearestHandle, pointerNdc } from '../../render/viewDrags';
 import { createWorldMeshes, toThree } from '../../render/worldMeshes';
+import { boardKey, createBoardMeshes } from '../../render/boardScene';
 import { attempt } from '../controls';
 import type { Panel, PanelContext } from '../panel';
 import { changeGate, h, liveSummary } from '../panel';
@@ -51,6 +52,22 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   hotMarker.visible = false;
   view.scene.add(hotMarker);
   const stopHover = store.onHover(() => view.requestDraw());
+  // The projective panel's board, while one of the group shows it (§1, Fig 4).
+  const stopBoard = store.onBoard(() => view.requestDraw());
+  let boardKeyNow = '';
+  let boardGroup: ReturnType<typeof createBoardMeshes> | null = null;
+  let boardDisposer = new Disposer();
+  const drawBoard = (s: LabState): void => {
+    const key = store.boardShown ? boardKey(s) : '';
+    if (key === boardKeyNow) return;
+    boardKeyNow = key;
+    if (boardGroup) view.scene.remove(boardGroup);
+    boardDisposer.dispose();
+    boardDisposer = new Disposer();
+    boardGroup = key ? createBoardMeshes(s, boardDisposer) : null;
+    if (boardGroup) view.scene.add(boardGroup);
+    view.canvas.dataset.board = key ? 'shown' : '';
+  };
   let disposer = new Disposer();
   let worldKey = '';
   let world: ReturnType<typeof worldOf> | null = null;
@@ -79,6 +96,7 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
       eyes: s.stereo === 'off' ? null : (store.derived.stereo as { left: Vec3; right: Vec3 }),
     });
     sphere.beforeDraw(s, world);
+    drawBoard(s);
     const hot = world.corners.find((c) => c.id === store.hover);
     hotMarker.visible = !!hot;
     if (hot) hotMarker.position.copy(toThree(hot.p));
@@ -250,7 +268,8 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
   );
   container.append(root);
 
-  const mine = changeGate(store, ['world', 'viewer', 'map', 'stereo']);
+  // `figure`: the projective panel's board, drawn here while that panel shows it.
+  const mine = changeGate(store, ['world', 'viewer', 'map', 'stereo', 'figure']);
   return {
     update() {
       if (!mine()) return;
@@ -283,6 +302,8 @@ export function createScenePanel({ store, container, report }: PanelContext): Pa
     destroy() {
       summary.destroy();
       stopHover();
+      stopBoard();
+      boardDisposer.dispose();
       hotMarker.geometry.dispose();
       (hotMarker.material as MeshBasicMaterial).dispose();
       stopDrag();
