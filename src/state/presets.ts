@@ -6,6 +6,7 @@ import type { Mat3, Vec3 } from '../core';
 import { composeAxisAngle, matrixToEuler, rotationsFromDirectionCosines } from '../core';
 import type { LabState, Triple } from './keys';
 import { DEG } from '../core/units';
+import { DEFAULT_BOARD, FIG4_HEXAGON } from './projectiveKeys';
 
 /**
  * §3.2.1's "sudoku": u at 70° from x, w at 30° from x and 80° from z. Of the four proper
@@ -153,6 +154,21 @@ export const PRESETS: Readonly<Record<string, Preset>> = {
   'compare-135': {
     title: 'Every map on Airy’s measure at θmax = 3π/4, Table 2’s third column (note 12)',
     state: { thetaMax: 135, balance: 0, perturb: [0, 2] },
+  },
+  // §1's projective geometry (issue 40).
+  fig4: {
+    title:
+      'Fig 4: Pascal’s hexagon, A, B, C on one arc joined to D, E, F on the other, on a board lying flat before the eye (§1)',
+    state: {
+      figure: 'pascal',
+      hexagon: FIG4_HEXAGON,
+      board: DEFAULT_BOARD,
+      eye: [0, 0, 0],
+      yaw: 0,
+      pitch: 0,
+      d: 1,
+      projection: 'linear',
+    },
   },
 };
 
