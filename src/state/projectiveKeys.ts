@@ -15,21 +15,8 @@ export const PROJECTIVE_FIGURES: readonly ProjectiveFigure[] = [
   'riemann',
 ];
 
-/** Board coordinates of Desargues's two triangles: A, B, C, then A′, B′, C′. */
-export type Triangles = readonly [
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-  number,
-];
+/** Board coordinates of Desargues's two triangles, twelve numbers: A, B, C, then A′, B′, C′ (x, y each). */
+export type Triangles = readonly number[];
 
 /** The board: its centre x, y, z in the world, its yaw about the vertical and its tilt from lying flat (degrees). */
 export type Board = readonly [number, number, number, number, number];

@@ -10,6 +10,10 @@ import type { Browser, Page } from 'playwright-core';
 import { article } from './article';
 import { useBrowser } from './browser';
 import { settled } from './helpers';
+import { PANEL_NAMES } from '../../src/state';
+
+/** Every kind of panel a page can hold (the lab is made of them). */
+const KINDS = PANEL_NAMES.filter((n) => n !== 'lab');
 
 let browser: Browser;
 useBrowser((b) => (browser = b));
@@ -291,20 +295,9 @@ describe('removed panels (issue 42)', () => {
       return { nodes: c.nodes, listeners: c.jsEventListeners, heap };
     };
     const round = (): Promise<void> =>
-      page.evaluate(async () => {
+      page.evaluate(async (kinds) => {
         const host = document.getElementById('host')!;
-        const kinds = [
-          'rotation',
-          'gimbal',
-          'compose',
-          'q8',
-          'scene',
-          'picture',
-          'camera',
-          'airy',
-          'projective',
-        ];
-        const els = [...kinds, ...Array(7).fill('rotation')].map((kind) => {
+        const els = [...kinds, ...Array<string>(7).fill('rotation')].map((kind) => {
           const el = document.createElement('perspective-lab');
           el.setAttribute('panel', kind);
           host.append(el);
@@ -315,7 +308,7 @@ describe('removed panels (issue 42)', () => {
         await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
         for (const el of els) el.remove();
         await new Promise((r) => setTimeout(r, 100));
-      });
+      }, KINDS);
     await round();
     await settled(page);
     const first = await counters();
@@ -339,20 +332,9 @@ describe('removed panels (issue 42)', () => {
 
 describe('a host that enforces Trusted Types (issue 42)', () => {
   it('every kind draws, the airy panel’s Tissot indicatrices included, with no violation', async () => {
-    const kinds = [
-      'rotation',
-      'gimbal',
-      'compose',
-      'q8',
-      'scene',
-      'picture',
-      'camera',
-      'airy',
-      'projective',
-    ];
     const { page, errors, close } = await article(browser, {
       head: `<meta http-equiv="Content-Security-Policy" content="require-trusted-types-for 'script'">`,
-      body: kinds.map((k) => `<perspective-lab panel="${k}"></perspective-lab>`).join(''),
+      body: KINDS.map((k) => `<perspective-lab panel="${k}"></perspective-lab>`).join(''),
     });
     const tissots = await page
       .locator('perspective-lab[panel="airy"]')
